@@ -1,0 +1,105 @@
+# LightLab: an interactive lighting laboratory (see README.md).
+cmake_minimum_required(VERSION 3.22)
+project(LightLab LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LIGHTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(LIGHTLAB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(LIGHTLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+find_package(Threads REQUIRED)
+
+# Where the program finds shaders/, scenes/ and assets/ when run from the
+# build tree; LIGHTLAB_DATA_DIR in the environment overrides it.
+set(LIGHTLAB_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# --- lightlab_core: pure C++ (lighting maths, scene, CPU reference); no GL ---
+add_library(lightlab_core STATIC
+  src/lighting/lighting.cpp
+  src/scene/scene.cpp
+  src/scene/shapes.cpp
+  src/scene/teapot_data.cpp
+  src/scene/scene_file.cpp
+  src/scene/geometry.cpp
+  src/scene/model_loader.cpp
+  src/scene/image.cpp
+  src/reference/rasterizer.cpp
+)
+target_include_directories(lightlab_core PUBLIC src)
+target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
+target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::ASSIMP)
+
+# --- lightlab_gpu: the only code that calls GL, plus the platform contexts ---
+add_library(lightlab_gpu STATIC
+  src/platform/egl_context.cpp
+  src/gpu/shader_program.cpp
+  src/gpu/mesh_buffer.cpp
+  src/gpu/texture.cpp
+  src/gpu/framebuffer.cpp
+  src/gpu/renderer.cpp
+)
+target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
+
+# --- lightlab_app: the commands (render, grid, window, bench) ---
+add_library(lightlab_app STATIC
+  src/app/data_dir.cpp
+  src/app/render_job.cpp
+  src/app/label_text.cpp
+  src/app/cli.cpp
+)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
+
+add_executable(lightlab src/app/main.cpp)
+target_link_libraries(lightlab PRIVATE lightlab_app)
+
+# --- tests ---
+enable_testing()
+include(GoogleTest)
+file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
+add_executable(test_cpu ${CPU_TEST_SOURCES})
+target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
+target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
+
+file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
+add_executable(test_gl ${GL_TEST_SOURCES})
+target_link_libraries(test_gl PRIVATE lightlab_app GTest::gtest_main)
+target_compile_definitions(test_gl PRIVATE
+  LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
+  LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
+  LIGHTLAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
+gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
+
+# Command-line and window tests drive the real binary.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
+foreach(t ${CLI_TESTS})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/cli)
+endforeach()
+file(GLOB WINDOW_TESTS CONFIGURE_DEPENDS tests/window/*.sh)
+foreach(t ${WINDOW_TESTS})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME window.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/window)
+  set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE)
+endforeach()

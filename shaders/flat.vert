@@ -1,0 +1,17 @@
+// Flat shading, vertex stage: only positions to world space; the geometry
+// stage sees the whole triangle and lights it once.
+#version 330 core
+#include "transform.glsl"
+
+layout(location = 0) in vec3 vs_in_pos;
+layout(location = 1) in vec3 vs_in_norm;
+layout(location = 2) in vec2 vs_in_tex;
+
+out vec3 vs_out_pos;
+out vec2 vs_out_tex;
+
+void main() {
+    gl_Position = MVP * vec4(vs_in_pos, 1.0);
+    vs_out_pos = (world * vec4(vs_in_pos, 1.0)).xyz;
+    vs_out_tex = vs_in_tex;
+}

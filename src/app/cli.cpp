@@ -1,0 +1,166 @@
+// Command-line parsing (CLI11) and the headless commands.
+#include "app/cli.hpp"
+
+#include "app/data_dir.hpp"
+#include "app/render_job.hpp"
+#include "gpu/renderer.hpp"
+#include "platform/egl_context.hpp"
+#include "scene/geometry.hpp"
+#include "scene/scene_file.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+namespace lightlab {
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kMaxSide = 16384;
+
+// Every failure the user can fix (bad file, bad value) is an InputError.
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+Scene load_scene(const RunConfig& cfg) {
+    std::string path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
+    SceneLoadResult r = load_scene_file(path);
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    Scene& s = r.scene;
+    if (cfg.shading) s.shading = *cfg.shading;
+    if (cfg.terms) s.terms = *cfg.terms;
+    if (cfg.specular_model) s.specular_model = *cfg.specular_model;
+    return std::move(r.scene);
+}
+
+int run_headless(const RunConfig& cfg) {
+    Scene scene = load_scene(cfg);
+    HeadlessContext context;
+    Renderer renderer(shader_dir());
+    for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    ViewSettings view = ViewSettings::from_scene(scene);
+    Image image = cfg.command == Command::Grid
+                      ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed
+                      : render_view(renderer, scene, view, cfg.width, cfg.height, cfg.msaa);
+    write_png(image, cfg.out_path);
+    std::printf("%s\n", cfg.out_path.c_str());
+    return 0;
+}
+
+template <typename E>
+CLI::Option* add_enum(CLI::App* app, const char* name, std::optional<E>& target,
+                      const std::map<std::string, E>& values, const char* help) {
+    return app->add_option_function<std::string>(
+                  name, [&target, values](const std::string& v) { target = values.at(v); }, help)
+        ->check(CLI::IsMember(values));
+}
+
+CLI::Validator size_validator() {
+    return CLI::Validator(
+        [](std::string& v) -> std::string {
+            try {
+                parse_size(v);
+                return "";
+            } catch (const std::invalid_argument& e) {
+                return e.what();
+            }
+        },
+        "WxH");
+}
+
+}  // namespace
+
+std::pair<int, int> parse_size(const std::string& text) {
+    auto x = text.find('x');
+    auto bad = [&] {
+        return std::invalid_argument("expected a size WxH with 1 <= W, H <= " + std::to_string(kMaxSide) +
+                                     ", got \"" + text + "\"");
+    };
+    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) throw bad();
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (i != x && !std::isdigit(static_cast<unsigned char>(text[i]))) throw bad();
+    if (x > 6 || text.size() - x - 1 > 6) throw bad();
+    int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
+    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide) throw bad();
+    return {w, h};
+}
+
+int run_cli(int argc, char** argv) {
+    RunConfig cfg;
+    CLI::App app{"LightLab: an interactive lighting laboratory (ambient, diffuse, specular; flat, Gouraud, Phong)",
+                 "lightlab"};
+    app.set_version_flag("--version", "LightLab 0.1");
+    app.add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")->check(CLI::ExistingFile);
+
+    const std::map<std::string, ShadingMode> shadings{
+        {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
+    const std::map<std::string, TermSet> term_sets{{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
+    const std::map<std::string, SpecularModel> models{{"phong", SpecularModel::Phong},
+                                                      {"blinn", SpecularModel::Blinn}};
+    std::string size_text, cell_text;
+
+    CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL, no display) to a PNG");
+    render->add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")
+        ->check(CLI::ExistingFile);
+    render->add_option("--out", cfg.out_path, "Output PNG")->required();
+    render->add_option("--size", size_text, "Image size WxH (default 800x600)")->check(size_validator());
+    add_enum(render, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
+    add_enum(render, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
+    add_enum(render, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    render->add_option("--msaa", cfg.msaa, "Samples per pixel for antialiasing; 0 = exactly one (default 4)")
+        ->check(CLI::Range(0, 16));
+
+    CLI::App* grid = app.add_subcommand(
+        "grid", "The lab's comparison table as one labelled PNG: rows flat/Gouraud/Phong, columns a/ad/ads");
+    grid->add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")
+        ->check(CLI::ExistingFile);
+    grid->add_option("--out", cfg.out_path, "Output PNG")->required();
+    grid->add_option("--cell", cell_text, "Size of each cell WxH (default 320x240)")->check(size_validator());
+    add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    grid->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 4)")->check(CLI::Range(0, 16));
+    app.require_subcommand(0, 1);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::string msg = e.what();
+        std::fprintf(stderr, "lightlab: %s (see lightlab --help)\n", msg.c_str());
+        return kExitBadInput;
+    }
+    if (!size_text.empty()) std::tie(cfg.width, cfg.height) = parse_size(size_text);
+    if (!cell_text.empty()) std::tie(cfg.cell_width, cfg.cell_height) = parse_size(cell_text);
+    cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
+
+    try {
+        if (cfg.command == Command::Window) {
+            std::fprintf(stderr, "lightlab: the interactive window is not available in this build; "
+                                 "use `lightlab render` or `lightlab grid` (see --help)\n");
+            return kExitBadInput;
+        }
+        return run_headless(cfg);
+    } catch (const SceneError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    } catch (const GeometryError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    } catch (const ImageError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lightlab: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace lightlab

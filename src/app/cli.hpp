@@ -1,0 +1,34 @@
+// The command line: `lightlab [--scene F]` (the window), `lightlab render`,
+// `lightlab grid`. Parses into one RunConfig shared by every command.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+
+namespace lightlab {
+
+enum class Command { Window, Render, Grid };
+
+// One configuration for interactive and headless runs.
+struct RunConfig {
+    Command command = Command::Window;
+    std::string scene_path;  // empty: the default scene
+    std::string out_path;
+    int width = 800, height = 600;            // render
+    int cell_width = 320, cell_height = 240;  // grid
+    int msaa = 4;                             // 0: one sample per pixel
+    std::optional<ShadingMode> shading;       // overrides of the scene's values
+    std::optional<TermSet> terms;
+    std::optional<SpecularModel> specular_model;
+};
+
+// Parse and run; returns the process exit code (0 ok, 2 bad input, 1 other
+// failure). Every error is one line on stderr.
+int run_cli(int argc, char** argv);
+
+// Exposed for tests: "640x480" -> (640, 480); throws std::invalid_argument.
+std::pair<int, int> parse_size(const std::string& text);
+
+}  // namespace lightlab

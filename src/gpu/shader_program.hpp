@@ -1,0 +1,69 @@
+// GLSL programs built from files under shaders/, with `#include "file"`
+// resolved by us (GLSL 3.30 has none) and compile errors reported as
+// "shaders/phong.frag:12: error ..." for the file the line really is in.
+#pragma once
+
+#include <epoxy/gl.h>
+#include <glm/glm.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace lightlab {
+
+struct ShaderError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct ShaderSource {
+    GLenum stage;       // GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER
+    std::string path;   // file under the shader folder
+};
+
+class ShaderProgram {
+public:
+    ShaderProgram() = default;
+    // Compiles and links; throws ShaderError with every message mapped to
+    // file:line. `shader_dir` is where sources and includes live.
+    ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources);
+    ~ShaderProgram();
+    ShaderProgram(ShaderProgram&& o) noexcept;
+    ShaderProgram& operator=(ShaderProgram&& o) noexcept;
+    ShaderProgram(const ShaderProgram&) = delete;
+    ShaderProgram& operator=(const ShaderProgram&) = delete;
+
+    bool valid() const { return program_ != 0; }
+    GLuint id() const { return program_; }
+    void use() const { glUseProgram(program_); }
+
+    // Every file the program was built from, includes too (for hot reload).
+    const std::vector<std::string>& files() const { return files_; }
+
+    // Named setters; a name the linker removed is silently skipped (as GL does).
+    GLint location(const char* name);
+    void set(const char* name, int v) { glUniform1i(location(name), v); }
+    void set(const char* name, bool v) { glUniform1i(location(name), v ? 1 : 0); }
+    void set(const char* name, float v) { glUniform1f(location(name), v); }
+    void set(const char* name, const glm::vec3& v) { glUniform3f(location(name), v.x, v.y, v.z); }
+    void set(const char* name, const glm::vec4& v) { glUniform4f(location(name), v.x, v.y, v.z, v.w); }
+    void set(const char* name, const glm::mat4& m) { glUniformMatrix4fv(location(name), 1, GL_FALSE, &m[0][0]); }
+    void bind_uniform_block(const char* name, GLuint binding);
+
+private:
+    GLuint program_ = 0;
+    std::vector<std::string> files_;
+    std::unordered_map<std::string, GLint> locations_;  // cached: no lookups per frame
+};
+
+// Exposed for tests: expand includes of `path`, recording in `files` the file
+// of each source-string number used in the emitted #line directives.
+std::string expand_includes(const std::string& shader_dir, const std::string& path,
+                            std::vector<std::string>& files);
+
+// Exposed for tests: rewrite a driver log's "N:L(C)" / "N(L)" positions as
+// "file:L" using the file list of expand_includes.
+std::string map_log_to_files(const std::string& log, const std::vector<std::string>& files);
+
+}  // namespace lightlab

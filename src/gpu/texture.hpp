@@ -1,0 +1,27 @@
+// 2D textures: repeat wrapping, mipmapped trilinear filtering.
+#pragma once
+
+#include "scene/image.hpp"
+
+#include <epoxy/gl.h>
+
+namespace lightlab {
+
+class Texture {
+public:
+    Texture() = default;
+    explicit Texture(const Image& image);  // rows flipped so uv (0,0) is the image's bottom-left
+    ~Texture();
+    Texture(Texture&& o) noexcept { *this = std::move(o); }
+    Texture& operator=(Texture&& o) noexcept;
+    Texture(const Texture&) = delete;
+    Texture& operator=(const Texture&) = delete;
+
+    void bind(GLuint unit) const;
+    GLuint id() const { return id_; }
+
+private:
+    GLuint id_ = 0;
+};
+
+}  // namespace lightlab

@@ -1,0 +1,80 @@
+// The lab sheet's lighting equations on the CPU: the reference every image
+// test compares the GPU against, and the numbers the pixel probe shows.
+// Mirrors shaders/lighting.glsl line by line: keep the two in sync.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <span>
+
+namespace lightlab {
+
+enum class LightType { Point, Directional };
+enum class ShadingMode { Flat, Gouraud, Phong };
+enum class TermSet { A, AD, ADS };  // the sheet's table columns
+enum class SpecularModel { Phong, Blinn };
+
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f, 5.0f, 0.0f};    // point lights
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: the way the light travels
+    glm::vec3 diffuse{1.0f};                 // Ld
+    glm::vec3 specular{1.0f};                // Ls
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // 1 / (c + l*d + q*d*d); point lights only
+    bool enabled = true;
+};
+
+struct Material {
+    glm::vec3 ambient{1.0f};   // Ka
+    glm::vec3 diffuse{1.0f};   // Kd
+    glm::vec3 specular{1.0f};  // Ks
+    float shininess = 20.0f;   // the specular power
+};
+
+// Deliberate mistakes the lab can switch on to show why the right way is right.
+// Each has its twin in the shaders (transform.glsl, lighting.glsl,
+// phong.frag, gouraud.vert) and in the CPU rasterizer.
+struct Pitfalls {
+    bool specular_without_gate = false;  // specular even where di <= 0
+    bool normal_with_world = false;      // normals by `world`, not its inverse transpose
+    bool normal_w1 = false;              // the normal's homogeneous coordinate left at 1
+    bool no_renormalize = false;         // interpolated normals used without normalize()
+};
+
+// Everything a fragment (or vertex, or face) needs besides its own geometry.
+struct LightingInputs {
+    glm::vec3 ambient_light{0.2f};  // La, the scene's
+    std::span<const Light> lights;
+    TermSet terms = TermSet::ADS;
+    SpecularModel specular_model = SpecularModel::Phong;
+    Pitfalls pitfalls;
+};
+
+// One light's share at one surface point, with every intermediate value the
+// probe displays.
+struct LightContribution {
+    glm::vec3 to_light{0.0f};    // unit, surface -> light
+    float distance = 0.0f;       // to a point light; 0 for directional
+    float attenuation = 1.0f;    // the factor applied to diffuse and specular
+    float di = 0.0f;             // clamp(dot(to_light, n), 0, 1)
+    glm::vec3 mirror{0.0f};      // r (Phong) or h (Blinn)
+    float si = 0.0f;             // pow(clamp(dot(e, r) or dot(n, h), 0, 1), shininess)
+    glm::vec3 diffuse{0.0f};     // Ld * Kd * di * attenuation
+    glm::vec3 specular{0.0f};    // Ls * Ks * si * attenuation
+};
+
+// The ambient term La * Ka.
+glm::vec3 ambient_term(const glm::vec3& ambient_light, const Material& material);
+
+// One light at a surface point. `normal` and `to_eye` must be unit vectors.
+LightContribution light_contribution(const Light& light, const Material& material,
+                                     const glm::vec3& position_world, const glm::vec3& normal,
+                                     const glm::vec3& to_eye, TermSet terms,
+                                     SpecularModel specular_model, Pitfalls pitfalls = {});
+
+// ambient + sum over enabled lights of (diffuse + specular), unclamped and
+// before the texture: the sheet's `(ambient + diffuse + specular)`.
+glm::vec3 shade(const LightingInputs& in, const Material& material, const glm::vec3& position_world,
+                const glm::vec3& normal, const glm::vec3& eye_world);
+
+}  // namespace lightlab

@@ -1,0 +1,38 @@
+// Turns a scene object into triangle meshes with materials: the built-in
+// shapes directly, model files through assimp (scene/model_loader.hpp).
+// Both renderers (GPU and CPU reference) draw what this returns.
+#pragma once
+
+#include "scene/mesh.hpp"
+#include "scene/scene.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+struct GeometryError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// One mesh with one material. `texture` is a resolved path (empty: white).
+struct Part {
+    Mesh mesh;
+    Material material;
+    std::string texture;
+};
+
+struct ObjectGeometry {
+    std::vector<Part> parts;
+};
+
+// Build an object's meshes. A material given in the scene overrides a
+// model file's. Throws GeometryError naming the file and the problem.
+ObjectGeometry build_geometry(const Scene& scene, const Object& object);
+
+// A key that changes whenever build_geometry's result would: the shape and
+// its parameters, the model path. Renderers cache meshes by it.
+std::string geometry_key(const Scene& scene, const Object& object);
+
+}  // namespace lightlab

@@ -1,0 +1,98 @@
+// Image loading, atomic PNG writing and the checker fallback.
+#include "scene/image.hpp"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace lightlab {
+
+Image load_image(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw ImageError(path + ": cannot open: No such file or directory");
+    if (std::filesystem::is_directory(path, ec)) throw ImageError(path + ": is a directory");
+    int w = 0, h = 0, n = 0;
+    // Check the header first so an enormous image is refused before it is decoded.
+    if (!stbi_info(path.c_str(), &w, &h, &n)) {
+        const char* why = stbi_failure_reason();
+        throw ImageError(path + ": not a readable image (" + (why ? why : "unknown format") + ")");
+    }
+    if (w > kMaxImageSide || h > kMaxImageSide)
+        throw ImageError(path + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side");
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
+    if (!data) {
+        const char* why = stbi_failure_reason();
+        throw ImageError(path + ": cannot decode image (" + (why ? why : "unknown") + ")");
+    }
+    Image img(w, h, 4);
+    std::memcpy(img.pixels.data(), data, img.pixels.size());
+    stbi_image_free(data);
+    return img;
+}
+
+void write_png(const Image& image, const std::string& path) {
+    if (image.empty()) throw ImageError(path + ": cannot write an empty image");
+    std::filesystem::path target(path);
+    std::filesystem::path dir = target.parent_path().empty() ? "." : target.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throw ImageError(path + ": cannot write: folder " + dir.string() + " does not exist");
+    std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()))).string();
+    int ok = stbi_write_png(tmp.c_str(), image.width, image.height, image.channels, image.pixels.data(),
+                            image.width * image.channels);
+    if (!ok) {
+        std::filesystem::remove(tmp, ec);
+        throw ImageError(path + ": cannot write PNG (" + std::strerror(errno) + ")");
+    }
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw ImageError(path + ": cannot write: " + ec.message());
+    }
+}
+
+Image checker_image(int size, int squares) {
+    Image img(size, size, 4);
+    int cell = std::max(1, size / squares);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            bool on = ((x / cell) + (y / cell)) % 2 == 0;
+            std::uint8_t* p = img.at(x, y);
+            p[0] = on ? 255 : 0;
+            p[1] = 0;
+            p[2] = on ? 255 : 0;
+            p[3] = 255;
+        }
+    return img;
+}
+
+glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv) {
+    auto texel = [&](int x, int y) {
+        x = ((x % image.width) + image.width) % image.width;
+        y = ((y % image.height) + image.height) % image.height;
+        const std::uint8_t* p = image.at(x, image.height - 1 - y);  // GL row 0 is the bottom row
+        glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+        for (int i = 0; i < std::min(image.channels, 4); ++i) c[i] = p[i] / 255.0f;
+        if (image.channels < 3) c = glm::vec4(glm::vec3(c.r), image.channels == 2 ? c.g : 1.0f);
+        return c;
+    };
+    // GL's linear filter: texel centres at (i + 0.5) / size.
+    float s = uv.x * image.width - 0.5f;
+    float t = uv.y * image.height - 0.5f;
+    int x0 = int(std::floor(s));
+    int y0 = int(std::floor(t));
+    float fx = s - x0, fy = t - y0;
+    glm::vec4 a = glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx);
+    glm::vec4 b = glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx);
+    return glm::mix(a, b, fy);
+}
+
+}  // namespace lightlab

@@ -1,0 +1,54 @@
+// 8-bit images in memory: PNG/JPEG/... loading (stb_image), atomic PNG
+// writing (stb_image_write), and the checker used when a texture is missing.
+// Rows are stored top row first, as in the files.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+struct ImageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 4;  // 3 (RGB) or 4 (RGBA)
+    std::vector<std::uint8_t> pixels;
+
+    Image() = default;
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0) {}
+
+    bool empty() const { return width == 0 || height == 0; }
+    std::uint8_t* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * channels]; }
+    const std::uint8_t* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * channels]; }
+};
+
+// Largest texture side we accept from a file; bigger images are refused
+// with a message (documented in docs/scene-format.md).
+constexpr int kMaxImageSide = 16384;
+
+// Load any format stb_image reads, converted to RGBA. Throws ImageError
+// "<path>: <reason>".
+Image load_image(const std::string& path);
+
+// Write a PNG atomically: into a temporary file beside `path`, then rename,
+// so a reader never sees a half-written file. Throws ImageError.
+void write_png(const Image& image, const std::string& path);
+
+// A two-colour checkerboard (magenta/black), the visible fallback for a
+// texture that cannot be loaded.
+Image checker_image(int size = 64, int squares = 8);
+
+// Bilinear sample with repeat wrapping, as GL_REPEAT + GL_LINEAR on the base
+// level. uv (0,0) is the bottom-left of the image, as in OpenGL (the GPU
+// upload flips rows to match). Returns linear RGBA in [0,1].
+glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv);
+
+}  // namespace lightlab

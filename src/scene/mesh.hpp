@@ -1,0 +1,27 @@
+// An indexed triangle mesh: what every shape generator and model loader
+// produces and what the GPU and the CPU reference rasterizer consume.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace lightlab {
+
+struct Vertex {
+    glm::vec3 position{0.0f};  // object space
+    glm::vec3 normal{0.0f, 1.0f, 0.0f};  // object space, unit
+    glm::vec2 uv{0.0f};
+};
+
+// Triangles are counter-clockwise seen from the front (the side the normals
+// point to), as OpenGL's default front face.
+struct Mesh {
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  // three per triangle
+
+    std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+}  // namespace lightlab

@@ -1,0 +1,78 @@
+// Camera and transform maths of the scene structs, and their names.
+#include "scene/scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <filesystem>
+
+namespace lightlab {
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+    return glm::perspective(glm::radians(fov_y_degrees), aspect, near_plane, far_plane);
+}
+
+glm::mat4 Transform::world() const {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
+    if (rotate_degrees != 0.0f && glm::length(rotate_axis) > 0.0f)
+        m = glm::rotate(m, glm::radians(rotate_degrees), glm::normalize(rotate_axis));
+    return glm::scale(m, scale);
+}
+
+glm::mat4 normal_matrix(const glm::mat4& world) { return glm::transpose(glm::inverse(world)); }
+
+std::string Scene::resolve(const std::string& path) const {
+    if (path.empty()) return path;
+    std::filesystem::path p(path);
+    if (p.is_absolute() || base_dir.empty()) return p.string();
+    return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+const char* to_string(ShadingMode m) {
+    switch (m) {
+        case ShadingMode::Flat: return "flat";
+        case ShadingMode::Gouraud: return "gouraud";
+        case ShadingMode::Phong: return "phong";
+    }
+    return "?";
+}
+
+const char* to_string(TermSet t) {
+    switch (t) {
+        case TermSet::A: return "a";
+        case TermSet::AD: return "ad";
+        case TermSet::ADS: return "ads";
+    }
+    return "?";
+}
+
+const char* to_string(SpecularModel s) {
+    switch (s) {
+        case SpecularModel::Phong: return "phong";
+        case SpecularModel::Blinn: return "blinn";
+    }
+    return "?";
+}
+
+const char* to_string(LightType t) {
+    switch (t) {
+        case LightType::Point: return "point";
+        case LightType::Directional: return "directional";
+    }
+    return "?";
+}
+
+const char* to_string(ShapeKind k) {
+    switch (k) {
+        case ShapeKind::Plane: return "plane";
+        case ShapeKind::Sphere: return "sphere";
+        case ShapeKind::Torus: return "torus";
+        case ShapeKind::Cube: return "cube";
+        case ShapeKind::Teapot: return "teapot";
+        case ShapeKind::Mesh: return "mesh";
+    }
+    return "?";
+}
+
+}  // namespace lightlab

@@ -1,0 +1,837 @@
+// Scene files (JSON, docs/scene-format.md): parsing with validation into the
+// structs of scene.hpp, serialization of every key, atomic save.
+// See also tests/cpu/test_scene_file.cpp, which pins every message below.
+#include "scene/scene_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cfloat>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <span>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace lightlab {
+namespace {
+
+using nlohmann::json;
+
+// Limits, documented in docs/scene-format.md.
+constexpr std::size_t max_text_bytes = 64u << 20;  // 64 MiB
+constexpr std::size_t max_depth = 64;              // nested arrays/objects
+constexpr std::size_t max_warnings = 100;          // more are counted, not listed
+constexpr int max_slices_stacks = 2048;
+constexpr int max_subdivisions = 2048;
+constexpr int max_tessellation = 256;
+constexpr float max_shininess = 10000.0f;
+
+// A problem at `where` (a JSON path, "line L, column C", or empty); the
+// public functions prefix the file name and throw SceneError.
+struct Problem {
+    std::string where;
+    std::string what;
+};
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+    throw Problem{where, what};
+}
+
+std::string errno_text(int err) { return std::generic_category().message(err); }
+
+// ---------------------------------------------------------------------------
+// Message pieces
+// ---------------------------------------------------------------------------
+
+// Cut to at most `max` bytes on a UTF-8 character boundary.
+std::string shorten(std::string s, std::size_t max) {
+    if (s.size() <= max) return s;
+    std::size_t cut = max;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    s.resize(cut);
+    return s + "...";
+}
+
+// The value as the user wrote it, compact and escaped (so always one line).
+std::string got(const json& v) {
+    return shorten(v.dump(-1, ' ', false, json::error_handler_t::replace), 48);
+}
+
+bool is_identifier(std::string_view key) {
+    if (key.empty() || key.size() > 64) return false;
+    if (std::isdigit(static_cast<unsigned char>(key[0]))) return false;
+    return std::all_of(key.begin(), key.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    });
+}
+
+// Path of a member: `camera.eye`, or `objects[0]["odd key"]` for keys that
+// are not plain names (dots, spaces, control characters...).
+std::string child(const std::string& path, std::string_view key) {
+    if (is_identifier(key)) return path.empty() ? std::string(key) : path + "." + std::string(key);
+    return path + "[" + got(json(std::string(key))) + "]";
+}
+
+std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+}
+
+// Shortest text that reads back as the same float.
+std::string float_text(float f) {
+    char buf[32];
+    auto r = std::to_chars(buf, buf + sizeof buf, f);
+    return std::string(buf, r.ptr);
+}
+
+std::string vec_text(const glm::vec3& v) {
+    return "[" + float_text(v.x) + "," + float_text(v.y) + "," + float_text(v.z) + "]";
+}
+
+// 1-based line and column (in characters, not bytes) of byte `offset`.
+std::string line_column(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    std::size_t line = 1, line_start = 0;
+    for (std::size_t i = 0; i < offset; ++i)
+        if (text[i] == '\n') ++line, line_start = i + 1;
+    std::size_t column = 1;
+    for (std::size_t i = line_start; i < offset; ++i)
+        if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann's what() is "[json.exception.parse_error.101] parse error at
+// line 1, column 2: syntax error ..."; keep only the problem itself.
+std::string clean_parse_message(const std::string& what) {
+    std::string s = what;
+    if (s.rfind("[json.exception.", 0) == 0) {
+        std::size_t close = s.find("] ");
+        if (close != std::string::npos) s.erase(0, close + 2);
+    }
+    if (s.rfind("parse error", 0) == 0) {
+        std::size_t colon = s.find(": ");
+        if (colon != std::string::npos) s.erase(0, colon + 2);
+    }
+    return s;
+}
+
+// Offset of the first bracket nested deeper than max_depth, or npos. Only
+// called once the parser has stopped there, so the text before it is valid
+// JSON and the string tracking is exact.
+std::size_t find_too_deep(std::string_view text) {
+    bool in_string = false, escaped = false;
+    std::size_t depth = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_depth) return i;
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return std::string::npos;
+}
+
+// ---------------------------------------------------------------------------
+// Warnings
+// ---------------------------------------------------------------------------
+
+class Warnings {
+public:
+    explicit Warnings(std::string name) : name_(std::move(name)) {}
+
+    void add(const std::string& path, const std::string& what) {
+        if (lines_.size() < max_warnings) lines_.push_back(name_ + ": " + path + ": " + what);
+        else ++hidden_;
+    }
+
+    std::vector<std::string> take() {
+        if (hidden_ > 0)
+            lines_.push_back(name_ + ": " + std::to_string(hidden_) + " more warnings not shown");
+        return std::move(lines_);
+    }
+
+private:
+    std::string name_;
+    std::vector<std::string> lines_;
+    std::size_t hidden_ = 0;
+};
+
+// ---------------------------------------------------------------------------
+// Parsing: a SAX handler that builds the DOM so that it can bound the
+// nesting depth, warn about duplicate keys with their path, and learn where
+// a syntax error is (nlohmann reports number overflow, e.g. 1e999, without a
+// position otherwise).
+// ---------------------------------------------------------------------------
+
+class DomBuilder {
+public:
+    DomBuilder(json& root, Warnings& warnings) : root_(root), warnings_(warnings) {}
+
+    bool null() { return put(nullptr) != nullptr; }
+    bool boolean(bool b) { return put(b) != nullptr; }
+    bool number_integer(json::number_integer_t v) { return put(v) != nullptr; }
+    bool number_unsigned(json::number_unsigned_t v) { return put(v) != nullptr; }
+    bool number_float(json::number_float_t v, const json::string_t&) { return put(v) != nullptr; }
+    bool string(json::string_t& s) { return put(std::move(s)) != nullptr; }
+    bool binary(json::binary_t&) { return false; }  // JSON text has none
+
+    bool start_object(std::size_t) { return open(json::object()); }
+    bool start_array(std::size_t) { return open(json::array()); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+
+    bool key(json::string_t& k) {
+        Frame& top = stack_.back();
+        if (top.value->contains(k))
+            warnings_.add(child(path_of_top(), k), "duplicate key (the last one is used)");
+        top.key = std::move(k);
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string& last_token, const json::exception& e) {
+        error_message = clean_parse_message(e.what());
+        if (e.id == 406) {
+            // Number overflow: the token is exactly the number; point at its start.
+            error_offset = position >= last_token.size() ? position - last_token.size() : 0;
+            return false;
+        }
+        error_offset = position > 0 ? position - 1 : 0;  // the last character read
+        // Drop "; last read: '...'": it holds everything since the previous
+        // token (e.g. '1,<U+000A>  x'), possibly a megabyte-long string.
+        std::string quoted = "; last read: '" + last_token + "'";
+        std::size_t at = error_message.find(quoted);
+        if (at != std::string::npos) error_message.erase(at, quoted.size());
+        error_message = shorten(error_message, 200);
+        return false;
+    }
+
+    bool too_deep = false;
+    std::size_t error_offset = 0;
+    std::string error_message;
+
+private:
+    struct Frame {
+        json* value;      // stays valid: nothing is added to a parent while a child is open
+        std::string key;  // objects: the member being read
+    };
+
+    json* put(json&& v) {
+        if (stack_.empty()) {
+            root_ = std::move(v);
+            return &root_;
+        }
+        Frame& top = stack_.back();
+        if (top.value->is_array()) {
+            top.value->push_back(std::move(v));
+            return &top.value->back();
+        }
+        json& slot = (*top.value)[top.key];  // a duplicate key replaces the earlier value
+        slot = std::move(v);
+        return &slot;
+    }
+
+    bool open(json&& container) {
+        if (stack_.size() >= max_depth) {
+            too_deep = true;
+            return false;
+        }
+        stack_.push_back({put(std::move(container)), {}});
+        return true;
+    }
+
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    // Built only for a warning, so deep paths cost nothing otherwise.
+    std::string path_of_top() const {
+        std::string path;
+        for (std::size_t i = 0; i + 1 < stack_.size(); ++i) {
+            const Frame& f = stack_[i];
+            path = f.value->is_array() ? index(path, f.value->size() - 1) : child(path, f.key);
+        }
+        return path;
+    }
+
+    json& root_;
+    Warnings& warnings_;
+    std::vector<Frame> stack_;
+};
+
+json parse_json(std::string_view text, Warnings& warnings) {
+    if (text.size() > max_text_bytes) fail("", "too large (more than 64 MiB)");
+    json root;
+    DomBuilder builder(root, warnings);
+    if (json::sax_parse(text.begin(), text.end(), &builder, json::input_format_t::json, true, false))
+        return root;
+    if (builder.too_deep)
+        fail(line_column(text, find_too_deep(text)),
+             "nesting deeper than " + std::to_string(max_depth) + " levels");
+    fail(line_column(text, builder.error_offset), builder.error_message);
+}
+
+// ---------------------------------------------------------------------------
+// Validation: JSON values -> scene structs. Each reader names the path of
+// the value it rejects and what it expected.
+// ---------------------------------------------------------------------------
+
+const json* find(const json& object, std::string_view key) {
+    auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+}
+
+const json& expect_object(const json& v, const std::string& path) {
+    if (!v.is_object()) fail(path, "expected an object, got " + got(v));
+    return v;
+}
+
+const json& expect_array(const json& v, const std::string& path) {
+    if (!v.is_array()) fail(path, "expected an array, got " + got(v));
+    return v;
+}
+
+void warn_unknown(const json& object, const std::string& path, Warnings& warnings,
+                  std::initializer_list<std::string_view> known,
+                  std::span<const std::string_view> also_known = {}) {
+    for (const auto& [key, value] : object.items()) {
+        auto is = [&](std::string_view k) { return k == key; };
+        if (std::none_of(known.begin(), known.end(), is) &&
+            std::none_of(also_known.begin(), also_known.end(), is))
+            warnings.add(child(path, key), "unknown key (ignored)");
+    }
+}
+
+// Any number that fits a float; `expected` words the rejection of a
+// non-number (e.g. "a number > 0").
+float read_float(const json& v, const std::string& path, const std::string& expected) {
+    if (!v.is_number()) fail(path, "expected " + expected + ", got " + got(v));
+    double d = v.get<double>();
+    // Up to half a float ulp beyond FLT_MAX still rounds to FLT_MAX (its
+    // shortest text, 3.4028235e+38, is such a number); beyond that, inf.
+    constexpr double float_limit = 0x1.ffffffp+127;
+    if (!(std::abs(d) < float_limit))
+        fail(path, "expected a number between -3.4e38 and 3.4e38, got " + got(v));
+    return static_cast<float>(d);
+}
+
+// Checked after the conversion to float, so 1e-50 (0 as a float) is not > 0.
+float read_positive(const json& v, const std::string& path) {
+    float x = read_float(v, path, "a number > 0");
+    if (!(x > 0.0f)) fail(path, "expected a number > 0, got " + got(v));
+    return x;
+}
+
+float read_non_negative(const json& v, const std::string& path) {
+    float x = read_float(v, path, "a number >= 0");
+    if (!(x >= 0.0f)) fail(path, "expected a number >= 0, got " + got(v));
+    return x;
+}
+
+// A whole number (3 and 3.0 alike) >= min; `limit` bounds allocations.
+int read_int(const json& v, const std::string& path, int min, int limit) {
+    std::string expected = "an integer >= " + std::to_string(min);
+    if (!v.is_number()) fail(path, "expected " + expected + ", got " + got(v));
+    double d = v.get<double>();
+    if (!std::isfinite(d) || std::floor(d) != d || d < min)
+        fail(path, "expected " + expected + ", got " + got(v));
+    if (d > limit) fail(path, "expected an integer <= " + std::to_string(limit) + ", got " + got(v));
+    return static_cast<int>(d);
+}
+
+bool read_bool(const json& v, const std::string& path) {
+    if (!v.is_boolean()) fail(path, "expected true or false, got " + got(v));
+    return v.get<bool>();
+}
+
+std::string read_string(const json& v, const std::string& path) {
+    if (!v.is_string()) fail(path, "expected a string, got " + got(v));
+    return v.get<std::string>();
+}
+
+glm::vec3 read_vec3(const json& v, const std::string& path) {
+    if (!v.is_array() || v.size() != 3) fail(path, "expected an array of 3 numbers, got " + got(v));
+    glm::vec3 r;
+    for (int i = 0; i < 3; ++i) r[i] = read_float(v[i], index(path, i), "a number");
+    return r;
+}
+
+// Non-zero and of finite length as a float, so that normalize() is defined.
+glm::vec3 read_direction(const json& v, const std::string& path) {
+    glm::vec3 r = read_vec3(v, path);
+    float length = glm::length(r);
+    if (!(length > 0.0f)) fail(path, "expected a non-zero vector, got " + got(v));
+    if (!std::isfinite(length))
+        fail(path, "expected a vector whose length fits a float, got " + got(v));
+    return r;
+}
+
+glm::vec3 read_colour(const json& v, const std::string& path) {
+    if (!v.is_array() || v.size() != 3)
+        fail(path, "expected an array of 3 numbers >= 0, got " + got(v));
+    glm::vec3 r;
+    for (int i = 0; i < 3; ++i) r[i] = read_non_negative(v[i], index(path, i));
+    return r;
+}
+
+template <class E>
+using Choices = std::initializer_list<std::pair<std::string_view, E>>;
+
+template <class E>
+E read_choice(const json& v, const std::string& path, Choices<E> choices) {
+    if (v.is_string()) {
+        const auto& s = v.get_ref<const std::string&>();
+        for (const auto& [name, value] : choices)
+            if (s == name) return value;
+    }
+    std::string list;
+    for (const auto& [name, value] : choices) list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    fail(path, "expected one of " + list + ", got " + got(v));
+}
+
+const Choices<ShadingMode> shading_names = {
+    {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
+const Choices<TermSet> term_names = {{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
+const Choices<SpecularModel> specular_names = {{"phong", SpecularModel::Phong},
+                                               {"blinn", SpecularModel::Blinn}};
+const Choices<LightType> light_names = {{"point", LightType::Point},
+                                        {"directional", LightType::Directional}};
+const Choices<ShapeKind> shape_names = {{"plane", ShapeKind::Plane},
+                                        {"sphere", ShapeKind::Sphere},
+                                        {"torus", ShapeKind::Torus},
+                                        {"cube", ShapeKind::Cube},
+                                        {"teapot", ShapeKind::Teapot}};
+
+// The parameters each shape reads; the others are unknown keys for it.
+std::span<const std::string_view> shape_param_keys(ShapeKind kind) {
+    static constexpr std::string_view plane[] = {"size", "subdivisions"};
+    static constexpr std::string_view sphere[] = {"radius", "slices", "stacks"};
+    static constexpr std::string_view torus[] = {"major_radius", "minor_radius", "slices", "stacks"};
+    static constexpr std::string_view cube[] = {"size"};
+    static constexpr std::string_view teapot[] = {"size", "tessellation"};
+    switch (kind) {
+        case ShapeKind::Plane: return plane;
+        case ShapeKind::Sphere: return sphere;
+        case ShapeKind::Torus: return torus;
+        case ShapeKind::Cube: return cube;
+        case ShapeKind::Teapot: return teapot;
+        case ShapeKind::Mesh: return {};
+    }
+    return {};
+}
+
+Camera read_camera(const json& v, const std::string& path, Warnings& warnings) {
+    const json& o = expect_object(v, path);
+    warn_unknown(o, path, warnings, {"eye", "target", "up", "fov_y", "near", "far"});
+    Camera c;
+    if (auto* x = find(o, "eye")) c.eye = read_vec3(*x, child(path, "eye"));
+    if (auto* x = find(o, "target")) c.target = read_vec3(*x, child(path, "target"));
+    if (auto* x = find(o, "up")) c.up = read_direction(*x, child(path, "up"));
+    if (auto* x = find(o, "fov_y")) {
+        std::string p = child(path, "fov_y");
+        c.fov_y_degrees = read_float(*x, p, "a number > 0 and < 180");
+        if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+            fail(p, "expected a number > 0 and < 180, got " + got(*x));
+    }
+    if (auto* x = find(o, "near")) c.near_plane = read_positive(*x, child(path, "near"));
+    if (auto* x = find(o, "far")) c.far_plane = read_positive(*x, child(path, "far"));
+
+    // Blame the key that was written; the other one holds its default.
+    if (!(c.far_plane > c.near_plane)) {
+        if (find(o, "far"))
+            fail(child(path, "far"), "expected a number > near (" + float_text(c.near_plane) +
+                                         "), got " + got(*find(o, "far")));
+        fail(child(path, "near"), "expected a number < far (" + float_text(c.far_plane) +
+                                      "), got " + got(*find(o, "near")));
+    }
+    glm::vec3 forward = c.target - c.eye;
+    float distance = glm::length(forward);
+    if (!(distance > 0.0f) || !std::isfinite(distance)) {
+        std::string expected = !(distance > 0.0f) ? "expected a point other than "
+                                                  : "expected a point less than 3.4e38 from ";
+        if (const json* target = find(o, "target"))
+            fail(child(path, "target"), expected + "eye " + vec_text(c.eye) + ", got " + got(*target));
+        fail(child(path, "eye"), expected + "target " + vec_text(c.target) + ", got " +
+                                     got(*find(o, "eye")));
+    }
+    // glm::lookAt normalizes cross(forward, up): zero when they are parallel.
+    float sine = glm::length(glm::cross(forward / distance, glm::normalize(c.up)));
+    if (!(sine > 1e-6f))
+        fail(child(path, "up"),
+             "expected a vector not parallel to target - eye, got " + vec_text(c.up));
+    return c;
+}
+
+Light read_light(const json& v, const std::string& path, Warnings& warnings) {
+    const json& o = expect_object(v, path);
+    warn_unknown(o, path, warnings,
+                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "enabled"});
+    Light l;
+    // Every value is checked whatever the type, so switching the type (in
+    // the UI) never exposes an invalid one.
+    if (auto* x = find(o, "type")) l.type = read_choice(*x, child(path, "type"), light_names);
+    if (auto* x = find(o, "position")) l.position = read_vec3(*x, child(path, "position"));
+    if (auto* x = find(o, "direction")) l.direction = read_direction(*x, child(path, "direction"));
+    if (auto* x = find(o, "diffuse")) l.diffuse = read_colour(*x, child(path, "diffuse"));
+    if (auto* x = find(o, "specular")) l.specular = read_colour(*x, child(path, "specular"));
+    if (auto* x = find(o, "attenuation")) {
+        std::string p = child(path, "attenuation");
+        if (!x->is_array() || x->size() != 3)
+            fail(p, "expected an array of 3 numbers >= 0, not all zero, got " + got(*x));
+        l.attenuation = read_colour(*x, p);
+        if (l.attenuation == glm::vec3(0.0f))
+            fail(p, "expected an array of 3 numbers >= 0, not all zero, got " + got(*x));
+    }
+    if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
+    return l;
+}
+
+Transform read_transform(const json& o, const std::string& path, Warnings& warnings) {
+    Transform t;
+    if (auto* x = find(o, "translate")) t.translate = read_vec3(*x, child(path, "translate"));
+    if (auto* x = find(o, "rotate")) {
+        std::string p = child(path, "rotate");
+        const json& r = expect_object(*x, p);
+        warn_unknown(r, p, warnings, {"axis", "degrees"});
+        if (auto* a = find(r, "axis")) t.rotate_axis = read_direction(*a, child(p, "axis"));
+        if (auto* d = find(r, "degrees")) t.rotate_degrees = read_float(*d, child(p, "degrees"), "a number");
+    }
+    if (auto* x = find(o, "scale")) {
+        std::string p = child(path, "scale");
+        if (x->is_number()) {
+            float s = read_float(*x, p, "a number");
+            if (s == 0.0f) fail(p, "expected a non-zero number, got " + got(*x));
+            t.scale = glm::vec3(s);
+        } else if (x->is_array() && x->size() == 3) {
+            for (int i = 0; i < 3; ++i) {
+                std::string pi = index(p, i);
+                t.scale[i] = read_float((*x)[i], pi, "a non-zero number");
+                if (t.scale[i] == 0.0f) fail(pi, "expected a non-zero number, got " + got((*x)[i]));
+            }
+        } else {
+            fail(p, "expected a non-zero number or an array of 3 non-zero numbers, got " + got(*x));
+        }
+    }
+    return t;
+}
+
+SceneMaterial read_material(const json& v, const std::string& path, Warnings& warnings) {
+    const json& o = expect_object(v, path);
+    warn_unknown(o, path, warnings, {"ambient", "diffuse", "specular", "shininess", "texture"});
+    SceneMaterial m;
+    if (auto* x = find(o, "ambient")) m.lighting.ambient = read_colour(*x, child(path, "ambient"));
+    if (auto* x = find(o, "diffuse")) m.lighting.diffuse = read_colour(*x, child(path, "diffuse"));
+    if (auto* x = find(o, "specular")) m.lighting.specular = read_colour(*x, child(path, "specular"));
+    if (auto* x = find(o, "shininess")) {
+        std::string p = child(path, "shininess");
+        m.lighting.shininess = read_non_negative(*x, p);
+        if (m.lighting.shininess > max_shininess)
+            fail(p, "expected a number <= " + float_text(max_shininess) + ", got " + got(*x));
+    }
+    if (auto* x = find(o, "texture")) m.texture = read_string(*x, child(path, "texture"));
+    return m;
+}
+
+Object read_object(const json& v, const std::string& path, Warnings& warnings) {
+    const json& o = expect_object(v, path);
+    Object obj;
+    const json* shape = find(o, "shape");
+    const json* mesh = find(o, "mesh");
+    if (shape && mesh) fail(path, "expected either \"shape\" or \"mesh\", not both");
+    if (!shape && !mesh) fail(path, "expected a \"shape\" or a \"mesh\" key");
+    if (mesh) {
+        obj.shape = ShapeKind::Mesh;
+        std::string p = child(path, "mesh");
+        if (!mesh->is_string() || mesh->get_ref<const std::string&>().empty())
+            fail(p, "expected a non-empty path string, got " + got(*mesh));
+        obj.params.mesh = mesh->get<std::string>();
+    } else {
+        obj.shape = read_choice(*shape, child(path, "shape"), shape_names);
+    }
+
+    auto own_keys = shape_param_keys(obj.shape);
+    warn_unknown(o, path, warnings,
+                 {"name", "shape", "mesh", "translate", "rotate", "scale", "material"}, own_keys);
+    // A parameter of another shape was warned about above and is not read.
+    auto param = [&](std::string_view key) -> const json* {
+        return std::find(own_keys.begin(), own_keys.end(), key) != own_keys.end() ? find(o, key)
+                                                                                  : nullptr;
+    };
+
+    if (auto* x = find(o, "name")) obj.name = read_string(*x, child(path, "name"));
+    ShapeParams& s = obj.params;
+    if (auto* x = param("size")) s.size = read_positive(*x, child(path, "size"));
+    if (auto* x = param("subdivisions"))
+        s.subdivisions = read_int(*x, child(path, "subdivisions"), 1, max_subdivisions);
+    if (auto* x = param("radius")) s.radius = read_positive(*x, child(path, "radius"));
+    if (auto* x = param("slices")) s.slices = read_int(*x, child(path, "slices"), 3, max_slices_stacks);
+    if (auto* x = param("stacks")) s.stacks = read_int(*x, child(path, "stacks"), 2, max_slices_stacks);
+    if (auto* x = param("major_radius")) s.major_radius = read_positive(*x, child(path, "major_radius"));
+    if (auto* x = param("minor_radius")) s.minor_radius = read_positive(*x, child(path, "minor_radius"));
+    if (auto* x = param("tessellation"))
+        s.tessellation = read_int(*x, child(path, "tessellation"), 1, max_tessellation);
+    if (obj.shape == ShapeKind::Torus && !(s.minor_radius < s.major_radius)) {
+        // Blame the one written; with both written, the tube.
+        if (const json* minor = find(o, "minor_radius"))
+            fail(child(path, "minor_radius"), "expected a number < major_radius (" +
+                                                  float_text(s.major_radius) + "), got " + got(*minor));
+        fail(child(path, "major_radius"), "expected a number > minor_radius (" +
+                                              float_text(s.minor_radius) + "), got " +
+                                              got(*find(o, "major_radius")));
+    }
+
+    obj.transform = read_transform(o, path, warnings);
+    if (auto* x = find(o, "material")) {
+        obj.has_material = true;
+        obj.material = read_material(*x, child(path, "material"), warnings);
+    }
+    return obj;
+}
+
+Scene read_scene(const json& root, Warnings& warnings) {
+    if (!root.is_object()) fail("", "expected an object at the top level, got " + got(root));
+    warn_unknown(root, "", warnings,
+                 {"camera", "background", "ambient", "lights", "objects", "shading", "terms",
+                  "specular_model"});
+    Scene scene;
+    if (auto* x = find(root, "camera")) scene.camera = read_camera(*x, "camera", warnings);
+    if (auto* x = find(root, "background")) scene.background = read_colour(*x, "background");
+    if (auto* x = find(root, "ambient")) scene.ambient = read_colour(*x, "ambient");
+    if (auto* x = find(root, "lights")) {
+        const json& a = expect_array(*x, "lights");
+        for (std::size_t i = 0; i < a.size(); ++i)
+            scene.lights.push_back(read_light(a[i], index("lights", i), warnings));
+    }
+    if (auto* x = find(root, "objects")) {
+        const json& a = expect_array(*x, "objects");
+        for (std::size_t i = 0; i < a.size(); ++i)
+            scene.objects.push_back(read_object(a[i], index("objects", i), warnings));
+    }
+    if (auto* x = find(root, "shading")) scene.shading = read_choice(*x, "shading", shading_names);
+    if (auto* x = find(root, "terms")) scene.terms = read_choice(*x, "terms", term_names);
+    if (auto* x = find(root, "specular_model"))
+        scene.specular_model = read_choice(*x, "specular_model", specular_names);
+    return scene;
+}
+
+SceneLoadResult parse_or_throw_problem(const std::string& json_text, const std::string& name,
+                                       const std::string& base_dir) {
+    std::string_view text = json_text;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+    Warnings warnings(name);
+    json root = parse_json(text, warnings);
+    SceneLoadResult result;
+    result.scene = read_scene(root, warnings);
+    result.scene.base_dir = base_dir;
+    result.warnings = warnings.take();
+    return result;
+}
+
+std::string message(const std::string& name, const Problem& p) {
+    return p.where.empty() ? name + ": " + p.what : name + ": " + p.where + ": " + p.what;
+}
+
+// ---------------------------------------------------------------------------
+// Serialization
+// ---------------------------------------------------------------------------
+
+using ordered_json = nlohmann::ordered_json;
+
+// nlohmann writes a double's shortest text; a float widened to double would
+// print as 0.10000000149011612. Write the float's shortest text instead,
+// when it reads back (double, then float) as the same float.
+ordered_json number(float f) {
+    std::string text = float_text(f);
+    double d = 0.0;
+    auto r = std::from_chars(text.data(), text.data() + text.size(), d);
+    if (r.ec != std::errc() || static_cast<float>(d) != f) d = static_cast<double>(f);
+    return d;
+}
+
+ordered_json vec(const glm::vec3& v) { return ordered_json::array({number(v.x), number(v.y), number(v.z)}); }
+
+ordered_json light_json(const Light& l) {
+    ordered_json j;
+    j["type"] = to_string(l.type);
+    j["position"] = vec(l.position);
+    j["direction"] = vec(l.direction);
+    j["diffuse"] = vec(l.diffuse);
+    j["specular"] = vec(l.specular);
+    j["attenuation"] = vec(l.attenuation);
+    j["enabled"] = l.enabled;
+    return j;
+}
+
+ordered_json object_json(const Object& o) {
+    ordered_json j;
+    j["name"] = o.name;
+    const ShapeParams& s = o.params;
+    // Only the shape's own parameters: the others would be unknown keys.
+    if (o.shape != ShapeKind::Mesh) j["shape"] = to_string(o.shape);
+    switch (o.shape) {
+        case ShapeKind::Plane:
+            j["size"] = number(s.size);
+            j["subdivisions"] = s.subdivisions;
+            break;
+        case ShapeKind::Sphere:
+            j["radius"] = number(s.radius);
+            j["slices"] = s.slices;
+            j["stacks"] = s.stacks;
+            break;
+        case ShapeKind::Torus:
+            j["major_radius"] = number(s.major_radius);
+            j["minor_radius"] = number(s.minor_radius);
+            j["slices"] = s.slices;
+            j["stacks"] = s.stacks;
+            break;
+        case ShapeKind::Cube:
+            j["size"] = number(s.size);
+            break;
+        case ShapeKind::Teapot:
+            j["size"] = number(s.size);
+            j["tessellation"] = s.tessellation;
+            break;
+        case ShapeKind::Mesh: j["mesh"] = s.mesh; break;
+    }
+    j["translate"] = vec(o.transform.translate);
+    j["rotate"] = {{"axis", vec(o.transform.rotate_axis)}, {"degrees", number(o.transform.rotate_degrees)}};
+    j["scale"] = vec(o.transform.scale);
+    // Absent material means "the mesh's own", so it is written only when set.
+    if (o.has_material) {
+        const Material& m = o.material.lighting;
+        j["material"] = {{"ambient", vec(m.ambient)},
+                         {"diffuse", vec(m.diffuse)},
+                         {"specular", vec(m.specular)},
+                         {"shininess", number(m.shininess)},
+                         {"texture", o.material.texture}};
+    }
+    return j;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Public functions
+// ---------------------------------------------------------------------------
+
+SceneLoadResult parse_scene(const std::string& json_text, const std::string& name,
+                            const std::string& base_dir) {
+    try {
+        return parse_or_throw_problem(json_text, name, base_dir);
+    } catch (const Problem& p) {
+        throw SceneError(message(name, p));
+    }
+}
+
+SceneLoadResult load_scene_file(const std::string& path) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw SceneError(path + ": cannot open: " + errno_text(errno));
+    std::string text;
+    std::string problem;
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+        problem = "cannot read: " + errno_text(errno);
+    } else if (S_ISDIR(st.st_mode)) {
+        problem = "is a directory";
+    } else if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > max_text_bytes) {
+        problem = "too large (more than 64 MiB)";
+    } else {
+        // Read to the limit and one byte past it, so pipes and devices
+        // (no size to ask) are bounded too.
+        char buf[1 << 16];
+        while (text.size() <= max_text_bytes) {
+            ssize_t n = ::read(fd, buf, sizeof buf);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) {
+                problem = "cannot read: " + errno_text(errno);
+                break;
+            }
+            if (n == 0) break;
+            text.append(buf, static_cast<std::size_t>(n));
+        }
+        if (problem.empty() && text.size() > max_text_bytes) problem = "too large (more than 64 MiB)";
+        if (problem.empty() && text.empty()) problem = "empty file";
+    }
+    ::close(fd);
+    if (!problem.empty()) throw SceneError(path + ": " + problem);
+    return parse_scene(text, path, std::filesystem::path(path).parent_path().string());
+}
+
+std::string scene_to_json(const Scene& scene) {
+    ordered_json j;
+    const Camera& c = scene.camera;
+    j["camera"] = {{"eye", vec(c.eye)},
+                   {"target", vec(c.target)},
+                   {"up", vec(c.up)},
+                   {"fov_y", number(c.fov_y_degrees)},
+                   {"near", number(c.near_plane)},
+                   {"far", number(c.far_plane)}};
+    j["background"] = vec(scene.background);
+    j["ambient"] = vec(scene.ambient);
+    j["lights"] = ordered_json::array();
+    for (const Light& l : scene.lights) j["lights"].push_back(light_json(l));
+    j["objects"] = ordered_json::array();
+    for (const Object& o : scene.objects) j["objects"].push_back(object_json(o));
+    j["shading"] = to_string(scene.shading);
+    j["terms"] = to_string(scene.terms);
+    j["specular_model"] = to_string(scene.specular_model);
+    return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+}
+
+void save_scene_file(const Scene& scene, const std::string& path) {
+    std::string text = scene_to_json(scene);
+    // Never write a file that would not load (a NaN is written as null, a
+    // zero radius is rejected...): check it as the loader will.
+    try {
+        parse_or_throw_problem(text, path, "");
+    } catch (const Problem& p) {
+        throw SceneError(message(path + ": cannot write: invalid scene", p));
+    }
+
+    std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+    auto failed = [&](const std::string& reason) {
+        ::unlink(tmp.c_str());
+        return SceneError(path + ": cannot write: " + reason);
+    };
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) throw SceneError(path + ": cannot write: " + errno_text(errno));
+    std::size_t done = 0;
+    while (done < text.size()) {
+        ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            int err = errno;
+            ::close(fd);
+            throw failed(errno_text(err));
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    // On disk before the rename, so a crash leaves the old file or the new,
+    // never an empty one.
+    if (::fsync(fd) != 0) {
+        int err = errno;
+        ::close(fd);
+        throw failed(errno_text(err));
+    }
+    if (::close(fd) != 0) throw failed(errno_text(errno));
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw failed(ec.message());
+}
+
+}  // namespace lightlab

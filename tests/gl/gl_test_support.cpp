@@ -1,0 +1,175 @@
+// GL test support (see gl_test_support.hpp).
+#include "gl_test_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+namespace lightlab::test {
+
+namespace {
+std::unique_ptr<HeadlessContext> g_context;
+std::unique_ptr<Renderer> g_renderer;
+}  // namespace
+
+void GlTest::SetUpTestSuite() {
+    if (!g_context) {
+        g_context = std::make_unique<HeadlessContext>();
+        install_gl_debug_output(/*fatal=*/true);
+        g_renderer = std::make_unique<Renderer>(shader_dir());
+    }
+}
+
+void GlTest::TearDown() {
+    EXPECT_NO_THROW(check_gl_errors()) << "a GL error was reported through KHR_debug";
+}
+
+HeadlessContext& GlTest::context() { return *g_context; }
+Renderer& GlTest::renderer() { return *g_renderer; }
+
+std::string test_name() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    if (!info) return "unknown";
+    std::string n = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(n.begin(), n.end(), '/', '_');
+    return n;
+}
+
+int DiffStats::over(int levels) const {
+    return int(std::count_if(per_pixel.begin(), per_pixel.end(), [&](int d) { return d > levels; }));
+}
+
+double DiffStats::over_fraction(int levels) const { return compared ? double(over(levels)) / compared : 0.0; }
+
+DiffStats diff_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
+    DiffStats s;
+    if (a.width != b.width || a.height != b.height) {
+        ADD_FAILURE() << "image sizes differ: " << a.width << "x" << a.height << " vs " << b.width << "x"
+                      << b.height;
+        return s;
+    }
+    long long sum = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            std::size_t i = std::size_t(y) * a.width + x;
+            if (!mask.empty() && !mask[i]) continue;
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])));
+            s.per_pixel.push_back(d);
+            sum += d;
+        }
+    s.compared = int(s.per_pixel.size());
+    if (s.compared == 0) return s;
+    s.mean = double(sum) / s.compared;
+    std::vector<int> sorted = s.per_pixel;
+    std::sort(sorted.begin(), sorted.end());
+    s.p99 = sorted[std::min<std::size_t>(sorted.size() - 1, std::size_t(std::ceil(0.99 * sorted.size())) - 1)];
+    s.max = sorted.back();
+    return s;
+}
+
+void write_failure_images(const std::string& name, const Image& actual, const Image& expected,
+                          const std::vector<std::uint8_t>& mask) {
+    std::filesystem::create_directories(LIGHTLAB_TEST_OUT);
+    std::string base = std::string(LIGHTLAB_TEST_OUT) + "/" + name;
+    auto rgb = [](const Image& img) {
+        if (img.channels == 3) return img;
+        Image out(img.width, img.height, 3);
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                for (int c = 0; c < 3; ++c) out.at(x, y)[c] = img.at(x, y)[c];
+        return out;
+    };
+    Image a = rgb(actual), e = rgb(expected);
+    Image diff(a.width, a.height, 3);
+    for (int y = 0; y < a.height && y < e.height; ++y)
+        for (int x = 0; x < a.width && x < e.width; ++x) {
+            std::size_t i = std::size_t(y) * a.width + x;
+            std::uint8_t* p = diff.at(x, y);
+            if (!mask.empty() && !mask[i]) {
+                p[0] = 0, p[1] = 0, p[2] = 48;
+                continue;
+            }
+            for (int c = 0; c < 3; ++c)
+                p[c] = std::uint8_t(std::min(255, 16 * std::abs(int(a.at(x, y)[c]) - int(e.at(x, y)[c]))));
+        }
+    write_png(a, base + "-actual.png");
+    write_png(e, base + "-expected.png");
+    write_png(diff, base + "-diff.png");
+    std::fprintf(stderr, "wrote %s-{actual,expected,diff}.png\n", base.c_str());
+}
+
+Rendered render_both(const Scene& scene, const ViewSettings& view, int width, int height) {
+    Renderer& r = *g_renderer;
+    r.sync(scene);
+    Rendered out;
+    out.gpu = render_view(r, scene, view, width, height, /*msaa=*/0);
+    std::vector<ObjectGeometry> geometry;
+    for (const Object& o : scene.objects) geometry.push_back(build_geometry(scene, o));
+    ReferenceOptions opt;
+    opt.width = width;
+    opt.height = height;
+    out.ref = render_reference(scene, geometry, view, opt);
+    return out;
+}
+
+std::vector<std::uint8_t> comparable_mask(const ReferenceImage& ref) {
+    std::vector<std::uint8_t> mask(ref.covered.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !ref.ambiguous[i];
+    return mask;
+}
+
+Scene sphere_scene(LightType light_type, int slices, int stacks) {
+    Scene s;
+    s.camera.eye = {0.0f, 0.6f, 3.2f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.fov_y_degrees = 45.0f;
+    s.background = {0.1f, 0.1f, 0.15f};
+    s.ambient = {0.2f, 0.2f, 0.2f};
+    Light l;
+    l.type = light_type;
+    l.position = {2.0f, 2.5f, 2.0f};
+    l.direction = {-1.0f, -1.2f, -0.8f};
+    l.diffuse = {0.9f, 0.85f, 0.8f};
+    l.specular = {1.0f, 1.0f, 1.0f};
+    l.attenuation = {1.0f, 0.05f, 0.01f};
+    s.lights.push_back(l);
+    Object o;
+    o.shape = ShapeKind::Sphere;
+    o.params.radius = 1.0f;
+    o.params.slices = slices;
+    o.params.stacks = stacks;
+    o.has_material = true;
+    o.material.lighting.ambient = {0.4f, 0.3f, 0.2f};  // the sheet's brownish object
+    o.material.lighting.diffuse = {0.7f, 0.45f, 0.25f};
+    o.material.lighting.specular = {0.3f, 0.8f, 0.3f};  // with a greenish highlight
+    o.material.lighting.shininess = 20.0f;
+    s.objects.push_back(o);
+    return s;
+}
+
+Scene plane_scene(int subdivisions) {
+    Scene s;
+    s.camera.eye = {0.0f, 3.0f, 3.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.background = {0.0f, 0.0f, 0.0f};
+    s.ambient = {0.1f, 0.1f, 0.1f};
+    Light l;
+    l.type = LightType::Point;
+    l.position = {0.0f, 1.0f, 0.0f};  // above the centre of the plane
+    s.lights.push_back(l);
+    Object o;
+    o.shape = ShapeKind::Plane;
+    o.params.size = 4.0f;
+    o.params.subdivisions = subdivisions;
+    o.has_material = true;
+    o.material.lighting.ambient = {1.0f, 1.0f, 1.0f};
+    o.material.lighting.diffuse = {0.5f, 0.5f, 0.5f};
+    o.material.lighting.specular = {1.0f, 1.0f, 1.0f};
+    o.material.lighting.shininess = 30.0f;
+    s.objects.push_back(o);
+    return s;
+}
+
+}  // namespace lightlab::test

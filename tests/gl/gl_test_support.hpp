@@ -1,0 +1,71 @@
+// Shared by the GL tests: one headless EGL context per test process, a
+// renderer, and image comparison against the CPU reference that writes the
+// actual, expected and diff PNGs on failure (into build/test-out/).
+#pragma once
+
+#include "app/data_dir.hpp"
+#include "app/render_job.hpp"
+#include "gpu/renderer.hpp"
+#include "platform/egl_context.hpp"
+#include "reference/rasterizer.hpp"
+#include "scene/geometry.hpp"
+#include "scene/image.hpp"
+#include "scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace lightlab::test {
+
+// The context and renderer live for the whole test process; every GL error
+// reported through KHR_debug fails the test that caused it.
+class GlTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite();
+    void TearDown() override;
+    static HeadlessContext& context();
+    static Renderer& renderer();
+};
+
+struct DiffStats {
+    int compared = 0;   // pixels inside the mask
+    double mean = 0;    // mean over compared pixels of the largest |R|,|G|,|B| difference, in levels
+    int p99 = 0;        // 99th percentile of that difference
+    int max = 0;
+    double over_fraction(int levels) const;  // share of compared pixels differing by more than `levels`
+    std::vector<int> per_pixel;  // difference per compared pixel
+    int over(int levels) const;
+};
+
+// Per-pixel largest channel difference over pixels where `mask` is non-zero
+// (mask empty: all pixels).
+DiffStats diff_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
+
+// Write actual/expected/diff images for the current test (the diff is the
+// per-pixel difference scaled x16, masked-out pixels dark blue).
+void write_failure_images(const std::string& name, const Image& actual, const Image& expected,
+                          const std::vector<std::uint8_t>& mask);
+
+// Render a scene on the GPU with exactly one sample per pixel, and with the
+// CPU reference; sync()s the renderer.
+struct Rendered {
+    Image gpu;
+    ReferenceImage ref;
+};
+Rendered render_both(const Scene& scene, const ViewSettings& view, int width, int height);
+
+// The pixels to compare: where the reference covers the pixel centre and no
+// triangle edge passes within the reference's edge margin (the GPU may pick
+// the neighbouring triangle there), plus uncovered background pixels away
+// from edges.
+std::vector<std::uint8_t> comparable_mask(const ReferenceImage& ref);
+
+// Small scenes for the tests.
+Scene sphere_scene(LightType light_type, int slices = 48, int stacks = 24);
+Scene plane_scene(int subdivisions);
+
+std::string test_name();  // "Suite.Name" of the running test, for file names
+
+}  // namespace lightlab::test

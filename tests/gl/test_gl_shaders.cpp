@@ -1,0 +1,79 @@
+// Shader files: includes, errors reported as file:line of the file the
+// line is really in, and a failed reload that keeps the last good programs.
+#include "gl_test_support.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+using namespace lightlab;
+using namespace lightlab::test;
+
+namespace {
+
+class GlShaders : public GlTest {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::path(LIGHTLAB_TEST_OUT) / ("shaders-" + test_name());
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+    }
+    void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+    std::filesystem::path dir_;
+};
+
+}  // namespace
+
+TEST_F(GlShaders, ErrorInTheMainFileNamesFileAndLine) {
+    write("a.frag", "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0)\n}\n");
+    try {
+        ShaderProgram p(dir_.string(), {{GL_FRAGMENT_SHADER, "a.frag"}});
+        FAIL() << "compiled a broken shader";
+    } catch (const ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("shaders/a.frag:5"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(GlShaders, ErrorInAnIncludedFileNamesThatFile) {
+    write("lib.glsl", "// a library\nfloat f() {\n    return undefined_name;\n}\n");
+    write("b.frag", "#version 330 core\n#include \"lib.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
+    try {
+        ShaderProgram p(dir_.string(), {{GL_FRAGMENT_SHADER, "b.frag"}});
+        FAIL() << "compiled a broken shader";
+    } catch (const ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("shaders/lib.glsl:3"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(GlShaders, LinesAfterAnIncludeKeepTheirNumbers) {
+    write("lib.glsl", "float f() { return 1.0; }\n");
+    write("c.frag", "#version 330 core\n#include \"lib.glsl\"\nout vec4 c;\n\nvoid main() { c = vec4(f()) + nope; }\n");
+    try {
+        ShaderProgram p(dir_.string(), {{GL_FRAGMENT_SHADER, "c.frag"}});
+        FAIL() << "compiled a broken shader";
+    } catch (const ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("shaders/c.frag:5"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(GlShaders, FailedReloadKeepsTheLastGoodPrograms) {
+    for (const char* f : {"lighting.glsl", "transform.glsl", "flat.vert", "flat.geom", "flat.frag", "gouraud.vert",
+                          "gouraud.frag", "phong.vert", "phong.frag"})
+        std::filesystem::copy_file(std::filesystem::path(shader_dir()) / f, dir_ / f);
+    Renderer r(dir_.string());
+    Scene scene = sphere_scene(LightType::Point);
+    r.sync(scene);
+    Image before = render_view(r, scene, ViewSettings::from_scene(scene), 64, 64, 0);
+
+    write("phong.frag", "#version 330 core\nvoid main() { broken }\n");
+    std::string error;
+    EXPECT_FALSE(r.reload_shaders(&error));
+    EXPECT_NE(error.find("shaders/phong.frag:2"), std::string::npos) << error;
+    Image after = render_view(r, scene, ViewSettings::from_scene(scene), 64, 64, 0);
+    EXPECT_EQ(diff_images(before, after, {}).max, 0) << "the last good program still draws";
+}
+
+TEST(ShaderLog, MapsMesaAndNvidiaPositions) {
+    std::vector<std::string> files{"phong.frag", "lighting.glsl"};
+    EXPECT_EQ(map_log_to_files("1:12(5): error: x", files), "shaders/lighting.glsl:12: error: x");
+    EXPECT_EQ(map_log_to_files("0(7) : error C1: y", files), "shaders/phong.frag:7: error C1: y");
+}
