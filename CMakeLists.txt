@@ -42,6 +42,7 @@ add_library(lightlab_core STATIC
   src/scene/teapot_data.cpp
   src/scene/scene_file.cpp
   src/scene/geometry.cpp
+  src/scene/draw_order.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp

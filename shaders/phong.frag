@@ -2,6 +2,7 @@
 // lit per fragment.
 #version 330 core
 #include "lighting.glsl"
+#include "output.glsl"
 
 in vec3 vs_out_pos;
 in vec3 vs_out_norm;
@@ -16,6 +17,5 @@ out vec4 fs_out_col;
 void main() {
     vec3 n = pitfall_no_renormalize ? vs_out_norm : normalize(vs_out_norm);
     vec3 color = shade(vs_out_pos, n, eye_world);
-    fs_out_col = vec4(color, 1.0) * texture(texImage, vs_out_tex);
-    fs_out_col.a = 1.0;
+    fs_out_col = output_color(color * texture(texImage, vs_out_tex).rgb);
 }

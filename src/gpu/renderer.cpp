@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace lightlab {
@@ -37,7 +38,7 @@ Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) 
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
-    textures_.emplace("", Texture(white));
+    textures_.emplace("", std::make_pair(Texture(white), Texture(white, true)));
 }
 
 Renderer::~Renderer() {
@@ -73,9 +74,10 @@ std::vector<std::string> Renderer::shader_files() const {
     return all;
 }
 
-const Texture* Renderer::texture_for(const std::string& path, std::vector<std::string>& warnings) {
+std::pair<const Texture*, const Texture*> Renderer::textures_for(const std::string& path,
+                                                                 std::vector<std::string>& warnings) {
     auto it = textures_.find(path);
-    if (it != textures_.end()) return &it->second;
+    if (it != textures_.end()) return {&it->second.first, &it->second.second};
     Image img;
     try {
         img = load_image(path);
@@ -83,7 +85,8 @@ const Texture* Renderer::texture_for(const std::string& path, std::vector<std::s
         warnings.push_back(std::string(e.what()) + " (showing a checker instead)");
         img = checker_image();
     }
-    return &textures_.emplace(path, Texture(img)).first->second;
+    auto& pair = textures_.emplace(path, std::make_pair(Texture(img), Texture(img, true))).first->second;
+    return {&pair.first, &pair.second};
 }
 
 std::vector<std::string> Renderer::sync(const Scene& scene) {
@@ -102,20 +105,31 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
         if (fresh[i]) {
             o.key = keys[i];
             o.parts.clear();
+            o.centres.clear();
             for (Part& part : fresh[i]->parts) {
+                o.centres.push_back(bounding_box_centre(part.mesh));
                 GpuPart gp;
                 gp.mesh = MeshBuffer(part.mesh);
                 gp.material = part.material;
-                gp.texture = texture_for(part.texture, warnings);
+                std::tie(gp.texture, gp.texture_srgb) = textures_for(part.texture, warnings);
                 o.parts.push_back(std::move(gp));
             }
         } else if (scene.objects[i].shape != ShapeKind::Mesh || scene.objects[i].has_material) {
             // Same geometry; the material may have been edited.
             for (GpuPart& gp : o.parts) {
                 gp.material = scene.objects[i].material.lighting;
-                gp.texture = texture_for(scene.resolve(scene.objects[i].material.texture), warnings);
+                std::tie(gp.texture, gp.texture_srgb) =
+                    textures_for(scene.resolve(scene.objects[i].material.texture), warnings);
             }
         }
+    }
+    centres_.resize(objects_.size());
+    opacity_.resize(objects_.size());
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+        centres_[i] = objects_[i].centres;
+        opacity_[i].resize(objects_[i].parts.size());
+        for (std::size_t p = 0; p < objects_[i].parts.size(); ++p)
+            opacity_[i][p] = objects_[i].parts[p].material.opacity;
     }
     return warnings;
 }
@@ -132,7 +146,10 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(vp.x, vp.y, vp.width, vp.height);
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    const bool srgb = view.gamma == Gamma::Srgb;
+    // The background is a colour like any other: encoded in the sRGB pipeline.
+    const glm::vec3 clear = srgb ? linear_to_srgb(glm::clamp(scene.background, 0.0f, 1.0f)) : scene.background;
+    glClearColor(clear.r, clear.g, clear.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
@@ -144,11 +161,14 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     for (const Light& l : scene.lights) {
         if (count == kMaxLights) break;
         PackedLight& p = packed_[count++];
-        copy3(p.position_type, l.position, float(l.type == LightType::Directional ? 1 : 0));
+        copy3(p.position_type, l.position, float(int(l.type)));  // = LIGHT_* in lighting.glsl
         copy3(p.direction_enabled, l.direction, l.enabled ? 1.0f : 0.0f);
         copy3(p.diffuse, l.diffuse, 1.0f);
         copy3(p.specular, l.specular, 1.0f);
         copy3(p.attenuation, l.attenuation, 0.0f);
+        // The same expressions as spot_cone() in src/lighting/lighting.cpp, so both get the same floats.
+        copy3(p.cone, {std::cos(glm::radians(l.inner_cone_degrees)), std::cos(glm::radians(l.outer_cone_degrees)), 0.0f},
+              0.0f);
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
     if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(count * sizeof(PackedLight)), packed_.data());
@@ -167,23 +187,42 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     prog.set("pitfall_normal_with_world", view.pitfalls.normal_with_world);
     prog.set("pitfall_normal_w1", view.pitfalls.normal_w1);
     prog.set("pitfall_no_renormalize", view.pitfalls.no_renormalize);
+    prog.set("srgb_output", srgb);
     const glm::mat4 view_proj =
         scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view();
 
-    // --- Objects ---
-    for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
-        const glm::mat4 world = scene.objects[i].transform.world();
-        prog.set("MVP", view_proj * world);
-        prog.set("world", world);
-        prog.set("worldIT", normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
-        for (const GpuPart& part : objects_[i].parts) {
-            prog.set("material_ambient", part.material.ambient);
-            prog.set("material_diffuse", part.material.diffuse);
-            prog.set("material_specular", part.material.specular);
-            prog.set("material_shininess", part.material.shininess);
-            part.texture->bind(0);
-            part.mesh.draw();
+    // --- Surfaces: opaque first, then translucent back to front (scene/draw_order.hpp) ---
+    draw_order(scene, centres_, opacity_, order_);
+    std::size_t current_object = std::size_t(-1);
+    bool blending = false;
+    for (const DrawItem& item : order_) {
+        if (item.translucent && !blending) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);  // see what is behind, whatever the order inside one part
+            blending = true;
         }
+        if (item.object != current_object) {
+            current_object = item.object;
+            const glm::mat4 world = scene.objects[item.object].transform.world();
+            prog.set("MVP", view_proj * world);
+            prog.set("world", world);
+            prog.set("worldIT", normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
+        }
+        const GpuPart& part = objects_[item.object].parts[item.part];
+        prog.set("material_ambient", part.material.ambient);
+        prog.set("material_diffuse", part.material.diffuse);
+        prog.set("material_specular", part.material.specular);
+        prog.set("material_shininess", part.material.shininess);
+        prog.set("material_emission", part.material.emission);
+        prog.set("material_unlit", part.material.unlit);
+        prog.set("material_opacity", part.material.opacity);
+        (srgb ? part.texture_srgb : part.texture)->bind(0);
+        part.mesh.draw();
+    }
+    if (blending) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
     }
     glBindVertexArray(0);
 }

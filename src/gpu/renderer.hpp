@@ -6,6 +6,7 @@
 #include "gpu/mesh_buffer.hpp"
 #include "gpu/shader_program.hpp"
 #include "gpu/texture.hpp"
+#include "scene/draw_order.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene.hpp"
 
@@ -53,30 +54,39 @@ private:
     struct GpuPart {
         MeshBuffer mesh;
         Material material;
-        const Texture* texture = nullptr;
+        const Texture* texture = nullptr;       // linear: the sheet's pipeline
+        const Texture* texture_srgb = nullptr;  // the same image decoded from sRGB
     };
     struct GpuObject {
         std::string key;
         std::vector<GpuPart> parts;
+        std::vector<glm::vec3> centres;  // per part, object space
     };
     struct Programs {
         ShaderProgram flat, gouraud, phong;
     };
 
     Programs build_programs() const;
-    const Texture* texture_for(const std::string& path, std::vector<std::string>& warnings);
+    // Both variants of a texture (linear, sRGB-decoded), loaded once.
+    std::pair<const Texture*, const Texture*> textures_for(const std::string& path,
+                                                           std::vector<std::string>& warnings);
 
     std::string shader_dir_;
     std::unique_ptr<Programs> programs_;
     std::vector<GpuObject> objects_;
-    std::map<std::string, Texture> textures_;  // by resolved path; "" is white
+    std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint lights_ubo_ = 0;
+    // Reused every frame for the draw order (no allocation once warm).
+    std::vector<std::vector<glm::vec3>> centres_;
+    std::vector<std::vector<float>> opacity_;
+    std::vector<DrawItem> order_;
     struct PackedLight {
         float position_type[4];
         float direction_enabled[4];
         float diffuse[4];
         float specular[4];
         float attenuation[4];
+        float cone[4];
     };
     std::array<PackedLight, kMaxLights> packed_{};  // reused: no allocation per frame
 };

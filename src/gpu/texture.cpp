@@ -7,7 +7,7 @@
 
 namespace lightlab {
 
-Texture::Texture(const Image& image) {
+Texture::Texture(const Image& image, bool srgb) {
     // OpenGL's row 0 is the bottom row; files store the top row first.
     const int row = image.width * image.channels;
     std::vector<std::uint8_t> flipped(image.pixels.size());
@@ -17,7 +17,8 @@ Texture::Texture(const Image& image) {
     glBindTexture(GL_TEXTURE_2D, id_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of any width (non-power-of-two, RGB)
     GLenum format = image.channels == 4 ? GL_RGBA : GL_RGB;
-    glTexImage2D(GL_TEXTURE_2D, 0, image.channels == 4 ? GL_RGBA8 : GL_RGB8, image.width, image.height, 0, format,
+    GLint internal = image.channels == 4 ? (srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : (srgb ? GL_SRGB8 : GL_RGB8);
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, image.width, image.height, 0, format,
                  GL_UNSIGNED_BYTE, flipped.data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);

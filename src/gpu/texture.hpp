@@ -10,7 +10,9 @@ namespace lightlab {
 class Texture {
 public:
     Texture() = default;
-    explicit Texture(const Image& image);  // rows flipped so uv (0,0) is the image's bottom-left
+    // Rows flipped so uv (0,0) is the image's bottom-left. `srgb`: the texels
+    // are sRGB-encoded and GL decodes them to linear before filtering.
+    explicit Texture(const Image& image, bool srgb = false);
     ~Texture();
     Texture(Texture&& o) noexcept { *this = std::move(o); }
     Texture& operator=(Texture&& o) noexcept;

@@ -2,6 +2,8 @@
 // Keep in sync with shaders/lighting.glsl: same names, same order, same gates.
 #include "lighting/lighting.hpp"
 
+#include <glm/gtc/constants.hpp>
+
 #include <cmath>
 
 namespace lightlab {
@@ -11,6 +13,24 @@ using glm::dot;
 using glm::normalize;
 using glm::reflect;
 using glm::vec3;
+
+float spot_cone(const vec3& to_light, const vec3& direction, float inner_degrees, float outer_degrees) {
+    float cos_inner = std::cos(glm::radians(inner_degrees));
+    float cos_outer = std::cos(glm::radians(outer_degrees));
+    float cos_angle = dot(-to_light, direction);  // how far off the spot's axis
+    float t = clamp((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);  // GLSL smoothstep
+}
+
+float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+float linear_to_srgb(float c) {
+    return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+vec3 linear_to_srgb(const vec3& c) { return {linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b)}; }
 
 vec3 ambient_term(const vec3& ambient_light, const Material& material) {
     return ambient_light * material.ambient;  // component-wise, La * Ka
@@ -25,12 +45,17 @@ LightContribution light_contribution(const Light& light, const Material& materia
         c.to_light = -normalize(light.direction);  // direction is where the light travels
         c.distance = 0.0f;
         c.attenuation = 1.0f;  // the Sun is not attenuated
-    } else {
+    } else {  // point and spot
         vec3 d = light.position - position_world;
         c.distance = glm::length(d);
         c.to_light = d / c.distance;
         const vec3& k = light.attenuation;
         c.attenuation = 1.0f / (k.x + k.y * c.distance + k.z * c.distance * c.distance);
+        if (light.type == LightType::Spot) {
+            c.cone = spot_cone(c.to_light, normalize(light.direction), light.inner_cone_degrees,
+                               light.outer_cone_degrees);
+            c.attenuation *= c.cone;
+        }
     }
     if (terms == TermSet::A) return c;
 
@@ -42,7 +67,7 @@ LightContribution light_contribution(const Light& light, const Material& materia
     // positive) an even exponent would still light it, so no specular there.
     if (c.di <= 0.0f && !pitfalls.specular_without_gate) return c;
     float cos_mirror;
-    if (specular_model == SpecularModel::Blinn) {
+    if (specular_model != SpecularModel::Phong) {
         c.mirror = normalize(c.to_light + to_eye);  // h, the half vector
         cos_mirror = dot(normal, c.mirror);
     } else {
@@ -52,14 +77,17 @@ LightContribution light_contribution(const Light& light, const Material& materia
     // pow(0, 0) is undefined in GLSL; shininess 0 means "no falloff": si = 1.
     c.si = material.shininess > 0.0f ? std::pow(clamp(cos_mirror, 0.0f, 1.0f), material.shininess)
                                      : 1.0f;
+    if (specular_model == SpecularModel::BlinnNormalized)  // energy-conserving Blinn-Phong
+        c.si *= (material.shininess + 8.0f) / (8.0f * glm::pi<float>()) * c.di;
     c.specular = light.specular * material.specular * c.si * c.attenuation;
     return c;
 }
 
 vec3 shade(const LightingInputs& in, const Material& material, const vec3& position_world,
            const vec3& normal, const vec3& eye_world) {
+    if (material.unlit) return material.emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
-    vec3 color = ambient_term(in.ambient_light, material);
+    vec3 color = ambient_term(in.ambient_light, material) + material.emission;
     if (in.terms == TermSet::A) return color;
     for (const Light& light : in.lights) {
         if (!light.enabled) continue;

@@ -9,18 +9,23 @@
 
 namespace lightlab {
 
-enum class LightType { Point, Directional };
+enum class LightType { Point, Directional, Spot };
 enum class ShadingMode { Flat, Gouraud, Phong };
 enum class TermSet { A, AD, ADS };  // the sheet's table columns
-enum class SpecularModel { Phong, Blinn };
+// BlinnNormalized: Blinn-Phong scaled to conserve energy, (s + 8) / (8 pi)
+// times the cosine at the light (docs/lab-maths.md has the mapping to
+// three.js's convention).
+enum class SpecularModel { Phong, Blinn, BlinnNormalized };
 
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{0.0f, 5.0f, 0.0f};    // point lights
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: the way the light travels
+    glm::vec3 position{0.0f, 5.0f, 0.0f};    // point and spot lights
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional and spot: the way the light travels
     glm::vec3 diffuse{1.0f};                 // Ld
     glm::vec3 specular{1.0f};                // Ls
-    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // 1 / (c + l*d + q*d*d); point lights only
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // 1 / (c + l*d + q*d*d); point and spot lights
+    float inner_cone_degrees = 15.0f;        // spot: full strength inside this half-angle
+    float outer_cone_degrees = 25.0f;        // spot: nothing outside; smooth in between
     bool enabled = true;
 };
 
@@ -29,6 +34,9 @@ struct Material {
     glm::vec3 diffuse{1.0f};   // Kd
     glm::vec3 specular{1.0f};  // Ks
     float shininess = 20.0f;   // the specular power
+    glm::vec3 emission{0.0f};  // light the surface gives off itself, added unlit
+    bool unlit = false;        // only the emission: a glowing lightsaber blade, a light's gizmo
+    float opacity = 1.0f;      // 1 opaque; below 1 blended over what is behind
 };
 
 // Deliberate mistakes the lab can switch on to show why the right way is right.
@@ -55,13 +63,26 @@ struct LightingInputs {
 struct LightContribution {
     glm::vec3 to_light{0.0f};    // unit, surface -> light
     float distance = 0.0f;       // to a point light; 0 for directional
-    float attenuation = 1.0f;    // the factor applied to diffuse and specular
+    float attenuation = 1.0f;    // the factor applied to diffuse and specular (cone included)
+    float cone = 1.0f;           // spot lights' cone factor, in [0, 1]; 1 for the others
     float di = 0.0f;             // clamp(dot(to_light, n), 0, 1)
     glm::vec3 mirror{0.0f};      // r (Phong) or h (Blinn)
-    float si = 0.0f;             // pow(clamp(dot(e, r) or dot(n, h), 0, 1), shininess)
+    float si = 0.0f;             // pow(clamp(dot(e, r) or dot(n, h), 0, 1), shininess) (x norm. for
+                                 // BlinnNormalized)
     glm::vec3 diffuse{0.0f};     // Ld * Kd * di * attenuation
     glm::vec3 specular{0.0f};    // Ls * Ks * si * attenuation
 };
+
+// The spot cone factor: smoothstep(cos(outer), cos(inner), dot(-to_light,
+// direction)) -- 1 inside the inner cone, 0 outside the outer, Hermite-smooth
+// in between. `direction` unit.
+float spot_cone(const glm::vec3& to_light, const glm::vec3& direction, float inner_degrees, float outer_degrees);
+
+// The sRGB transfer functions (IEC 61966-2-1), as GL applies them to sRGB
+// textures; keep in sync with shaders/output.glsl.
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+glm::vec3 linear_to_srgb(const glm::vec3& c);
 
 // The ambient term La * Ka.
 glm::vec3 ambient_term(const glm::vec3& ambient_light, const Material& material);

@@ -2,6 +2,7 @@
 #include "reference/rasterizer.hpp"
 
 #include "lighting/lighting.hpp"
+#include "scene/draw_order.hpp"
 
 #include <algorithm>
 #include <array>
@@ -86,11 +87,13 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
     ReferenceImage out;
     out.width = W;
     out.height = H;
-    out.color.assign(std::size_t(W) * H, scene.background);
+    const bool srgb = view.gamma == Gamma::Srgb;
+    // Mirrors Renderer::draw: the clear colour is encoded in the sRGB pipeline.
+    out.color.assign(std::size_t(W) * H, srgb ? linear_to_srgb(glm::clamp(scene.background, 0.0f, 1.0f))
+                                              : scene.background);
     out.covered.assign(std::size_t(W) * H, 0);
     out.ambiguous.assign(std::size_t(W) * H, 0);
     out.triangle.assign(std::size_t(W) * H, -1);
-    int triangle_base = 0;  // global index of the current part's first triangle
     std::vector<float> depth(std::size_t(W) * H, 1.0f);  // glClearDepth(1), GL_LESS
 
     LightingInputs in;
@@ -103,11 +106,30 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
     const glm::mat4 view_proj = scene.camera.projection(float(W) / float(H)) * scene.camera.view();
     TextureCache textures;
 
-    for (std::size_t oi = 0; oi < scene.objects.size() && oi < geometry.size(); ++oi) {
+    // --- The GPU's draw order: opaque, then translucent back to front ---
+    const std::size_t object_count = std::min(scene.objects.size(), geometry.size());
+    std::vector<std::vector<glm::vec3>> centres(object_count);
+    std::vector<std::vector<float>> opacity(object_count);
+    std::vector<std::vector<int>> first_triangle(object_count);  // global triangle index of each part
+    int triangles = 0;
+    for (std::size_t o = 0; o < object_count; ++o)
+        for (const Part& part : geometry[o].parts) {
+            centres[o].push_back(bounding_box_centre(part.mesh));
+            opacity[o].push_back(part.material.opacity);
+            first_triangle[o].push_back(triangles);
+            triangles += int(part.mesh.indices.size() / 3);
+        }
+    std::vector<DrawItem> order;
+    draw_order(scene, centres, opacity, order);
+
+    for (const DrawItem& item : order) {
+        const std::size_t oi = item.object;
         const glm::mat4 world = scene.objects[oi].transform.world();
         const glm::mat4 world_it = normal_matrix(world);
         const glm::mat4 mvp = view_proj * world;
-        for (const Part& part : geometry[oi].parts) {
+        {
+            const Part& part = geometry[oi].parts[item.part];
+            const int triangle_base = first_triangle[oi][item.part];
             const Image& tex = textures.get(part.texture);
             const Material& mat = part.material;
 
@@ -207,15 +229,27 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
                                 if (!view.pitfalls.no_renormalize) n = glm::normalize(n);
                                 lit = shade(in, mat, interp(&ClipVertex::position_world), n, eye);
                             }
-                            glm::vec3 texel = glm::vec3(sample_bilinear_repeat(tex, uv));
-                            depth[idx] = z;
+                            glm::vec3 texel = glm::vec3(sample_bilinear_repeat(tex, uv, srgb));
+                            glm::vec3 c = glm::clamp(lit * texel, 0.0f, 1.0f);  // shaders/output.glsl
+                            if (srgb) c = linear_to_srgb(c);
                             out.covered[idx] = 1;
                             out.triangle[idx] = triangle_base + int(t / 3);
-                            out.color[idx] = glm::clamp(lit * texel, 0.0f, 1.0f);
+                            if (!item.translucent) {
+                                depth[idx] = z;
+                                out.color[idx] = c;
+                            } else {
+                                // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA over the 8-bit framebuffer,
+                                // depth tested but not written.
+                                // GL blends in the framebuffer's fixed point: source, alpha and
+                                // destination are 8-bit values.
+                                auto q = [](auto v) { return glm::round(v * 255.0f) / 255.0f; };
+                                glm::vec3 dst = q(glm::clamp(out.color[idx], 0.0f, 1.0f));
+                                float alpha = q(mat.opacity);
+                                out.color[idx] = q(c) * alpha + dst * (1.0f - alpha);
+                            }
                         }
                 }
             }
-            triangle_base += int(part.mesh.indices.size() / 3);
         }
     }
     return out;

@@ -1,6 +1,8 @@
 // Image loading, atomic PNG writing and the checker fallback.
 #include "scene/image.hpp"
 
+#include "lighting/lighting.hpp"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -74,7 +76,7 @@ Image checker_image(int size, int squares) {
     return img;
 }
 
-glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv) {
+glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv, bool srgb_decode) {
     auto texel = [&](int x, int y) {
         x = ((x % image.width) + image.width) % image.width;
         y = ((y % image.height) + image.height) % image.height;
@@ -82,6 +84,8 @@ glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv) {
         glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
         for (int i = 0; i < std::min(image.channels, 4); ++i) c[i] = p[i] / 255.0f;
         if (image.channels < 3) c = glm::vec4(glm::vec3(c.r), image.channels == 2 ? c.g : 1.0f);
+        if (srgb_decode)
+            for (int i = 0; i < 3; ++i) c[i] = srgb_to_linear(c[i]);
         return c;
     };
     // GL's linear filter: texel centres at (i + 0.5) / size.

@@ -48,7 +48,8 @@ Image checker_image(int size = 64, int squares = 8);
 
 // Bilinear sample with repeat wrapping, as GL_REPEAT + GL_LINEAR on the base
 // level. uv (0,0) is the bottom-left of the image, as in OpenGL (the GPU
-// upload flips rows to match). Returns linear RGBA in [0,1].
-glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv);
+// upload flips rows to match). Returns RGBA in [0,1]; with `srgb_decode`
+// each texel's RGB is decoded from sRGB before filtering, as GL does.
+glm::vec4 sample_bilinear_repeat(const Image& image, glm::vec2 uv, bool srgb_decode = false);
 
 }  // namespace lightlab

@@ -51,6 +51,7 @@ const char* to_string(SpecularModel s) {
     switch (s) {
         case SpecularModel::Phong: return "phong";
         case SpecularModel::Blinn: return "blinn";
+        case SpecularModel::BlinnNormalized: return "blinn_normalized";
     }
     return "?";
 }
@@ -59,9 +60,12 @@ const char* to_string(LightType t) {
     switch (t) {
         case LightType::Point: return "point";
         case LightType::Directional: return "directional";
+        case LightType::Spot: return "spot";
     }
     return "?";
 }
+
+const char* to_string(Gamma g) { return g == Gamma::Srgb ? "srgb" : "linear"; }
 
 const char* to_string(ShapeKind k) {
     switch (k) {

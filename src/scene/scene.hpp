@@ -67,6 +67,11 @@ struct Object {
     SceneMaterial material;
 };
 
+// How colours reach the screen: the sheet's linear output (colour values
+// written as they are), or a correct sRGB pipeline (textures decoded from
+// sRGB, lighting in linear space, the result encoded to sRGB).
+enum class Gamma { Linear, Srgb };
+
 struct Scene {
     Camera camera;
     glm::vec3 background{0.125f, 0.25f, 0.5f};
@@ -76,6 +81,7 @@ struct Scene {
     ShadingMode shading = ShadingMode::Phong;
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
+    Gamma gamma = Gamma::Linear;
 
     // Folder relative paths (textures, meshes) are resolved against: the
     // scene file's own folder; empty means the current directory.
@@ -92,14 +98,16 @@ struct ViewSettings {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    Gamma gamma = Gamma::Linear;
 
-    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}}; }
+    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}, s.gamma}; }
 };
 
 const char* to_string(ShadingMode m);
 const char* to_string(TermSet t);
 const char* to_string(SpecularModel s);
 const char* to_string(LightType t);
+const char* to_string(Gamma g);
 const char* to_string(ShapeKind k);
 
 }  // namespace lightlab

@@ -182,12 +182,12 @@ class DomBuilder {
 public:
     DomBuilder(json& root, Warnings& warnings) : root_(root), warnings_(warnings) {}
 
-    bool null() { return put(nullptr) != nullptr; }
-    bool boolean(bool b) { return put(b) != nullptr; }
-    bool number_integer(json::number_integer_t v) { return put(v) != nullptr; }
-    bool number_unsigned(json::number_unsigned_t v) { return put(v) != nullptr; }
-    bool number_float(json::number_float_t v, const json::string_t&) { return put(v) != nullptr; }
-    bool string(json::string_t& s) { return put(std::move(s)) != nullptr; }
+    bool null() { return put(nullptr); }
+    bool boolean(bool b) { return put(b); }
+    bool number_integer(json::number_integer_t v) { return put(v); }
+    bool number_unsigned(json::number_unsigned_t v) { return put(v); }
+    bool number_float(json::number_float_t v, const json::string_t&) { return put(v); }
+    bool string(json::string_t& s) { return put(std::move(s)); }
     bool binary(json::binary_t&) { return false; }  // JSON text has none
 
     bool start_object(std::size_t) { return open(json::object()); }
@@ -230,7 +230,8 @@ private:
         std::string key;  // objects: the member being read
     };
 
-    json* put(json&& v) {
+    // Stores a value where the parser is; returns where it went.
+    json* place(json&& v) {
         if (stack_.empty()) {
             root_ = std::move(v);
             return &root_;
@@ -245,12 +246,17 @@ private:
         return &slot;
     }
 
+    bool put(json&& v) {
+        place(std::move(v));
+        return true;
+    }
+
     bool open(json&& container) {
         if (stack_.size() >= max_depth) {
             too_deep = true;
             return false;
         }
-        stack_.push_back({put(std::move(container)), {}});
+        stack_.push_back({place(std::move(container)), {}});
         return true;
     }
 
@@ -309,7 +315,8 @@ const json& expect_array(const json& v, const std::string& path) {
 void warn_unknown(const json& object, const std::string& path, Warnings& warnings,
                   std::initializer_list<std::string_view> known,
                   std::span<const std::string_view> also_known = {}) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+        const std::string& key = item.key();
         auto is = [&](std::string_view k) { return k == key; };
         if (std::none_of(known.begin(), known.end(), is) &&
             std::none_of(also_known.begin(), also_known.end(), is))
@@ -408,9 +415,12 @@ const Choices<ShadingMode> shading_names = {
     {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
 const Choices<TermSet> term_names = {{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
 const Choices<SpecularModel> specular_names = {{"phong", SpecularModel::Phong},
-                                               {"blinn", SpecularModel::Blinn}};
+                                               {"blinn", SpecularModel::Blinn},
+                                               {"blinn_normalized", SpecularModel::BlinnNormalized}};
 const Choices<LightType> light_names = {{"point", LightType::Point},
-                                        {"directional", LightType::Directional}};
+                                        {"directional", LightType::Directional},
+                                        {"spot", LightType::Spot}};
+const Choices<Gamma> gamma_names = {{"linear", Gamma::Linear}, {"srgb", Gamma::Srgb}};
 const Choices<ShapeKind> shape_names = {{"plane", ShapeKind::Plane},
                                         {"sphere", ShapeKind::Sphere},
                                         {"torus", ShapeKind::Torus},
@@ -480,7 +490,8 @@ Camera read_camera(const json& v, const std::string& path, Warnings& warnings) {
 Light read_light(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
-                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "enabled"});
+                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "inner_cone",
+                  "outer_cone", "enabled"});
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
@@ -497,6 +508,22 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
         if (l.attenuation == glm::vec3(0.0f))
             fail(p, "expected an array of 3 numbers >= 0, not all zero, got " + got(*x));
     }
+    // Spot cone half-angles in degrees: 0 <= inner < outer <= 90.
+    if (auto* x = find(o, "inner_cone")) {
+        std::string p = child(path, "inner_cone");
+        l.inner_cone_degrees = read_non_negative(*x, p);
+        if (l.inner_cone_degrees >= 90.0f) fail(p, "expected a number of degrees >= 0 and < 90, got " + got(*x));
+    }
+    if (auto* x = find(o, "outer_cone")) {
+        std::string p = child(path, "outer_cone");
+        l.outer_cone_degrees = read_float(*x, p, "a number of degrees > 0 and <= 90");
+        if (!(l.outer_cone_degrees > 0.0f && l.outer_cone_degrees <= 90.0f))
+            fail(p, "expected a number of degrees > 0 and <= 90, got " + got(*x));
+    }
+    if (!(l.inner_cone_degrees < l.outer_cone_degrees))
+        fail(child(path, find(o, "outer_cone") ? "outer_cone" : "inner_cone"),
+             "expected inner_cone < outer_cone, got " + float_text(l.inner_cone_degrees) + " and " +
+                 float_text(l.outer_cone_degrees));
     if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
     return l;
 }
@@ -532,7 +559,8 @@ Transform read_transform(const json& o, const std::string& path, Warnings& warni
 
 SceneMaterial read_material(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
-    warn_unknown(o, path, warnings, {"ambient", "diffuse", "specular", "shininess", "texture"});
+    warn_unknown(o, path, warnings,
+                 {"ambient", "diffuse", "specular", "shininess", "texture", "emission", "unlit", "opacity"});
     SceneMaterial m;
     if (auto* x = find(o, "ambient")) m.lighting.ambient = read_colour(*x, child(path, "ambient"));
     if (auto* x = find(o, "diffuse")) m.lighting.diffuse = read_colour(*x, child(path, "diffuse"));
@@ -544,6 +572,14 @@ SceneMaterial read_material(const json& v, const std::string& path, Warnings& wa
             fail(p, "expected a number <= " + float_text(max_shininess) + ", got " + got(*x));
     }
     if (auto* x = find(o, "texture")) m.texture = read_string(*x, child(path, "texture"));
+    if (auto* x = find(o, "emission")) m.lighting.emission = read_colour(*x, child(path, "emission"));
+    if (auto* x = find(o, "unlit")) m.lighting.unlit = read_bool(*x, child(path, "unlit"));
+    if (auto* x = find(o, "opacity")) {
+        std::string p = child(path, "opacity");
+        m.lighting.opacity = read_float(*x, p, "a number >= 0 and <= 1");
+        if (!(m.lighting.opacity >= 0.0f && m.lighting.opacity <= 1.0f))
+            fail(p, "expected a number >= 0 and <= 1, got " + got(*x));
+    }
     return m;
 }
 
@@ -607,7 +643,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (!root.is_object()) fail("", "expected an object at the top level, got " + got(root));
     warn_unknown(root, "", warnings,
                  {"camera", "background", "ambient", "lights", "objects", "shading", "terms",
-                  "specular_model"});
+                  "specular_model", "gamma"});
     Scene scene;
     if (auto* x = find(root, "camera")) scene.camera = read_camera(*x, "camera", warnings);
     if (auto* x = find(root, "background")) scene.background = read_colour(*x, "background");
@@ -626,6 +662,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (auto* x = find(root, "terms")) scene.terms = read_choice(*x, "terms", term_names);
     if (auto* x = find(root, "specular_model"))
         scene.specular_model = read_choice(*x, "specular_model", specular_names);
+    if (auto* x = find(root, "gamma")) scene.gamma = read_choice(*x, "gamma", gamma_names);
     return scene;
 }
 
@@ -673,6 +710,8 @@ ordered_json light_json(const Light& l) {
     j["diffuse"] = vec(l.diffuse);
     j["specular"] = vec(l.specular);
     j["attenuation"] = vec(l.attenuation);
+    j["inner_cone"] = number(l.inner_cone_degrees);
+    j["outer_cone"] = number(l.outer_cone_degrees);
     j["enabled"] = l.enabled;
     return j;
 }
@@ -718,7 +757,10 @@ ordered_json object_json(const Object& o) {
                          {"diffuse", vec(m.diffuse)},
                          {"specular", vec(m.specular)},
                          {"shininess", number(m.shininess)},
-                         {"texture", o.material.texture}};
+                         {"texture", o.material.texture},
+                         {"emission", vec(m.emission)},
+                         {"unlit", m.unlit},
+                         {"opacity", number(m.opacity)}};
     }
     return j;
 }
@@ -790,6 +832,7 @@ std::string scene_to_json(const Scene& scene) {
     j["shading"] = to_string(scene.shading);
     j["terms"] = to_string(scene.terms);
     j["specular_model"] = to_string(scene.specular_model);
+    j["gamma"] = to_string(scene.gamma);
     return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 

@@ -2,6 +2,7 @@
 // specular models, attenuation and the di > 0 gate.
 #include "lighting/lighting.hpp"
 
+#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -163,4 +164,44 @@ TEST(Lighting, ShininessZeroMeansNoFalloff) {
     auto c = light_contribution(point_at({0, 1, 0}), m, {0, 0, 0}, {0, 1, 0}, glm::normalize(vec3(1, 0.1f, 0)),
                                 TermSet::ADS, SpecularModel::Phong);
     EXPECT_EQ(c.si, 1.0f);
+}
+
+TEST(Lighting, SpotConeIsFullInsideZeroOutsideSmoothBetween) {
+    vec3 down{0, -1, 0};
+    auto at = [&](float degrees) {
+        float a = glm::radians(degrees);
+        vec3 to_light = -vec3(std::sin(a), -std::cos(a), 0);  // surface -> light, `degrees` off the axis
+        return spot_cone(to_light, down, 15.0f, 30.0f);
+    };
+    EXPECT_NEAR(at(0), 1.0f, kEps);
+    EXPECT_NEAR(at(14.9f), 1.0f, kEps);
+    EXPECT_NEAR(at(30.1f), 0.0f, kEps);
+    EXPECT_NEAR(at(60), 0.0f, kEps);
+    float mid = at(22.5f);
+    EXPECT_GT(mid, 0.3f);
+    EXPECT_LT(mid, 0.7f);
+    for (float d = 15; d < 30; d += 0.5f) EXPECT_GE(at(d), at(d + 0.5f));
+}
+
+TEST(Lighting, SpotLightAttenuatesLikeAPointLightTimesTheCone) {
+    Light l = point_at({0, 2, 0});
+    l.type = LightType::Spot;
+    l.direction = {0, -1, 0};
+    l.attenuation = {1, 0.5f, 0};
+    auto c = light_contribution(l, test_material(), {0, 0, 0}, {0, 1, 0}, {0, 1, 0}, TermSet::AD, SpecularModel::Phong);
+    EXPECT_NEAR(c.cone, 1.0f, kEps);
+    EXPECT_NEAR(c.attenuation, 1.0f / (1 + 0.5f * 2), kEps);
+    auto off = light_contribution(l, test_material(), {3, 0, 0}, {0, 1, 0}, {0, 1, 0}, TermSet::AD, SpecularModel::Phong);
+    EXPECT_EQ(off.cone, 0.0f);  // 56 degrees off the axis, outside 25
+    expect_vec3(off.diffuse, vec3(0));
+}
+
+TEST(Lighting, NormalizedBlinnScalesByEnergyFactorAndCosine) {
+    Material m = test_material();
+    m.shininess = 32.0f;
+    Light l = point_at({1, 1, 0});
+    vec3 to_eye = glm::normalize(vec3(0, 1, 0.3f));
+    auto plain = light_contribution(l, m, {0, 0, 0}, {0, 1, 0}, to_eye, TermSet::ADS, SpecularModel::Blinn);
+    auto norm = light_contribution(l, m, {0, 0, 0}, {0, 1, 0}, to_eye, TermSet::ADS, SpecularModel::BlinnNormalized);
+    EXPECT_NEAR(norm.si, plain.si * (32.0f + 8.0f) / (8.0f * glm::pi<float>()) * plain.di, 1e-6f);
 }

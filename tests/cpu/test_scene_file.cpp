@@ -97,6 +97,8 @@ void expect_same(const Light& a, const Light& b) {
     EXPECT_EQ(a.diffuse, b.diffuse);
     EXPECT_EQ(a.specular, b.specular);
     EXPECT_EQ(a.attenuation, b.attenuation);
+    EXPECT_EQ(a.inner_cone_degrees, b.inner_cone_degrees);
+    EXPECT_EQ(a.outer_cone_degrees, b.outer_cone_degrees);
     EXPECT_EQ(a.enabled, b.enabled);
 }
 
@@ -122,6 +124,9 @@ void expect_same(const Object& a, const Object& b) {
     EXPECT_EQ(a.material.lighting.specular, b.material.lighting.specular);
     EXPECT_EQ(a.material.lighting.shininess, b.material.lighting.shininess);
     EXPECT_EQ(a.material.texture, b.material.texture);
+    EXPECT_EQ(a.material.lighting.emission, b.material.lighting.emission);
+    EXPECT_EQ(a.material.lighting.unlit, b.material.lighting.unlit);
+    EXPECT_EQ(a.material.lighting.opacity, b.material.lighting.opacity);
 }
 
 void expect_same(const Scene& a, const Scene& b) {
@@ -133,6 +138,8 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.camera.far_plane, b.camera.far_plane);
     EXPECT_EQ(a.background, b.background);
     EXPECT_EQ(a.ambient, b.ambient);
+    EXPECT_EQ(a.gamma, b.gamma);
+    EXPECT_EQ(a.specular_model, b.specular_model);
     ASSERT_EQ(a.lights.size(), b.lights.size());
     for (std::size_t i = 0; i < a.lights.size(); ++i) {
         SCOPED_TRACE("lights[" + std::to_string(i) + "]");
@@ -472,15 +479,16 @@ TEST(SceneFileRoundTrip, EveryKeyIsWrittenWithTwoSpaceIndent) {
         return k;
     };
     using V = std::vector<std::string>;
-    EXPECT_EQ(keys(j), (V{"ambient", "background", "camera", "lights", "objects", "shading",
+    EXPECT_EQ(keys(j), (V{"ambient", "background", "camera", "gamma", "lights", "objects", "shading",
                           "specular_model", "terms"}));
     EXPECT_EQ(keys(j["camera"]), (V{"eye", "far", "fov_y", "near", "target", "up"}));
     EXPECT_EQ(keys(j["lights"][0]),
-              (V{"attenuation", "diffuse", "direction", "enabled", "position", "specular", "type"}));
+              (V{"attenuation", "diffuse", "direction", "enabled", "inner_cone", "outer_cone", "position",
+                 "specular", "type"}));
     EXPECT_EQ(keys(j["objects"][0]),
               (V{"material", "name", "rotate", "scale", "shape", "size", "subdivisions", "translate"}));
     EXPECT_EQ(keys(j["objects"][0]["material"]),
-              (V{"ambient", "diffuse", "shininess", "specular", "texture"}));
+              (V{"ambient", "diffuse", "emission", "opacity", "shininess", "specular", "texture", "unlit"}));
     EXPECT_EQ(keys(j["objects"][0]["rotate"]), (V{"axis", "degrees"}));
     EXPECT_EQ(keys(j["objects"][1]),
               (V{"material", "name", "radius", "rotate", "scale", "shape", "slices", "stacks", "translate"}));
@@ -529,14 +537,15 @@ TEST(SceneFileErrors, WrongTypes) {
 }
 
 TEST(SceneFileErrors, UnknownChoices) {
-    EXPECT_EQ(error_of(with_light(R"({"type": "spot"})")),
-              R"(scene.json: lights[0].type: expected one of "point", "directional", got "spot")");
+    EXPECT_EQ(error_of(with_light(R"({"type": "area"})")),
+              R"(scene.json: lights[0].type: expected one of "point", "directional", "spot", got "area")");
     EXPECT_EQ(error_of(R"({"shading": "toon"})"),
               R"(scene.json: shading: expected one of "flat", "gouraud", "phong", got "toon")");
     EXPECT_EQ(error_of(R"({"terms": "ADS"})"),
               R"(scene.json: terms: expected one of "a", "ad", "ads", got "ADS")");
     EXPECT_EQ(error_of(R"({"specular_model": 1})"),
-              R"(scene.json: specular_model: expected one of "phong", "blinn", got 1)");
+              R"(scene.json: specular_model: expected one of "phong", "blinn", "blinn_normalized", got 1)");
+    EXPECT_EQ(error_of(R"({"gamma": 2.2})"), R"(scene.json: gamma: expected one of "linear", "srgb", got 2.2)");
     EXPECT_EQ(error_of(with_object(R"({"shape": "mesh"})")),
               R"(scene.json: objects[0].shape: expected one of "plane", "sphere", "torus", "cube", "teapot", got "mesh")");
 }
@@ -982,4 +991,50 @@ TEST_F(SceneFileOnDisk, SaveRefusesASceneThatWouldNotLoad) {
 }
 
 }  // namespace
+// ---------------------------------------------------------------------------
+// Beyond the sheet: spot lights, normalized Blinn, gamma, emission, opacity
+// ---------------------------------------------------------------------------
+
+TEST(SceneFileBeyond, SpotLightsAndTheirCones) {
+    SceneLoadResult r = parse(with_light(R"({"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0],
+                                            "inner_cone": 10, "outer_cone": 20.5})"));
+    const Light& l = r.scene.lights[0];
+    EXPECT_EQ(l.type, LightType::Spot);
+    EXPECT_EQ(l.inner_cone_degrees, 10.0f);
+    EXPECT_EQ(l.outer_cone_degrees, 20.5f);
+    EXPECT_EQ(error_of(with_light(R"({"type": "spot", "inner_cone": 30, "outer_cone": 20})")),
+              "scene.json: lights[0].outer_cone: expected inner_cone < outer_cone, got 30 and 20");
+    EXPECT_EQ(error_of(with_light(R"({"outer_cone": 120})")),
+              "scene.json: lights[0].outer_cone: expected a number of degrees > 0 and <= 90, got 120");
+    EXPECT_EQ(error_of(with_light(R"({"inner_cone": -1})")),
+              "scene.json: lights[0].inner_cone: expected a number >= 0, got -1");
+}
+
+TEST(SceneFileBeyond, GammaAndNormalizedBlinn) {
+    SceneLoadResult r = parse(R"({"gamma": "srgb", "specular_model": "blinn_normalized"})");
+    EXPECT_EQ(r.scene.gamma, Gamma::Srgb);
+    EXPECT_EQ(r.scene.specular_model, SpecularModel::BlinnNormalized);
+    EXPECT_EQ(parse("{}").scene.gamma, Gamma::Linear);  // the sheet's linear output by default
+}
+
+TEST(SceneFileBeyond, EmissionUnlitAndOpacity) {
+    SceneLoadResult r = parse(with_object(
+        R"({"shape": "cube", "material": {"emission": [0.2, 0.4, 1], "unlit": true, "opacity": 0.35}})"));
+    const Material& m = r.scene.objects[0].material.lighting;
+    EXPECT_EQ(m.emission, glm::vec3(0.2f, 0.4f, 1.0f));
+    EXPECT_TRUE(m.unlit);
+    EXPECT_EQ(m.opacity, 0.35f);
+    EXPECT_EQ(error_of(with_object(R"({"shape": "cube", "material": {"opacity": 1.5}})")),
+              "scene.json: objects[0].material.opacity: expected a number >= 0 and <= 1, got 1.5");
+    EXPECT_EQ(error_of(with_object(R"({"shape": "cube", "material": {"unlit": 1}})")),
+              "scene.json: objects[0].material.unlit: expected true or false, got 1");
+}
+
+TEST(SceneFileBeyond, NewKeysRoundTrip) {
+    Scene s = parse(R"({"gamma": "srgb", "specular_model": "blinn_normalized",
+        "lights": [{"type": "spot", "inner_cone": 12.5, "outer_cone": 33}],
+        "objects": [{"shape": "cube", "material": {"emission": [1, 0, 0], "unlit": true, "opacity": 0.25}}]})").scene;
+    expect_same(parse(scene_to_json(s)).scene, s);
+}
+
 }  // namespace lightlab

@@ -134,6 +134,8 @@ Scene sphere_scene(LightType light_type, int slices, int stacks) {
     l.diffuse = {0.9f, 0.85f, 0.8f};
     l.specular = {1.0f, 1.0f, 1.0f};
     l.attenuation = {1.0f, 0.05f, 0.01f};
+    l.inner_cone_degrees = 8.0f;  // spot: the cone's edge crosses the sphere
+    l.outer_cone_degrees = 14.0f;
     s.lights.push_back(l);
     Object o;
     o.shape = ShapeKind::Sphere;

@@ -74,8 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
     Lab, EveryCombination,
     ::testing::Combine(::testing::Values(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong),
                        ::testing::Values(TermSet::A, TermSet::AD, TermSet::ADS),
-                       ::testing::Values(SpecularModel::Phong, SpecularModel::Blinn),
-                       ::testing::Values(LightType::Point, LightType::Directional)),
+                       ::testing::Values(SpecularModel::Phong, SpecularModel::Blinn, SpecularModel::BlinnNormalized),
+                       ::testing::Values(LightType::Point, LightType::Directional, LightType::Spot)),
     combo_name);
 
 class GlImages : public GlTest {};
@@ -225,4 +225,154 @@ TEST_F(GlImages, MultisamplingSmoothsEdgesOnly) {
     DiffStats d = diff_images(one, four, {});
     EXPECT_GT(d.max, 20) << "silhouette pixels are blended with MSAA";
     EXPECT_LT(d.mean, 2.0) << "interior pixels are the same";
+}
+
+TEST_F(GlImages, SpotConeFallsOffSmoothlyBetweenItsAngles) {
+    // A spot straight down onto a plane: full inside the inner cone, dark
+    // outside the outer one, in between a smooth ramp.
+    Scene scene = plane_scene(16);
+    scene.camera.eye = {0.0f, 4.0f, 0.01f};
+    scene.ambient = glm::vec3(0.0f);
+    Light& l = scene.lights[0];
+    l.type = LightType::Spot;
+    l.position = {0.0f, 2.0f, 0.0f};
+    l.direction = {0.0f, -1.0f, 0.0f};
+    l.inner_cone_degrees = 15.0f;
+    l.outer_cone_degrees = 30.0f;
+    ViewSettings ad{ShadingMode::Phong, TermSet::AD, SpecularModel::Phong, {}};
+    Rendered r = render_both(scene, ad, 96, 96);
+    expect_matches_reference(r, test_name());
+    // Along the image's middle row: bright centre, zero far out, monotonic in between.
+    int y = 48, centre = r.gpu.at(48, y)[0];
+    EXPECT_GT(centre, 100);
+    EXPECT_EQ(r.gpu.at(2, y)[0], 0);
+    int prev = centre;
+    for (int x = 48; x < 96; ++x) {
+        int v = r.gpu.at(x, y)[0];
+        EXPECT_LE(v, prev + 1) << "x " << x;
+        prev = v;
+    }
+}
+
+TEST_F(GlImages, NormalizedBlinnKeepsHighlightEnergyAsShininessGrows) {
+    // Plain Blinn's highlight gets smaller and no brighter as the exponent
+    // grows; the normalized one gets smaller and brighter.
+    auto peak = [](const Image& img) {
+        int best = 0;
+        for (std::size_t i = 0; i < img.pixels.size(); i += 3) best = std::max(best, int(img.pixels[i + 1]));
+        return best;
+    };
+    Scene scene = sphere_scene(LightType::Directional, 64, 32);
+    scene.objects[0].material.lighting.specular = glm::vec3(0.1f);
+    scene.objects[0].material.lighting.diffuse = glm::vec3(0.0f);
+    scene.ambient = glm::vec3(0.0f);
+    int plain[2], normalized[2];
+    float shininess[2] = {10.0f, 200.0f};
+    for (int i = 0; i < 2; ++i) {
+        scene.objects[0].material.lighting.shininess = shininess[i];
+        Rendered p = render_both(scene, {ShadingMode::Phong, TermSet::ADS, SpecularModel::Blinn, {}}, 96, 96);
+        Rendered n = render_both(scene, {ShadingMode::Phong, TermSet::ADS, SpecularModel::BlinnNormalized, {}}, 96, 96);
+        expect_matches_reference(n, test_name() + "_" + std::to_string(i));
+        plain[i] = peak(p.gpu);
+        normalized[i] = peak(n.gpu);
+    }
+    EXPECT_LE(plain[1], plain[0] + 1);
+    EXPECT_GT(normalized[1], normalized[0] * 3);
+}
+
+TEST_F(GlImages, SrgbPipelineDiffersFromLinearAsTheTransferCurveSays) {
+    // A grey ramp texture on a plane lit at exactly 1: the linear pipeline
+    // writes the texels as they are; the sRGB one decodes, lights, encodes,
+    // so with light 1 it also returns the texel, but half the light gives
+    // encode(0.5 * decode(t)), far brighter than the linear 0.5 * t.
+    Image ramp(16, 1, 4);
+    for (int x = 0; x < 16; ++x) {
+        std::uint8_t v = std::uint8_t(x * 17);
+        std::uint8_t* p = ramp.at(x, 0);
+        p[0] = p[1] = p[2] = v;
+        p[3] = 255;
+    }
+    std::filesystem::create_directories(LIGHTLAB_TEST_OUT);
+    std::string path = std::string(LIGHTLAB_TEST_OUT) + "/ramp.png";
+    write_png(ramp, path);
+    Scene scene = plane_scene(1);
+    scene.camera.eye = {0.0f, 2.5f, 0.01f};
+    scene.ambient = glm::vec3(0.5f);  // only ambient: exactly 0.5 * Ka everywhere
+    scene.objects[0].material.texture = path;
+    ViewSettings linear{ShadingMode::Phong, TermSet::A, SpecularModel::Phong, {}, Gamma::Linear};
+    ViewSettings srgb = linear;
+    srgb.gamma = Gamma::Srgb;
+    Rendered l = render_both(scene, linear, 96, 96), s = render_both(scene, srgb, 96, 96);
+    expect_matches_reference(l, test_name() + "_linear", kTextured);
+    expect_matches_reference(s, test_name() + "_srgb", kTextured);
+    // Every pixel darker in linear than in sRGB (same light, different curve).
+    int brighter = 0, compared = 0;
+    for (int x = 8; x < 88; ++x) {
+        compared++;
+        brighter += s.gpu.at(x, 48)[0] > l.gpu.at(x, 48)[0];
+    }
+    EXPECT_GE(brighter, compared - 8) << "all but the black end";
+
+    // Numbers: a uniform texel of 136 at half light. Linear: 0.5 * 136 = 68;
+    // sRGB: encode(0.5 * decode(136 / 255)) * 255 = 98.4.
+    Image grey(4, 4, 4);
+    for (std::size_t i = 0; i < grey.pixels.size(); i += 4)
+        grey.pixels[i] = grey.pixels[i + 1] = grey.pixels[i + 2] = 136, grey.pixels[i + 3] = 255;
+    std::string grey_path = std::string(LIGHTLAB_TEST_OUT) + "/grey136.png";
+    write_png(grey, grey_path);
+    scene.objects[0].material.texture = grey_path;
+    int lc = render_both(scene, linear, 32, 32).gpu.at(16, 16)[0];
+    int sc = render_both(scene, srgb, 32, 32).gpu.at(16, 16)[0];
+    RecordProperty("linear_centre", lc);
+    RecordProperty("srgb_centre", sc);
+    EXPECT_EQ(lc, 68);
+    EXPECT_NEAR(sc, 98, 1);
+}
+
+TEST_F(GlImages, TranslucentSurfacesBlendBackToFront) {
+    // Two translucent spheres, one behind the other, in front of an opaque
+    // plane: drawn after the plane, the far one first, depth writes off.
+    Scene scene = sphere_scene(LightType::Point, 32, 16);
+    scene.objects[0].material.lighting.opacity = 0.5f;
+    Object back = scene.objects[0];
+    back.transform.translate = {0.6f, 0.2f, -1.5f};
+    back.material.lighting.diffuse = {0.1f, 0.3f, 0.9f};
+    back.material.lighting.opacity = 0.6f;
+    Object wall;
+    wall.shape = ShapeKind::Plane;
+    wall.params.size = 8.0f;
+    wall.transform.translate = {0.0f, 0.0f, -3.0f};
+    wall.transform.rotate_axis = {1, 0, 0};
+    wall.transform.rotate_degrees = 90.0f;  // facing +z, the camera
+    wall.has_material = true;
+    wall.material.lighting.diffuse = {0.8f, 0.8f, 0.2f};
+    // Scene order: the near sphere first, so a renderer that did not sort would be wrong.
+    scene.objects.push_back(back);
+    scene.objects.push_back(wall);
+    ViewSettings v = ViewSettings::from_scene(scene);
+    Rendered r = render_both(scene, v, 96, 96);
+    // llvmpipe blends in 8-bit integer arithmetic with its own rounding (the
+    // reference quantizes source, alpha and destination the same way but
+    // rounds the products exactly): up to one level per blended layer.
+    expect_matches_reference(r, test_name(), {0.5, 3, 0.5});
+
+    // The near sphere's centre shows both what is behind it and itself.
+    Scene opaque = scene;
+    for (Object& o : opaque.objects) o.material.lighting.opacity = 1.0f;
+    Rendered o = render_both(opaque, v, 96, 96);
+    EXPECT_GT(diff_images(r.gpu, o.gpu, {}).mean, 5.0);
+
+}
+
+TEST_F(GlImages, UnlitEmissionIgnoresTheLights) {
+    Scene scene = sphere_scene(LightType::Point, 32, 16);
+    Material& m = scene.objects[0].material.lighting;
+    m.unlit = true;
+    m.emission = {0.2f, 0.5f, 1.0f};
+    Rendered r = render_both(scene, ViewSettings::from_scene(scene), 64, 64);
+    expect_matches_reference(r, test_name());
+    const std::uint8_t* centre = r.gpu.at(32, 32);
+    EXPECT_EQ(centre[0], 51);
+    EXPECT_EQ(centre[1], 128);
+    EXPECT_EQ(centre[2], 255);
 }

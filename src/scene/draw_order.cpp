@@ -1,0 +1,41 @@
+// Opaque first, then translucent back to front.
+#include "scene/draw_order.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace lightlab {
+
+glm::vec3 bounding_box_centre(const Mesh& mesh) {
+    if (mesh.vertices.empty()) return glm::vec3(0.0f);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (const Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    return (lo + hi) * 0.5f;
+}
+
+void draw_order(const Scene& scene, const std::vector<std::vector<glm::vec3>>& centres,
+                const std::vector<std::vector<float>>& opacity, std::vector<DrawItem>& out) {
+    out.clear();
+    for (int pass = 0; pass < 2; ++pass)  // opaque, then translucent
+        for (std::size_t o = 0; o < centres.size() && o < scene.objects.size(); ++o)
+            for (std::size_t p = 0; p < centres[o].size(); ++p) {
+                bool translucent = opacity[o][p] < 1.0f;
+                if (translucent != (pass == 1)) continue;
+                float distance = 0.0f;
+                if (translucent) {
+                    glm::vec3 c = glm::vec3(scene.objects[o].transform.world() * glm::vec4(centres[o][p], 1.0f));
+                    distance = glm::length(c - scene.camera.eye);
+                }
+                out.push_back({o, p, translucent, distance});
+            }
+    // Far to near; insertion sort: stable (ties keep scene order) and
+    // allocation-free, and translucent parts are few.
+    auto first = std::find_if(out.begin(), out.end(), [](const DrawItem& d) { return d.translucent; });
+    for (auto it = first; it != out.end(); ++it)
+        for (auto j = it; j != first && (j - 1)->distance < j->distance; --j) std::iter_swap(j, j - 1);
+}
+
+}  // namespace lightlab
