@@ -43,6 +43,7 @@ add_library(lightlab_core STATIC
   src/scene/scene_file.cpp
   src/scene/geometry.cpp
   src/scene/draw_order.cpp
+  src/scene/animation.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp

@@ -3,6 +3,7 @@
 
 #include "app/data_dir.hpp"
 #include "app/render_job.hpp"
+#include "scene/animation.hpp"
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
 #include "scene/geometry.hpp"
@@ -38,7 +39,7 @@ Scene load_scene(const RunConfig& cfg) {
 }
 
 int run_headless(const RunConfig& cfg) {
-    Scene scene = load_scene(cfg);
+    Scene scene = posed(load_scene(cfg), 0.0);  // still images show the scene at t = 0
     HeadlessContext context;
     Renderer renderer(shader_dir());
     for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <span>
+#include <string>
 
 namespace lightlab {
 
@@ -27,6 +28,9 @@ struct Light {
     float inner_cone_degrees = 15.0f;        // spot: full strength inside this half-angle
     float outer_cone_degrees = 25.0f;        // spot: nothing outside; smooth in between
     bool enabled = true;
+    // Name of a scene object this light moves with (the lightsaber's blade):
+    // `position` and `direction` are then in that object's space. Empty: world.
+    std::string follow;
 };
 
 struct Material {

@@ -58,8 +58,15 @@ struct SceneMaterial {
     std::string texture;  // as written in the scene file; empty means white
 };
 
+// An object turning about its own origin (its translate point) over time.
+struct Spin {
+    glm::vec3 axis{0.0f, 1.0f, 0.0f};
+    float degrees_per_second = 0.0f;  // 0: still
+};
+
 struct Object {
-    std::string name;  // optional, shown in the UI
+    std::string name;  // optional, shown in the UI; lights can follow it by name
+    Spin spin;
     ShapeKind shape = ShapeKind::Sphere;
     ShapeParams params;
     Transform transform;

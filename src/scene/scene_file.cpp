@@ -491,7 +491,7 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
                  {"type", "position", "direction", "diffuse", "specular", "attenuation", "inner_cone",
-                  "outer_cone", "enabled"});
+                  "outer_cone", "enabled", "follow"});
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
@@ -525,6 +525,7 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
              "expected inner_cone < outer_cone, got " + float_text(l.inner_cone_degrees) + " and " +
                  float_text(l.outer_cone_degrees));
     if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
+    if (auto* x = find(o, "follow")) l.follow = read_string(*x, child(path, "follow"));
     return l;
 }
 
@@ -602,7 +603,7 @@ Object read_object(const json& v, const std::string& path, Warnings& warnings) {
 
     auto own_keys = shape_param_keys(obj.shape);
     warn_unknown(o, path, warnings,
-                 {"name", "shape", "mesh", "translate", "rotate", "scale", "material"}, own_keys);
+                 {"name", "shape", "mesh", "translate", "rotate", "scale", "material", "spin"}, own_keys);
     // A parameter of another shape was warned about above and is not read.
     auto param = [&](std::string_view key) -> const json* {
         return std::find(own_keys.begin(), own_keys.end(), key) != own_keys.end() ? find(o, key)
@@ -632,6 +633,14 @@ Object read_object(const json& v, const std::string& path, Warnings& warnings) {
     }
 
     obj.transform = read_transform(o, path, warnings);
+    if (auto* x = find(o, "spin")) {
+        std::string p = child(path, "spin");
+        const json& r = expect_object(*x, p);
+        warn_unknown(r, p, warnings, {"axis", "degrees_per_second"});
+        if (auto* a = find(r, "axis")) obj.spin.axis = read_direction(*a, child(p, "axis"));
+        if (auto* d = find(r, "degrees_per_second"))
+            obj.spin.degrees_per_second = read_float(*d, child(p, "degrees_per_second"), "a number");
+    }
     if (auto* x = find(o, "material")) {
         obj.has_material = true;
         obj.material = read_material(*x, child(path, "material"), warnings);
@@ -663,6 +672,13 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (auto* x = find(root, "specular_model"))
         scene.specular_model = read_choice(*x, "specular_model", specular_names);
     if (auto* x = find(root, "gamma")) scene.gamma = read_choice(*x, "gamma", gamma_names);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const std::string& name = scene.lights[i].follow;
+        if (name.empty()) continue;
+        bool found = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                 [&](const Object& o) { return o.name == name; });
+        if (!found) fail(child(index("lights", i), "follow"), "no object is named " + got(json(name)));
+    }
     return scene;
 }
 
@@ -713,6 +729,7 @@ ordered_json light_json(const Light& l) {
     j["inner_cone"] = number(l.inner_cone_degrees);
     j["outer_cone"] = number(l.outer_cone_degrees);
     j["enabled"] = l.enabled;
+    if (!l.follow.empty()) j["follow"] = l.follow;
     return j;
 }
 
@@ -750,6 +767,8 @@ ordered_json object_json(const Object& o) {
     j["translate"] = vec(o.transform.translate);
     j["rotate"] = {{"axis", vec(o.transform.rotate_axis)}, {"degrees", number(o.transform.rotate_degrees)}};
     j["scale"] = vec(o.transform.scale);
+    if (o.spin.degrees_per_second != 0.0f)
+        j["spin"] = {{"axis", vec(o.spin.axis)}, {"degrees_per_second", number(o.spin.degrees_per_second)}};
     // Absent material means "the mesh's own", so it is written only when set.
     if (o.has_material) {
         const Material& m = o.material.lighting;

@@ -100,6 +100,7 @@ void expect_same(const Light& a, const Light& b) {
     EXPECT_EQ(a.inner_cone_degrees, b.inner_cone_degrees);
     EXPECT_EQ(a.outer_cone_degrees, b.outer_cone_degrees);
     EXPECT_EQ(a.enabled, b.enabled);
+    EXPECT_EQ(a.follow, b.follow);
 }
 
 void expect_same(const Object& a, const Object& b) {
@@ -118,6 +119,8 @@ void expect_same(const Object& a, const Object& b) {
     EXPECT_EQ(a.transform.rotate_axis, b.transform.rotate_axis);
     EXPECT_EQ(a.transform.rotate_degrees, b.transform.rotate_degrees);
     EXPECT_EQ(a.transform.scale, b.transform.scale);
+    EXPECT_EQ(a.spin.axis, b.spin.axis);
+    EXPECT_EQ(a.spin.degrees_per_second, b.spin.degrees_per_second);
     EXPECT_EQ(a.has_material, b.has_material);
     EXPECT_EQ(a.material.lighting.ambient, b.material.lighting.ambient);
     EXPECT_EQ(a.material.lighting.diffuse, b.material.lighting.diffuse);
@@ -1035,6 +1038,17 @@ TEST(SceneFileBeyond, NewKeysRoundTrip) {
         "lights": [{"type": "spot", "inner_cone": 12.5, "outer_cone": 33}],
         "objects": [{"shape": "cube", "material": {"emission": [1, 0, 0], "unlit": true, "opacity": 0.25}}]})").scene;
     expect_same(parse(scene_to_json(s)).scene, s);
+}
+
+TEST(SceneFileBeyond, SpinAndFollow) {
+    Scene s = parse(R"({"objects": [{"name": "blade", "shape": "sphere", "spin": {"axis": [0, 0, 1], "degrees_per_second": 45}}],
+                        "lights": [{"follow": "blade", "position": [0, 1, 0]}]})").scene;
+    EXPECT_EQ(s.objects[0].spin.degrees_per_second, 45.0f);
+    EXPECT_EQ(s.objects[0].spin.axis, glm::vec3(0, 0, 1));
+    EXPECT_EQ(s.lights[0].follow, "blade");
+    expect_same(parse(scene_to_json(s)).scene, s);
+    EXPECT_EQ(error_of(R"({"lights": [{"follow": "hilt"}]})"),
+              R"(scene.json: lights[0].follow: no object is named "hilt")");
 }
 
 }  // namespace lightlab
