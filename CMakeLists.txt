@@ -45,6 +45,8 @@ add_library(lightlab_core STATIC
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp
+  src/ui/probe.cpp
+  src/ui/strings.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")

@@ -2,6 +2,7 @@
 // Keep in sync with shaders/lighting.glsl: same names, same order, same gates.
 #include "lighting/lighting.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lightlab {
@@ -68,6 +69,21 @@ vec3 shade(const LightingInputs& in, const Material& material, const vec3& posit
         color += c.diffuse + c.specular;
     }
     return color;
+}
+
+vec3 shade_view(const LightingInputs& in, DebugView view, const Material& material, const vec3& position_world,
+                const vec3& normal, const vec3& eye_world) {
+    if (view == DebugView::Shaded) return shade(in, material, position_world, normal, eye_world);
+    if (view == DebugView::Normal) return normal * 0.5f + 0.5f;  // [-1, 1] -> [0, 1]
+    vec3 to_eye = normalize(eye_world - position_world);
+    float strongest = 0.0f;  // several lights: the one that contributes the most of this factor
+    for (const Light& light : in.lights) {
+        if (!light.enabled) continue;
+        LightContribution c = light_contribution(light, material, position_world, normal, to_eye, TermSet::ADS,
+                                                 in.specular_model, in.pitfalls);
+        strongest = std::max(strongest, view == DebugView::Di ? c.di : c.si);
+    }
+    return vec3(strongest);
 }
 
 }  // namespace lightlab

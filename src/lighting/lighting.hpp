@@ -13,6 +13,9 @@ enum class LightType { Point, Directional };
 enum class ShadingMode { Flat, Gouraud, Phong };
 enum class TermSet { A, AD, ADS };  // the sheet's table columns
 enum class SpecularModel { Phong, Blinn };
+// What a view shows: the lit picture, or a false-colour view of one factor
+// of the equation (the shaders' `debug_view` uniform has these values).
+enum class DebugView { Shaded = 0, Di = 1, Si = 2, Normal = 3 };
 
 struct Light {
     LightType type = LightType::Point;
@@ -76,5 +79,16 @@ LightContribution light_contribution(const Light& light, const Material& materia
 // before the texture: the sheet's `(ambient + diffuse + specular)`.
 glm::vec3 shade(const LightingInputs& in, const Material& material, const glm::vec3& position_world,
                 const glm::vec3& normal, const glm::vec3& eye_world);
+
+// What one evaluation of the equation shows in `view`:
+// - Shaded: shade().
+// - Di, Si: grey, the largest di (or si) over the enabled lights, as
+//   light_contribution() computes them with all three terms on (whatever
+//   in.terms says), before attenuation and colours: the factor itself,
+//   1 = white. No enabled light: black.
+// - Normal: the normal as a colour, n * 0.5 + 0.5 (not clamped here).
+// Mirrors shade_view() in shaders/lighting.glsl.
+glm::vec3 shade_view(const LightingInputs& in, DebugView view, const Material& material,
+                     const glm::vec3& position_world, const glm::vec3& normal, const glm::vec3& eye_world);
 
 }  // namespace lightlab

@@ -13,38 +13,23 @@ namespace lightlab {
 
 namespace {
 
-// A vertex after the vertex stage: clip position plus everything interpolated.
-struct ClipVertex {
-    glm::vec4 clip;
-    glm::vec3 position_world;
-    glm::vec3 normal;   // world, as the vertex shader outputs it (not unit)
-    glm::vec2 uv;
-    glm::vec3 gouraud;  // lit colour (Gouraud only)
-};
-
-ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
-    return {glm::mix(a.clip, b.clip, t), glm::mix(a.position_world, b.position_world, t),
-            glm::mix(a.normal, b.normal, t), glm::mix(a.uv, b.uv, t), glm::mix(a.gouraud, b.gouraud, t)};
+RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
+    return {glm::mix(a.clip, b.clip, t),       glm::mix(a.position_world, b.position_world, t),
+            glm::mix(a.normal, b.normal, t),   glm::mix(a.uv, b.uv, t),
+            glm::mix(a.gouraud, b.gouraud, t), glm::mix(a.corner, b.corner, t)};
 }
 
 // Sutherland-Hodgman against one clip plane dot(plane, clip) >= 0.
-std::vector<ClipVertex> clip_polygon(const std::vector<ClipVertex>& in, const glm::vec4& plane) {
-    std::vector<ClipVertex> out;
+std::vector<RasterVertex> clip_polygon(const std::vector<RasterVertex>& in, const glm::vec4& plane) {
+    std::vector<RasterVertex> out;
     for (std::size_t i = 0; i < in.size(); ++i) {
-        const ClipVertex& a = in[i];
-        const ClipVertex& b = in[(i + 1) % in.size()];
+        const RasterVertex& a = in[i];
+        const RasterVertex& b = in[(i + 1) % in.size()];
         float da = glm::dot(plane, a.clip), db = glm::dot(plane, b.clip);
         if (da >= 0) out.push_back(a);
         if ((da >= 0) != (db >= 0)) out.push_back(lerp(a, b, da / (da - db)));
     }
     return out;
-}
-
-// Mirrors normal_to_world() in shaders/transform.glsl.
-glm::vec3 normal_to_world(const glm::mat4& world, const glm::mat4& world_it, const glm::vec3& n,
-                          const Pitfalls& pitfalls) {
-    const glm::mat4& m = pitfalls.normal_with_world ? world : world_it;
-    return glm::vec3(m * glm::vec4(n, pitfalls.normal_w1 ? 1.0f : 0.0f));
 }
 
 class TextureCache {
@@ -80,75 +65,89 @@ Image ReferenceImage::to_image() const {
     return img;
 }
 
-ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
-                                const ViewSettings& view, const ReferenceOptions& options) {
-    const int W = options.width, H = options.height;
-    ReferenceImage out;
-    out.width = W;
-    out.height = H;
-    out.color.assign(std::size_t(W) * H, scene.background);
-    out.covered.assign(std::size_t(W) * H, 0);
-    out.ambiguous.assign(std::size_t(W) * H, 0);
-    out.triangle.assign(std::size_t(W) * H, -1);
-    int triangle_base = 0;  // global index of the current part's first triangle
-    std::vector<float> depth(std::size_t(W) * H, 1.0f);  // glClearDepth(1), GL_LESS
+glm::vec3 normal_to_world(const glm::mat4& world, const glm::mat4& world_it, const glm::vec3& n,
+                          const Pitfalls& pitfalls) {
+    const glm::mat4& m = pitfalls.normal_with_world ? world : world_it;
+    return glm::vec3(m * glm::vec4(n, pitfalls.normal_w1 ? 1.0f : 0.0f));
+}
 
+LightingInputs lighting_inputs(const Scene& scene, const ViewSettings& view) {
     LightingInputs in;
     in.ambient_light = scene.ambient;
     in.lights = scene.lights;
     in.terms = view.terms;
     in.specular_model = view.specular_model;
     in.pitfalls = view.pitfalls;
+    return in;
+}
+
+void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, const ViewSettings& view,
+               const ReferenceOptions& options, const PixelRegion& region,
+               const std::function<void(const Fragment&)>& on_fragment, std::vector<std::uint8_t>* ambiguous) {
+    const int W = options.width, H = options.height;
+    const int rx0 = std::max(0, region.x0), ry0 = std::max(0, region.y0);
+    const int rx1 = std::min(W - 1, region.x1 < 0 ? W - 1 : region.x1);
+    const int ry1 = std::min(H - 1, region.y1 < 0 ? H - 1 : region.y1);
+    if (rx0 > rx1 || ry0 > ry1) return;
+    const int RW = rx1 - rx0 + 1;
+    std::vector<float> depth(std::size_t(RW) * (ry1 - ry0 + 1), 1.0f);  // glClearDepth(1), GL_LESS
+    int triangle_base = 0;  // global index of the current part's first triangle
+
+    const LightingInputs in = lighting_inputs(scene, view);
+    const DebugView dv = view.debug_view;
     const glm::vec3 eye = scene.camera.eye;
     const glm::mat4 view_proj = scene.camera.projection(float(W) / float(H)) * scene.camera.view();
     TextureCache textures;
+    Fragment f;  // reused: filled field by field for each fragment
 
     for (std::size_t oi = 0; oi < scene.objects.size() && oi < geometry.size(); ++oi) {
         const glm::mat4 world = scene.objects[oi].transform.world();
         const glm::mat4 world_it = normal_matrix(world);
         const glm::mat4 mvp = view_proj * world;
-        for (const Part& part : geometry[oi].parts) {
+        for (std::size_t pi = 0; pi < geometry[oi].parts.size(); ++pi) {
+            const Part& part = geometry[oi].parts[pi];
             const Image& tex = textures.get(part.texture);
             const Material& mat = part.material;
 
             // --- Vertex stage ---
-            std::vector<ClipVertex> verts(part.mesh.vertices.size());
+            std::vector<RasterVertex> verts(part.mesh.vertices.size());
             for (std::size_t v = 0; v < verts.size(); ++v) {
                 const Vertex& src = part.mesh.vertices[v];
-                ClipVertex& cv = verts[v];
+                RasterVertex& cv = verts[v];
                 cv.clip = mvp * glm::vec4(src.position, 1.0f);
                 cv.position_world = glm::vec3(world * glm::vec4(src.position, 1.0f));
                 cv.normal = normal_to_world(world, world_it, src.normal, view.pitfalls);
                 cv.uv = src.uv;
                 if (view.shading == ShadingMode::Gouraud) {
                     glm::vec3 n = view.pitfalls.no_renormalize ? cv.normal : glm::normalize(cv.normal);
-                    cv.gouraud = shade(in, mat, cv.position_world, n, eye);
+                    cv.gouraud = shade_view(in, dv, mat, cv.position_world, n, eye);
                 }
             }
 
             for (std::size_t t = 0; t + 2 < part.mesh.indices.size(); t += 3) {
-                const ClipVertex& v0 = verts[part.mesh.indices[t]];
-                const ClipVertex& v1 = verts[part.mesh.indices[t + 1]];
-                const ClipVertex& v2 = verts[part.mesh.indices[t + 2]];
+                std::array<RasterVertex, 3> corners{verts[part.mesh.indices[t]], verts[part.mesh.indices[t + 1]],
+                                                    verts[part.mesh.indices[t + 2]]};
+                for (int i = 0; i < 3; ++i) corners[i].corner = glm::vec3(i == 0, i == 1, i == 2);
+                const RasterVertex &v0 = corners[0], &v1 = corners[1], &v2 = corners[2];
 
                 // --- Flat: the geometry stage's one colour per triangle ---
-                glm::vec3 flat_color(0.0f);
+                glm::vec3 flat_color(0.0f), face_normal(0.0f), face_centre(0.0f);
                 if (view.shading == ShadingMode::Flat) {
-                    glm::vec3 face_normal = glm::normalize(glm::cross(v1.position_world - v0.position_world,
-                                                                      v2.position_world - v0.position_world));
-                    glm::vec3 centroid = (v0.position_world + v1.position_world + v2.position_world) / 3.0f;
-                    flat_color = shade(in, mat, centroid, face_normal, eye);
+                    face_normal = glm::normalize(
+                        glm::cross(v1.position_world - v0.position_world, v2.position_world - v0.position_world));
+                    face_centre = (v0.position_world + v1.position_world + v2.position_world) / 3.0f;
+                    flat_color = shade_view(in, dv, mat, face_centre, face_normal, eye);
                 }
 
                 // --- Clipping against near and far (z = -w, z = w) ---
-                std::vector<ClipVertex> poly{v0, v1, v2};
+                std::vector<RasterVertex> poly{v0, v1, v2};
                 poly = clip_polygon(poly, {0, 0, 1, 1});
                 if (poly.size() >= 3) poly = clip_polygon(poly, {0, 0, -1, 1});
                 if (poly.size() < 3) continue;
 
                 // --- Rasterization: fan of the clipped polygon ---
                 for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
-                    std::array<const ClipVertex*, 3> tri{&poly[0], &poly[k], &poly[k + 1]};
+                    std::array<const RasterVertex*, 3> tri{&poly[0], &poly[k], &poly[k + 1]};
                     std::array<glm::vec3, 3> s;  // window x, y (GL: y up), z in [0, 1]
                     for (int i = 0; i < 3; ++i) {
                         glm::vec3 ndc = glm::vec3(tri[i]->clip) / tri[i]->clip.w;
@@ -163,10 +162,10 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
                     std::array<float, 3> edge_len{glm::length(glm::vec2(s[2] - s[1])),
                                                   glm::length(glm::vec2(s[0] - s[2])),
                                                   glm::length(glm::vec2(s[1] - s[0]))};
-                    int x0 = std::max(0, int(std::floor(std::min({s[0].x, s[1].x, s[2].x}) - 1)));
-                    int x1 = std::min(W - 1, int(std::ceil(std::max({s[0].x, s[1].x, s[2].x}) + 1)));
-                    int y0 = std::max(0, int(std::floor(std::min({s[0].y, s[1].y, s[2].y}) - 1)));
-                    int y1 = std::min(H - 1, int(std::ceil(std::max({s[0].y, s[1].y, s[2].y}) + 1)));
+                    int x0 = std::max(rx0, int(std::floor(std::min({s[0].x, s[1].x, s[2].x}) - 1)));
+                    int x1 = std::min(rx1, int(std::ceil(std::max({s[0].x, s[1].x, s[2].x}) + 1)));
+                    int y0 = std::max(ry0, int(std::floor(std::min({s[0].y, s[1].y, s[2].y}) - 1)));
+                    int y1 = std::min(ry1, int(std::ceil(std::max({s[0].y, s[1].y, s[2].y}) + 1)));
                     for (int y = y0; y <= y1; ++y)
                         for (int x = x0; x <= x1; ++x) {
                             float px = x + 0.5f, py = y + 0.5f;  // pixel centre
@@ -176,14 +175,15 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
                             float e2 = edge(0, 1, px, py) * sign;
                             float d0 = e0 / edge_len[0], d1 = e1 / edge_len[1], d2 = e2 / edge_len[2];
                             float dmin = std::min({d0, d1, d2});
-                            std::size_t idx = std::size_t(H - 1 - y) * W + x;  // top row first
-                            if (dmin > -options.edge_margin && dmin < options.edge_margin) out.ambiguous[idx] = 1;
+                            if (ambiguous && dmin > -options.edge_margin && dmin < options.edge_margin)
+                                (*ambiguous)[std::size_t(H - 1 - y) * W + x] = 1;  // top row first
                             if (e0 < 0 || e1 < 0 || e2 < 0) continue;
                             if (e0 == 0 && e1 == 0 && e2 == 0) continue;
                             float sum = e0 + e1 + e2;
                             float b0 = e0 / sum, b1 = e1 / sum, b2 = e2 / sum;
                             float z = b0 * s[0].z + b1 * s[1].z + b2 * s[2].z;  // depth is screen-linear
-                            if (!(z < depth[idx])) continue;
+                            float& stored = depth[std::size_t(y - ry0) * RW + (x - rx0)];
+                            if (!(z < stored)) continue;
 
                             // --- Perspective-correct interpolation ---
                             float q0 = b0 / tri[0]->clip.w, q1 = b1 / tri[1]->clip.w, q2 = b2 / tri[2]->clip.w;
@@ -191,33 +191,68 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeom
                             q0 /= qs;
                             q1 /= qs;
                             q2 /= qs;
-                            auto interp = [&](auto ClipVertex::*field) {
+                            auto interp = [&](auto RasterVertex::*field) {
                                 return tri[0]->*field * q0 + tri[1]->*field * q1 + tri[2]->*field * q2;
                             };
-                            glm::vec2 uv = interp(&ClipVertex::uv);
+                            RasterVertex& at = f.interpolated;
+                            at.clip = interp(&RasterVertex::clip);
+                            at.position_world = interp(&RasterVertex::position_world);
+                            at.normal = interp(&RasterVertex::normal);
+                            at.uv = interp(&RasterVertex::uv);
+                            at.gouraud = interp(&RasterVertex::gouraud);
+                            at.corner = interp(&RasterVertex::corner);
 
                             // --- Fragment stage ---
-                            glm::vec3 lit;
                             if (view.shading == ShadingMode::Flat) {
-                                lit = flat_color;
+                                f.lit = flat_color;
                             } else if (view.shading == ShadingMode::Gouraud) {
-                                lit = interp(&ClipVertex::gouraud);
+                                f.lit = at.gouraud;
                             } else {
-                                glm::vec3 n = interp(&ClipVertex::normal);
+                                glm::vec3 n = at.normal;
                                 if (!view.pitfalls.no_renormalize) n = glm::normalize(n);
-                                lit = shade(in, mat, interp(&ClipVertex::position_world), n, eye);
+                                f.lit = shade_view(in, dv, mat, at.position_world, n, eye);
                             }
-                            glm::vec3 texel = glm::vec3(sample_bilinear_repeat(tex, uv));
-                            depth[idx] = z;
-                            out.covered[idx] = 1;
-                            out.triangle[idx] = triangle_base + int(t / 3);
-                            out.color[idx] = glm::clamp(lit * texel, 0.0f, 1.0f);
+                            // The false-colour views show the factor alone, untextured.
+                            f.texel = dv == DebugView::Shaded ? glm::vec3(sample_bilinear_repeat(tex, at.uv))
+                                                              : glm::vec3(1.0f);
+                            f.color = glm::clamp(f.lit * f.texel, 0.0f, 1.0f);
+                            stored = z;
+                            f.x = x;
+                            f.y = y;
+                            f.depth = z;
+                            f.object = oi;
+                            f.part = pi;
+                            f.triangle = int(t / 3);
+                            f.triangle_global = triangle_base + int(t / 3);
+                            f.corners = corners;
+                            f.weights = at.corner;
+                            f.face_normal = face_normal;
+                            f.face_centre = face_centre;
+                            on_fragment(f);
                         }
                 }
             }
             triangle_base += int(part.mesh.indices.size() / 3);
         }
     }
+}
+
+ReferenceImage render_reference(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
+                                const ViewSettings& view, const ReferenceOptions& options) {
+    const int W = options.width, H = options.height;
+    ReferenceImage out;
+    out.width = W;
+    out.height = H;
+    out.color.assign(std::size_t(W) * H, scene.background);
+    out.covered.assign(std::size_t(W) * H, 0);
+    out.ambiguous.assign(std::size_t(W) * H, 0);
+    out.triangle.assign(std::size_t(W) * H, -1);
+    rasterize(scene, geometry, view, options, {}, [&](const Fragment& f) {
+        std::size_t idx = std::size_t(H - 1 - f.y) * W + f.x;  // top row first
+        out.covered[idx] = 1;
+        out.triangle[idx] = f.triangle_global;
+        out.color[idx] = f.color;  // a later fragment passed the depth test: it wins
+    }, &out.ambiguous);
     return out;
 }
 

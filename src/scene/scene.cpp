@@ -63,6 +63,16 @@ const char* to_string(LightType t) {
     return "?";
 }
 
+const char* to_string(DebugView v) {
+    switch (v) {
+        case DebugView::Shaded: return "shaded";
+        case DebugView::Di: return "di";
+        case DebugView::Si: return "si";
+        case DebugView::Normal: return "normal";
+    }
+    return "?";
+}
+
 const char* to_string(ShapeKind k) {
     switch (k) {
         case ShapeKind::Plane: return "plane";

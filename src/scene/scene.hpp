@@ -92,8 +92,9 @@ struct ViewSettings {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    DebugView debug_view = DebugView::Shaded;  // the false-colour views of di, si and n
 
-    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}}; }
+    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded}; }
 };
 
 const char* to_string(ShadingMode m);
@@ -101,5 +102,6 @@ const char* to_string(TermSet t);
 const char* to_string(SpecularModel s);
 const char* to_string(LightType t);
 const char* to_string(ShapeKind k);
+const char* to_string(DebugView v);  // "shaded", "di", "si", "normal"
 
 }  // namespace lightlab

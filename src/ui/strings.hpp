@@ -1,0 +1,237 @@
+// The UI's words in English and Hungarian (the course's language; the
+// Hungarian terms are the lab sheet's glossary, ../shared/mission/
+// lab-sheet-en.md). One list below gives each string's id and both texts, so
+// no id can lack a translation; tr() picks the current language. Pure C++:
+// the font that can show the Hungarian letters is in ui/ui_font.hpp.
+#pragma once
+
+#include "lighting/lighting.hpp"
+#include "scene/scene.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace lightlab {
+
+// X(id, English, Hungarian), UTF-8.
+#define LIGHTLAB_STRINGS(X)                                                                                     \
+    /* --- panels and sections --- */                                                                           \
+    X(AppTitle, "LightLab", "LightLab – fénylabor")                                                              \
+    X(PanelLab, "Lab", "Labor")                                                                                  \
+    X(PanelScene, "Scene", "Színtér")                                                                            \
+    X(PanelObjects, "Objects", "Objektumok")                                                                     \
+    X(PanelLights, "Lights", "Fényforrások")                                                                     \
+    X(PanelMaterial, "Material properties", "Anyagjellemzők")                                                    \
+    X(PanelCamera, "Camera", "Kamera")                                                                           \
+    X(PanelView, "View", "Nézet")                                                                                \
+    X(PanelComparison, "Comparison", "Összehasonlítás")                                                          \
+    X(PanelPitfalls, "Classic mistakes", "Klasszikus hibák")                                                     \
+    X(PanelProbe, "Pixel probe", "Pixelszonda")                                                                  \
+    X(PanelOverlays, "Overlays", "Segédrajzok")                                                                  \
+    X(PanelShaders, "Shaders", "Árnyalók")                                                                       \
+    X(PanelSettings, "Settings", "Beállítások")                                                                  \
+    X(PanelMessages, "Messages", "Üzenetek")                                                                     \
+    /* --- light model: shading modes, terms, specular models --- */                                           \
+    X(LightModel, "Light model", "Fénymodell")                                                                   \
+    X(Shading, "Shading", "Árnyalás")                                                                            \
+    X(ShadingFlat, "Flat", "Konstans (flat)")                                                                    \
+    X(ShadingGouraud, "Gouraud", "Gouraud-árnyalás")                                                             \
+    X(ShadingPhong, "Phong", "Phong-árnyalás")                                                                   \
+    X(Terms, "Terms", "Tagok")                                                                                   \
+    X(TermsA, "Ambient", "Ambiens")                                                                              \
+    X(TermsAD, "Ambient + diffuse", "Ambiens + diffúz")                                                          \
+    X(TermsADS, "Ambient + diffuse + specular", "Ambiens + diffúz + spekuláris")                                 \
+    X(SpecularModel, "Specular model", "Spekuláris modell")                                                      \
+    X(SpecularPhong, "Phong (mirror direction r)", "Phong (r tükörirány)")                                       \
+    X(SpecularBlinn, "Blinn (half vector h)", "Blinn (h felezővektor)")                                          \
+    X(SceneAmbient, "Ambient light (La)", "Ambiens fény (La)")                                                   \
+    X(Background, "Background", "Háttér")                                                                        \
+    /* --- lights --- */                                                                                        \
+    X(Light, "Light", "Fényforrás")                                                                              \
+    X(PointLight, "Point light", "Pont fényforrás")                                                              \
+    X(DirectionalLight, "Directional light", "Irány fényforrás")                                                 \
+    X(AddPointLight, "Add point light", "Pont fényforrás hozzáadása")                                            \
+    X(AddDirectionalLight, "Add directional light", "Irány fényforrás hozzáadása")                               \
+    X(RemoveLight, "Remove light", "Fényforrás törlése")                                                         \
+    X(LightOn, "On", "Bekapcsolva")                                                                              \
+    X(LightPosition, "Position", "Pozíció")                                                                      \
+    X(LightDirection, "Direction (the way the light travels)", "Irány (amerre a fény halad)")                    \
+    X(LightDiffuse, "Diffuse light (Ld)", "Diffúz fény (Ld)")                                                    \
+    X(LightSpecular, "Specular light (Ls)", "Spekuláris fény (Ls)")                                              \
+    X(LightIntensity, "Light intensity", "Fényintenzitás")                                                       \
+    X(Attenuation, "Attenuation (constant, linear, quadratic)", "Gyengülés (konstans, lineáris, négyzetes)")     \
+    X(LightAnimate, "Move on a circle", "Körpályán mozog")                                                       \
+    X(LightAnimateRadius, "Circle radius", "Kör sugara")                                                         \
+    X(LightAnimateSpeed, "Speed", "Sebesség")                                                                    \
+    /* --- objects --- */                                                                                       \
+    X(Object, "Object", "Objektum")                                                                              \
+    X(ObjectName, "Name", "Név")                                                                                 \
+    X(AddObject, "Add object", "Objektum hozzáadása")                                                            \
+    X(RemoveObject, "Remove object", "Objektum törlése")                                                         \
+    X(ShapePlane, "Plane", "Sík")                                                                                \
+    X(ShapeSphere, "Sphere", "Gömb")                                                                             \
+    X(ShapeTorus, "Torus", "Tórusz")                                                                             \
+    X(ShapeCube, "Cube", "Kocka")                                                                                \
+    X(ShapeTeapot, "Teapot", "Teáskanna")                                                                        \
+    X(ShapeMesh, "Model file", "Modellfájl")                                                                     \
+    X(ModelPath, "Model file path", "Modellfájl elérési útja")                                                   \
+    X(Transform, "Transform", "Transzformáció")                                                                  \
+    X(Translate, "Translate", "Eltolás")                                                                         \
+    X(RotateAxis, "Rotation axis", "Forgatási tengely")                                                          \
+    X(RotateDegrees, "Rotation (degrees)", "Forgatás (fok)")                                                     \
+    X(Scale, "Scale", "Skálázás")                                                                                \
+    X(WorldMatrix, "World matrix", "Világ-mátrix")                                                               \
+    X(InverseTranspose, "Inverse transpose", "Inverz transzponált")                                              \
+    X(Tessellation, "Tessellation", "Tesszelláció")                                                              \
+    X(Slices, "Slices", "Szeletek")                                                                              \
+    X(Stacks, "Stacks", "Rétegek")                                                                               \
+    X(Subdivisions, "Subdivisions", "Felosztás")                                                                 \
+    X(Size, "Size", "Méret")                                                                                     \
+    X(Radius, "Radius", "Sugár")                                                                                 \
+    X(MajorRadius, "Ring radius", "Gyűrű sugara")                                                                \
+    X(MinorRadius, "Tube radius", "Cső sugara")                                                                  \
+    /* --- material --- */                                                                                      \
+    X(Material, "Material", "Anyag")                                                                             \
+    X(MaterialAmbient, "Ambient (Ka)", "Ambiens (Ka)")                                                           \
+    X(MaterialDiffuse, "Diffuse (Kd)", "Diffúz (Kd)")                                                            \
+    X(MaterialSpecular, "Specular (Ks)", "Spekuláris (Ks)")                                                      \
+    X(Shininess, "Shininess (specular power)", "Fényesség (spekuláris hatvány)")                                 \
+    X(Texture, "Texture", "Textúra")                                                                             \
+    X(TextureOn, "Use the texture", "Textúra használata")                                                        \
+    X(TexturePath, "Texture file", "Textúrafájl")                                                                \
+    /* --- camera and views --- */                                                                              \
+    X(Camera, "Camera", "Kamera")                                                                                \
+    X(CameraOrbit, "Orbit camera", "Keringő kamera")                                                             \
+    X(CameraFly, "Fly camera", "Repülő kamera")                                                                  \
+    X(CameraAutoOrbit, "Auto-orbit", "Automatikus körözés")                                                      \
+    X(CameraReset, "Reset camera (Home)", "Kamera alaphelyzetbe (Home)")                                         \
+    X(CameraFrame, "Frame selection (F)", "Kijelölés a képbe (F)")                                               \
+    X(FieldOfView, "Field of view (degrees)", "Látószög (fok)")                                                  \
+    X(View, "View", "Nézet")                                                                                     \
+    X(ViewSingle, "Single view", "Egy nézet")                                                                    \
+    X(ViewGrid, "3x3 comparison grid (G)", "3x3-as összehasonlító rács (G)")                                     \
+    X(ViewRow, "Flat / Gouraud / Phong row", "Konstans / Gouraud / Phong sor")                                   \
+    /* --- pitfalls --- */                                                                                      \
+    X(PitfallNormalWithWorld, "Normals by the world matrix, not its inverse transpose",                          \
+      "Normálvektor a világ-mátrixszal, nem az inverz transzponálttal")                                          \
+    X(PitfallNormalW1, "Normal's homogeneous coordinate left at 1",                                              \
+      "A normálvektor homogén koordinátája 1 maradt")                                                            \
+    X(PitfallNoRenormalize, "Interpolated normals not re-normalized",                                            \
+      "Az interpolált normálvektor nincs újranormálva")                                                          \
+    X(PitfallSpecularWithoutGate, "Specular without the di > 0 gate", "Spekuláris a di > 0 feltétel nélkül")     \
+    /* --- overlays and false-colour views --- */                                                               \
+    X(VertexNormals, "Vertex normals", "Csúcsnormálisok")                                                        \
+    X(FaceNormals, "Face normals", "Lapnormálisok")                                                              \
+    X(NormalLength, "Normal length", "Normálvektorok hossza")                                                    \
+    X(Wireframe, "Wireframe (F1)", "Drótváz (F1)")                                                               \
+    X(LightMarkers, "Lights in the scene", "Fényforrások a színtérben")                                          \
+    X(ProbeArrows, "Probe vectors as arrows", "A szonda vektorai nyilakként")                                    \
+    X(ArrowLength, "Arrow length", "Nyilak hossza")                                                              \
+    X(FalseColour, "False-colour view", "Hamis színes nézet")                                                    \
+    X(FalseShaded, "Shaded (normal rendering)", "Árnyalt (szokásos kép)")                                        \
+    X(FalseDi, "di, the diffuse factor", "di, a diffúz tényező")                                                 \
+    X(FalseSi, "si, the specular factor", "si, a spekuláris tényező")                                            \
+    X(FalseNormal, "Normal as colour (n * 0.5 + 0.5)", "Normálvektor színként (n * 0,5 + 0,5)")                  \
+    X(FalseColourNote, "di and si: the largest over the enabled lights; white = 1",                              \
+      "di és si: a bekapcsolt fényforrások közül a legnagyobb; fehér = 1")                                       \
+    /* --- the probe's fields --- */                                                                            \
+    X(ProbeHint, "Click a surface point to probe it (P)", "Kattints egy felületi pontra (P)")                    \
+    X(ProbeNothing, "Background: no surface at this pixel", "Háttér: ebben a pixelben nincs felület")            \
+    X(ProbeNearEdge, "Near a triangle edge: the GPU may show the neighbouring triangle",                         \
+      "Háromszögél közelében: a GPU a szomszédos háromszöget is mutathatja")                                     \
+    X(ProbePixel, "Pixel", "Pixel")                                                                              \
+    X(ProbeTriangle, "Triangle", "Háromszög")                                                                    \
+    X(ProbeDepth, "Depth", "Mélység")                                                                            \
+    X(WorldPosition, "World position", "Világkoordináták")                                                       \
+    X(TextureCoordinates, "Texture coordinates", "Textúrakoordináták")                                           \
+    X(SurfaceNormal, "n, the surface normal", "n, a felületi normálvektor")                                      \
+    X(FaceNormal, "Face normal", "Lapnormális")                                                                  \
+    X(ToLight, "toLight, to the light", "toLight, a fényforrás felé")                                            \
+    X(ToEye, "e, to the eye", "e, a szem felé")                                                                  \
+    X(MirrorR, "r, the mirror direction", "r, a tükörirány")                                                     \
+    X(HalfH, "h, the half vector", "h, a felezővektor")                                                          \
+    X(Di, "di", "di")                                                                                            \
+    X(Si, "si", "si")                                                                                            \
+    X(Distance, "Distance", "Távolság")                                                                          \
+    X(AttenuationFactor, "Attenuation factor", "Gyengülési tényező")                                             \
+    X(AmbientTerm, "Ambient", "Ambiens")                                                                         \
+    X(DiffuseTerm, "Diffuse", "Diffúz")                                                                          \
+    X(SpecularTerm, "Specular", "Spekuláris")                                                                    \
+    X(LitColour, "Lit (before the texture)", "Megvilágítva (textúra előtt)")                                     \
+    X(TextureSample, "Texture sample", "Textúraminta")                                                           \
+    X(FinalColour, "Final colour", "Végső szín")                                                                 \
+    X(CpuReference, "CPU reference", "CPU-referencia")                                                           \
+    X(GpuPixel, "GPU pixel", "GPU-pixel")                                                                        \
+    X(Difference, "Difference (levels)", "Eltérés (szintek)")                                                    \
+    X(Vertex, "Vertex", "Csúcs")                                                                                 \
+    X(VertexValues, "Values at the vertices", "Értékek a csúcsokban")                                            \
+    X(Weights, "Interpolation weights", "Interpolációs súlyok")                                                  \
+    X(Value, "Value", "Érték")                                                                                   \
+    X(EvaluatedFlat, "Flat: evaluated once, at the triangle's centre with the face normal",                      \
+      "Konstans: egyszer, a háromszög közepén, a lapnormálissal számolva")                                       \
+    X(EvaluatedGouraud, "Gouraud: evaluated at the vertices, the colour interpolated",                           \
+      "Gouraud: a csúcsokban számolva, a szín interpolálva")                                                     \
+    X(EvaluatedPhong, "Phong: evaluated here, with the interpolated, re-normalized normal",                      \
+      "Phong: itt számolva, az interpolált, újranormált normálvektorral")                                        \
+    /* --- buttons and settings --- */                                                                          \
+    X(Save, "Save", "Mentés")                                                                                    \
+    X(SaveAs, "Save as", "Mentés másként")                                                                       \
+    X(Reload, "Reload", "Újratöltés")                                                                            \
+    X(Open, "Open", "Megnyitás")                                                                                 \
+    X(Apply, "Apply", "Alkalmaz")                                                                                \
+    X(Cancel, "Cancel", "Mégse")                                                                                 \
+    X(Close, "Close", "Bezárás")                                                                                 \
+    X(Quit, "Quit (Esc)", "Kilépés (Esc)")                                                                       \
+    X(Screenshot, "Screenshot (F12)", "Képernyőkép (F12)")                                                       \
+    X(ReloadShaders, "Reload shaders (Ctrl+R)", "Árnyalók újrafordítása (Ctrl+R)")                               \
+    X(Language, "Language", "Nyelv")                                                                             \
+    X(Vsync, "Vertical sync", "Függőleges szinkron")                                                             \
+    X(FrameTime, "Frame time", "Képkocka ideje")                                                                 \
+    X(Multisampling, "Multisampling", "Többszörös mintavétel")                                                   \
+    X(Triangles, "Triangles", "Háromszögek")                                                                     \
+    /* --- messages --- */                                                                                      \
+    X(MsgSaved, "Scene saved:", "Színtér mentve:")                                                               \
+    X(MsgScreenshot, "Screenshot written:", "Képernyőkép mentve:")                                               \
+    X(MsgShadersReloaded, "Shaders recompiled", "Árnyalók újrafordítva")                                         \
+    X(MsgShaderError, "Shader error; the last good program is kept:",                                            \
+      "Árnyalóhiba; az utolsó jó program marad:")                                                                \
+    X(MsgSceneError, "Scene not loaded; the current scene is kept:",                                             \
+      "A színtér nem töltődött be; a jelenlegi marad:")                                                          \
+    X(MsgModelError, "Model not loaded:", "A modell nem töltődött be:")                                          \
+    X(MsgTextureError, "Texture not readable, showing a checker:", "A textúra nem olvasható, sakktábla helyette:")
+
+enum class StringId {
+#define LIGHTLAB_STRING_ID(id, en, hu) id,
+    LIGHTLAB_STRINGS(LIGHTLAB_STRING_ID)
+#undef LIGHTLAB_STRING_ID
+    Count
+};
+constexpr std::size_t kStringCount = std::size_t(StringId::Count);
+
+enum class Language { English, Hungarian };
+
+// The language tr() uses; English until set.
+Language current_language();
+void set_language(Language language);
+const char* language_name(Language language);  // in that language: "English", "Magyar"
+
+// A string's text (UTF-8) in the current language, or in `language`.
+const char* tr(StringId id);
+const char* tr(StringId id, Language language);
+const char* string_id_name(StringId id);  // "ShadingFlat": for tests and messages
+
+// The Unicode ranges every text above lies in, as pairs [first, last] ending
+// with 0: what the UI font must have (ImGui's glyph-range format; ImWchar is
+// 16 bits). Basic Latin, Latin-1 (á é í ó ö ú ü), Latin Extended-A (ő ű),
+// General Punctuation (– …).
+const std::uint16_t* ui_glyph_ranges();
+
+// The enums' labels, in the current language.
+const char* tr(ShadingMode mode);
+const char* tr(TermSet terms);
+const char* tr(SpecularModel model);
+const char* tr(LightType type);
+const char* tr(ShapeKind shape);
+const char* tr(DebugView view);
+
+}  // namespace lightlab
