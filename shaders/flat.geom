@@ -19,7 +19,7 @@ void main() {
     vec3 p0 = vs_out_pos[0], p1 = vs_out_pos[1], p2 = vs_out_pos[2];
     vec3 face_normal = normalize(cross(p1 - p0, p2 - p0));
     vec3 face_centre = (p0 + p1 + p2) / 3.0;
-    vec3 color = shade(face_centre, face_normal, eye_world);
+    vec3 color = shade_view(face_centre, face_normal, eye_world);  // or its false colour
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
         gs_out_color = color;

@@ -6,10 +6,13 @@ in vec3 vs_out_color;
 in vec2 vs_out_tex;
 
 uniform sampler2D texImage;
+uniform int debug_view;  // 0: shaded; else a false colour, shown untextured (lighting.glsl)
 
 out vec4 fs_out_col;
 
 void main() {
-    fs_out_col = vec4(vs_out_color, 1.0) * texture(texImage, vs_out_tex);
+    vec4 texel = texture(texImage, vs_out_tex);
+    if (debug_view != 0) texel = vec4(1.0);  // the false colour alone
+    fs_out_col = vec4(vs_out_color, 1.0) * texel;
     fs_out_col.a = 1.0;
 }

@@ -18,6 +18,6 @@ void main() {
     vec3 position_world = (world * vec4(vs_in_pos, 1.0)).xyz;
     vec3 n = normal_to_world(vs_in_norm);
     if (!pitfall_no_renormalize) n = normalize(n);
-    vs_out_color = shade(position_world, n, eye_world);
+    vs_out_color = shade_view(position_world, n, eye_world);  // or its false colour
     vs_out_tex = vs_in_tex;
 }

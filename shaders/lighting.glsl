@@ -13,6 +13,12 @@
 #define SPECULAR_PHONG 0
 #define SPECULAR_BLINN 1
 
+// The false-colour views (DebugView in src/lighting/lighting.hpp).
+#define DEBUG_SHADED 0
+#define DEBUG_DI 1
+#define DEBUG_SI 2
+#define DEBUG_NORMAL 3
+
 // std140: five vec4 per light (the renderer packs them, src/gpu/renderer.cpp).
 struct Light {
     vec4 position_type;      // xyz position (point), w type
@@ -31,6 +37,7 @@ uniform vec3 ambient_light;  // La, the scene's
 uniform int terms;
 uniform int specular_model;
 uniform bool pitfall_specular_without_gate;
+uniform int debug_view;  // DEBUG_*: also declared in the fragment stages that skip the texture
 
 uniform vec3 material_ambient;   // Ka
 uniform vec3 material_diffuse;   // Kd
@@ -41,29 +48,32 @@ vec3 ambient_term() {
     return ambient_light * material_ambient;  // component-wise, La * Ka
 }
 
-// One light's diffuse + specular at a surface point; n and to_eye unit.
-vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
-    vec3 to_light;
+// One light's factors at a surface point, whatever the term set: the
+// attenuation, di and si (the false-colour views show di and si alone).
+struct LightFactors {
     float attenuation;
+    float di;
+    float si;
+};
+
+LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
+    LightFactors f;
+    vec3 to_light;
     if (int(light.position_type.w) == LIGHT_DIRECTIONAL) {
         to_light = -normalize(light.direction_enabled.xyz);  // direction is where the light travels
-        attenuation = 1.0;  // the Sun is not attenuated
+        f.attenuation = 1.0;  // the Sun is not attenuated
     } else {
         vec3 d = light.position_type.xyz - position_world;
         float distance = length(d);
         to_light = d / distance;
         vec3 k = light.attenuation.xyz;
-        attenuation = 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+        f.attenuation = 1.0 / (k.x + k.y * distance + k.z * distance * distance);
     }
-    if (terms == TERMS_A) return vec3(0.0);
-
-    float di = clamp(dot(to_light, n), 0.0, 1.0);
-    vec3 diffuse = light.diffuse.rgb * material_diffuse * di * attenuation;
-    if (terms == TERMS_AD) return diffuse;
-
+    f.di = clamp(dot(to_light, n), 0.0, 1.0);
+    f.si = 0.0;
     // The sheet's gate: where the light is behind the surface (di not
     // positive) an even exponent would still light it, so no specular there.
-    if (di <= 0.0 && !pitfall_specular_without_gate) return diffuse;
+    if (f.di <= 0.0 && !pitfall_specular_without_gate) return f;
     float cos_mirror;
     if (specular_model == SPECULAR_BLINN) {
         vec3 h = normalize(to_light + to_eye);  // the half vector
@@ -73,8 +83,17 @@ vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
         cos_mirror = dot(to_eye, r);
     }
     // pow(0, 0) is undefined in GLSL; shininess 0 means "no falloff": si = 1.
-    float si = material_shininess > 0.0 ? pow(clamp(cos_mirror, 0.0, 1.0), material_shininess) : 1.0;
-    vec3 specular = light.specular.rgb * material_specular * si * attenuation;
+    f.si = material_shininess > 0.0 ? pow(clamp(cos_mirror, 0.0, 1.0), material_shininess) : 1.0;
+    return f;
+}
+
+// One light's diffuse + specular at a surface point; n and to_eye unit.
+vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
+    if (terms == TERMS_A) return vec3(0.0);
+    LightFactors f = light_factors(light, position_world, n, to_eye);
+    vec3 diffuse = light.diffuse.rgb * material_diffuse * f.di * f.attenuation;
+    if (terms == TERMS_AD) return diffuse;
+    vec3 specular = light.specular.rgb * material_specular * f.si * f.attenuation;
     return diffuse + specular;
 }
 
@@ -88,4 +107,22 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
         color += light_contribution(lights[i], position_world, n, to_eye);
     }
     return color;
+}
+
+// What the view shows at one evaluation: shade(), or a false colour: the
+// largest di (or si) over the enabled lights, all terms on, as grey; or the
+// normal as n * 0.5 + 0.5. The fragment stages skip the texture when
+// debug_view != DEBUG_SHADED. Keep in sync with shade_view() in
+// src/lighting/lighting.cpp.
+vec3 shade_view(vec3 position_world, vec3 n, vec3 eye_world) {
+    if (debug_view == DEBUG_SHADED) return shade(position_world, n, eye_world);
+    if (debug_view == DEBUG_NORMAL) return n * 0.5 + 0.5;
+    vec3 to_eye = normalize(eye_world - position_world);
+    float strongest = 0.0;
+    for (int i = 0; i < light_count; ++i) {
+        if (lights[i].direction_enabled.w < 0.5) continue;
+        LightFactors f = light_factors(lights[i], position_world, n, to_eye);
+        strongest = max(strongest, debug_view == DEBUG_DI ? f.di : f.si);
+    }
+    return vec3(strongest);
 }

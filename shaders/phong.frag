@@ -15,7 +15,9 @@ out vec4 fs_out_col;
 
 void main() {
     vec3 n = pitfall_no_renormalize ? vs_out_norm : normalize(vs_out_norm);
-    vec3 color = shade(vs_out_pos, n, eye_world);
-    fs_out_col = vec4(color, 1.0) * texture(texImage, vs_out_tex);
+    vec3 color = shade_view(vs_out_pos, n, eye_world);
+    vec4 texel = texture(texImage, vs_out_tex);
+    if (debug_view != DEBUG_SHADED) texel = vec4(1.0);  // the false colour alone
+    fs_out_col = vec4(color, 1.0) * texel;
     fs_out_col.a = 1.0;
 }

@@ -167,6 +167,7 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     prog.set("pitfall_normal_with_world", view.pitfalls.normal_with_world);
     prog.set("pitfall_normal_w1", view.pitfalls.normal_w1);
     prog.set("pitfall_no_renormalize", view.pitfalls.no_renormalize);
+    prog.set("debug_view", int(view.debug_view));
     const glm::mat4 view_proj =
         scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view();
 

@@ -1,0 +1,62 @@
+// The pixel probe against the GPU: the probe's final colour (CPU reference,
+// ui/probe.hpp) equals the GPU's pixel read back with render_view, within 1
+// level, at many pixels, in every shading mode and false-colour view. Pixels
+// whose centre lies near a triangle edge are skipped: the GPU may show the
+// neighbouring triangle there (see test_gl_images.cpp).
+#include "gl_test_support.hpp"
+
+#include "ui/probe.hpp"
+
+using namespace lightlab;
+using namespace lightlab::test;
+
+namespace {
+
+using Combo = std::tuple<ShadingMode, SpecularModel, DebugView>;
+
+class ProbeAgainstGpu : public GlTest, public ::testing::WithParamInterface<Combo> {};
+
+std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
+    auto [s, m, d] = info.param;
+    return std::string(to_string(s)) + "_" + to_string(m) + "_" + to_string(d);
+}
+
+}  // namespace
+
+TEST_P(ProbeAgainstGpu, FinalColourIsTheGpuPixel) {
+    auto [shading, model, debug] = GetParam();
+    Scene scene = sphere_scene(LightType::Point, 24, 12);
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = {1.0f, -0.3f, -0.5f};
+    sun.diffuse = glm::vec3(0.4f);
+    scene.lights.push_back(sun);
+    ViewSettings view{shading, TermSet::ADS, model, {}, debug};
+    const int W = 80, H = 72;
+    renderer().sync(scene);
+    Image gpu = render_view(renderer(), scene, view, W, H, /*msaa=*/0);
+    std::vector<ObjectGeometry> geometry;
+    for (const Object& o : scene.objects) geometry.push_back(build_geometry(scene, o));
+
+    int probed = 0, worst = 0;
+    for (int y = 1; y < H; y += 3)
+        for (int x = 2; x < W; x += 3) {
+            auto p = probe_pixel(scene, geometry, view, W, H, x, y);
+            if (!p || p->near_edge) continue;
+            ++probed;
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p->color8[c]) - int(gpu.at(x, y)[c])));
+            worst = std::max(worst, d);
+            EXPECT_LE(d, 1) << "pixel " << x << "," << y;
+        }
+    RecordProperty("probed", probed);
+    RecordProperty("worst_levels", worst);
+    EXPECT_GT(probed, 150) << "many pixels on the sphere";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Modes, ProbeAgainstGpu,
+    ::testing::Combine(::testing::Values(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong),
+                       ::testing::Values(SpecularModel::Phong, SpecularModel::Blinn),
+                       ::testing::Values(DebugView::Shaded, DebugView::Di)),
+    combo_name);
