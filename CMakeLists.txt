@@ -47,6 +47,7 @@ add_library(lightlab_core STATIC
   src/reference/rasterizer.cpp
   src/ui/probe.cpp
   src/ui/strings.cpp
+  src/ui/overlay.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
@@ -60,6 +61,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/texture.cpp
   src/gpu/framebuffer.cpp
   src/gpu/renderer.cpp
+  src/gpu/overlay_renderer.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
 
