@@ -65,6 +65,14 @@ add_library(lightlab_gpu STATIC
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
 
+# --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
+add_library(lightlab_ui STATIC
+  src/ui/ui_font.cpp
+  src/ui/probe_panel.cpp
+  src/ui/overlay_panel.cpp
+)
+target_link_libraries(lightlab_ui PUBLIC lightlab_core PkgConfig::IMGUI)
+
 # --- lightlab_app: the commands (render, grid, window, bench) ---
 add_library(lightlab_app STATIC
   src/app/data_dir.cpp
@@ -72,7 +80,7 @@ add_library(lightlab_app STATIC
   src/app/label_text.cpp
   src/app/cli.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
 add_executable(lightlab src/app/main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_app)
