@@ -47,6 +47,9 @@ add_library(lightlab_core STATIC
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp
+  src/ui/probe.cpp
+  src/ui/strings.cpp
+  src/ui/overlay.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
@@ -60,8 +63,17 @@ add_library(lightlab_gpu STATIC
   src/gpu/texture.cpp
   src/gpu/framebuffer.cpp
   src/gpu/renderer.cpp
+  src/gpu/overlay_renderer.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
+
+# --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
+add_library(lightlab_ui STATIC
+  src/ui/ui_font.cpp
+  src/ui/probe_panel.cpp
+  src/ui/overlay_panel.cpp
+)
+target_link_libraries(lightlab_ui PUBLIC lightlab_core PkgConfig::IMGUI)
 
 # --- lightlab_app: the commands (render, grid, window, bench) ---
 add_library(lightlab_app STATIC
@@ -70,7 +82,7 @@ add_library(lightlab_app STATIC
   src/app/label_text.cpp
   src/app/cli.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
 add_executable(lightlab src/app/main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_app)

@@ -67,6 +67,16 @@ const char* to_string(LightType t) {
 
 const char* to_string(Gamma g) { return g == Gamma::Srgb ? "srgb" : "linear"; }
 
+const char* to_string(DebugView v) {
+    switch (v) {
+        case DebugView::Shaded: return "shaded";
+        case DebugView::Di: return "di";
+        case DebugView::Si: return "si";
+        case DebugView::Normal: return "normal";
+    }
+    return "?";
+}
+
 const char* to_string(ShapeKind k) {
     switch (k) {
         case ShapeKind::Plane: return "plane";

@@ -105,9 +105,12 @@ struct ViewSettings {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    DebugView debug_view = DebugView::Shaded;  // the false-colour views of di, si and n
     Gamma gamma = Gamma::Linear;
 
-    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}, s.gamma}; }
+    static ViewSettings from_scene(const Scene& s) {
+        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma};
+    }
 };
 
 const char* to_string(ShadingMode m);
@@ -116,5 +119,6 @@ const char* to_string(SpecularModel s);
 const char* to_string(LightType t);
 const char* to_string(Gamma g);
 const char* to_string(ShapeKind k);
+const char* to_string(DebugView v);  // "shaded", "di", "si", "normal"
 
 }  // namespace lightlab

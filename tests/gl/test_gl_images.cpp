@@ -299,7 +299,7 @@ TEST_F(GlImages, SrgbPipelineDiffersFromLinearAsTheTransferCurveSays) {
     scene.camera.eye = {0.0f, 2.5f, 0.01f};
     scene.ambient = glm::vec3(0.5f);  // only ambient: exactly 0.5 * Ka everywhere
     scene.objects[0].material.texture = path;
-    ViewSettings linear{ShadingMode::Phong, TermSet::A, SpecularModel::Phong, {}, Gamma::Linear};
+    ViewSettings linear{ShadingMode::Phong, TermSet::A, SpecularModel::Phong, {}, DebugView::Shaded, Gamma::Linear};
     ViewSettings srgb = linear;
     srgb.gamma = Gamma::Srgb;
     Rendered l = render_both(scene, linear, 96, 96), s = render_both(scene, srgb, 96, 96);
