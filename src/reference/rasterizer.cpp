@@ -32,30 +32,40 @@ std::vector<RasterVertex> clip_polygon(const std::vector<RasterVertex>& in, cons
     return out;
 }
 
-class TextureCache {
-public:
-    const Image& get(const std::string& path) {
-        auto it = images_.find(path);
-        if (it != images_.end()) return it->second;
-        Image img;
-        if (path.empty()) {
-            img = Image(1, 1, 4);
-            std::fill(img.pixels.begin(), img.pixels.end(), 255);
-        } else {
-            try {
-                img = load_image(path);
-            } catch (const ImageError&) {
-                img = checker_image();  // as the GPU renderer does
-            }
-        }
-        return images_.emplace(path, std::move(img)).first->second;
-    }
 
-private:
-    std::map<std::string, Image> images_;
-};
+// True when the triangle lies between near and far (so clipping would not
+// change it) and its window bounding box, with the rasterizer's one-pixel
+// margin, misses the region: a probe of one pixel skips almost every triangle.
+bool outside_region(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, int W, int H, int rx0, int ry0,
+                    int rx1, int ry1) {
+    float min_x = 1e30f, max_x = -1e30f, min_y = 1e30f, max_y = -1e30f;
+    for (const glm::vec4* v : {&a, &b, &c}) {
+        if (!(v->w > 0.0f) || v->z < -v->w || v->z > v->w) return false;  // clipped: let the full path decide
+        float x = (v->x / v->w * 0.5f + 0.5f) * W, y = (v->y / v->w * 0.5f + 0.5f) * H;
+        min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+        min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+    }
+    return max_x + 2 < rx0 || min_x - 2 > rx1 + 1 || max_y + 2 < ry0 || min_y - 2 > ry1 + 1;
+}
 
 }  // namespace
+
+const Image& TextureCache::get(const std::string& path) {
+    auto it = images_.find(path);
+    if (it != images_.end()) return it->second;
+    Image img;
+    if (path.empty()) {
+        img = Image(1, 1, 4);
+        std::fill(img.pixels.begin(), img.pixels.end(), 255);
+    } else {
+        try {
+            img = load_image(path);
+        } catch (const ImageError&) {
+            img = checker_image();  // as the GPU renderer does
+        }
+    }
+    return images_.emplace(path, std::move(img)).first->second;
+}
 
 Image ReferenceImage::to_image() const {
     Image img(width, height, 3);
@@ -97,7 +107,8 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
     const DebugView dv = view.debug_view;
     const glm::vec3 eye = scene.camera.eye;
     const glm::mat4 view_proj = scene.camera.projection(float(W) / float(H)) * scene.camera.view();
-    TextureCache textures;
+    TextureCache own_textures;
+    TextureCache& textures = options.textures ? *options.textures : own_textures;
     Fragment f;  // reused: filled field by field for each fragment
 
     for (std::size_t oi = 0; oi < scene.objects.size() && oi < geometry.size(); ++oi) {
@@ -106,7 +117,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
         const glm::mat4 mvp = view_proj * world;
         for (std::size_t pi = 0; pi < geometry[oi].parts.size(); ++pi) {
             const Part& part = geometry[oi].parts[pi];
-            const Image& tex = textures.get(part.texture);
+            const Image* tex = nullptr;  // read on the first fragment: a probe's pixel may need none
             const Material& mat = part.material;
 
             // --- Vertex stage ---
@@ -129,6 +140,9 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                                                     verts[part.mesh.indices[t + 2]]};
                 for (int i = 0; i < 3; ++i) corners[i].corner = glm::vec3(i == 0, i == 1, i == 2);
                 const RasterVertex &v0 = corners[0], &v1 = corners[1], &v2 = corners[2];
+
+                // --- Outside the region, needing no clipping: nothing to do ---
+                if (outside_region(v0.clip, v1.clip, v2.clip, W, H, rx0, ry0, rx1, ry1)) continue;
 
                 // --- Flat: the geometry stage's one colour per triangle ---
                 glm::vec3 flat_color(0.0f), face_normal(0.0f), face_centre(0.0f);
@@ -213,8 +227,11 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                                 f.lit = shade_view(in, dv, mat, at.position_world, n, eye);
                             }
                             // The false-colour views show the factor alone, untextured.
-                            f.texel = dv == DebugView::Shaded ? glm::vec3(sample_bilinear_repeat(tex, at.uv))
-                                                              : glm::vec3(1.0f);
+                            f.texel = glm::vec3(1.0f);
+                            if (dv == DebugView::Shaded) {
+                                if (!tex) tex = &textures.get(part.texture);
+                                f.texel = glm::vec3(sample_bilinear_repeat(*tex, at.uv));
+                            }
                             f.color = glm::clamp(f.lit * f.texel, 0.0f, 1.0f);
                             stored = z;
                             f.x = x;

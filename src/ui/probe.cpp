@@ -63,11 +63,13 @@ ProbeEvaluation mix(const std::array<ProbeEvaluation, 3>& v, const glm::vec3& w)
 }  // namespace
 
 std::optional<ProbeResult> probe_pixel(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
-                                       const ViewSettings& view, int width, int height, int x, int y) {
+                                       const ViewSettings& view, int width, int height, int x, int y,
+                                       TextureCache* textures) {
     if (width <= 0 || height <= 0 || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
     ReferenceOptions options;
     options.width = width;
     options.height = height;
+    options.textures = textures;
     const int gl_y = height - 1 - y;  // the rasterizer counts rows from the bottom, as GL
 
     // --- Find the fragment the pixel shows: the last that passed the depth test ---

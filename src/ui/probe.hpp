@@ -8,6 +8,7 @@
 #pragma once
 
 #include "lighting/lighting.hpp"
+#include "reference/rasterizer.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene.hpp"
 
@@ -72,7 +73,10 @@ struct ProbeResult {
 // Probe pixel (x, y) (y from the top) of a width x height view of `scene`
 // drawn with `view`; `geometry[i]` is build_geometry(scene, scene.objects[i]).
 // Empty where the pixel shows the background or lies outside the view.
+// `textures`: keep one across clicks (decoding the default scene's textures
+// is most of a probe's time without it); clear it when a texture changes.
 std::optional<ProbeResult> probe_pixel(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
-                                       const ViewSettings& view, int width, int height, int x, int y);
+                                       const ViewSettings& view, int width, int height, int x, int y,
+                                       TextureCache* textures = nullptr);
 
 }  // namespace lightlab

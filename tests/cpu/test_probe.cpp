@@ -82,11 +82,12 @@ TEST_P(EveryMode, ProbeShowsWhatTheReferenceDraws) {
     opt.height = H;
     ReferenceImage ref = render_reference(scene, geometry, view, opt);
     Image img = ref.to_image();
+    TextureCache textures;  // kept across the probes, as the window keeps it
     int hits = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             std::size_t i = std::size_t(y) * W + x;
-            auto p = probe_pixel(scene, geometry, view, W, H, x, y);
+            auto p = probe_pixel(scene, geometry, view, W, H, x, y, &textures);
             ASSERT_EQ(p.has_value(), bool(ref.covered[i])) << x << "," << y;
             if (!p) continue;
             ++hits;
