@@ -54,6 +54,7 @@ void OverlayRenderer::upload_and_draw(const std::vector<OverlayVertex>& vertices
 void OverlayRenderer::draw(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
                            const ViewSettings& view, const OverlaySettings& settings, const Viewport& vp,
                            const std::optional<ProbeResult>& probe) {
+    if (vp.width <= 0 || vp.height <= 0) return;  // a minimized window: no aspect, nothing to see
     OverlayGeometry lists = build_overlay(scene, geometry, view, settings, probe);
     if (lists.lines.empty() && lists.triangles.empty()) return;
 
