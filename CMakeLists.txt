@@ -62,6 +62,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/framebuffer.cpp
   src/gpu/renderer.cpp
   src/gpu/overlay_renderer.cpp
+  src/gpu/pixel_readback.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
 

@@ -5,6 +5,8 @@
 // neighbouring triangle there (see test_gl_images.cpp).
 #include "gl_test_support.hpp"
 
+#include "gpu/framebuffer.hpp"
+#include "gpu/pixel_readback.hpp"
 #include "ui/probe.hpp"
 
 using namespace lightlab;
@@ -15,6 +17,7 @@ namespace {
 using Combo = std::tuple<ShadingMode, SpecularModel, DebugView>;
 
 class ProbeAgainstGpu : public GlTest, public ::testing::WithParamInterface<Combo> {};
+class GlProbe : public GlTest {};
 
 std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
     auto [s, m, d] = info.param;
@@ -60,3 +63,34 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(SpecularModel::Phong, SpecularModel::Blinn),
                        ::testing::Values(DebugView::Shaded, DebugView::Di)),
     combo_name);
+
+TEST_F(GlProbe, ReadPixelIsTheImagePixelInAGridCell) {
+    // A view drawn into the second of two side-by-side viewports, as the
+    // window's grid does: read_pixel counts from that viewport's top left.
+    Scene scene = sphere_scene(LightType::Point, 24, 12);
+    ViewSettings view = ViewSettings::from_scene(scene);
+    renderer().sync(scene);
+    const int W = 64, H = 48;
+    Image alone = render_view(renderer(), scene, view, W, H, 0);
+    Framebuffer target(2 * W, H, 0);
+    target.bind();
+    Viewport cell{W, 0, W, H};
+    renderer().draw(scene, view, cell);
+    std::vector<ObjectGeometry> geometry{build_geometry(scene, scene.objects[0])};
+    int compared = 0;
+    for (int y = 0; y < H; y += 5)
+        for (int x = 0; x < W; x += 5) {
+            auto px = read_pixel(cell, x, y);
+            ASSERT_TRUE(px);
+            for (int c = 0; c < 3; ++c) EXPECT_EQ((*px)[c], alone.at(x, y)[c]) << x << "," << y;
+            auto p = probe_pixel(scene, geometry, view, W, H, x, y);
+            if (p && !p->near_edge) {
+                ++compared;
+                for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(int((*px)[c]) - int(p->color8[c])), 1);
+            }
+        }
+    EXPECT_GT(compared, 20);
+    EXPECT_FALSE(read_pixel(cell, W, 0));
+    EXPECT_FALSE(read_pixel(cell, 0, -1));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
