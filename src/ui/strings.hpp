@@ -127,7 +127,7 @@ namespace lightlab {
     X(LightMarkers, "Lights in the scene", "Fényforrások a színtérben")                                          \
     X(ProbeArrows, "Probe vectors as arrows", "A szonda vektorai nyilakként")                                    \
     X(ArrowLength, "Arrow length", "Nyilak hossza")                                                              \
-    X(FalseColour, "False-colour view", "Hamis színes nézet")                                                    \
+    X(FalseColour, "False-colour view", "Hamisszínes nézet")                                                    \
     X(FalseShaded, "Shaded (normal rendering)", "Árnyalt (szokásos kép)")                                        \
     X(FalseDi, "di, the diffuse factor", "di, a diffúz tényező")                                                 \
     X(FalseSi, "si, the specular factor", "si, a spekuláris tényező")                                            \

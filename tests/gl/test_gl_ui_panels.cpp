@@ -166,5 +166,5 @@ TEST_F(GlUiPanels, OverlayPanelTogglesAndSwitchesLanguage) {
     std::string hu = frame([&] { draw_overlay_panel(settings, false_colour); });
     EXPECT_TRUE(contains(hu, "Csúcsnormálisok")) << hu;
     EXPECT_TRUE(contains(hu, "Drótváz")) << hu;
-    EXPECT_TRUE(contains(hu, "Hamis színes nézet")) << hu;
+    EXPECT_TRUE(contains(hu, "Hamisszínes nézet")) << hu;
 }
