@@ -44,9 +44,11 @@ add_library(lightlab_core STATIC
   src/scene/geometry.cpp
   src/scene/draw_order.cpp
   src/scene/animation.cpp
+  src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp
+  src/reference/shadow_rays.cpp
   src/ui/probe.cpp
   src/ui/strings.cpp
   src/ui/overlay.cpp

@@ -116,6 +116,23 @@ vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
 }
 
 // ambient + sum over the enabled lights, before the texture.
+// Shadows (src/scene/shadows.hpp): one light per view casts them through a
+// depth map rendered from it; 3x3 percentage-closer filtering.
+uniform int shadow_light;             // index of that light, -1: none
+uniform mat4 shadow_matrix;           // world -> shadow map [0,1]^3
+uniform sampler2DShadow shadow_map;
+uniform float shadow_texel;           // 1 / shadow map size
+
+float shadow_visibility(vec3 position_world) {
+    vec4 p = shadow_matrix * vec4(position_world, 1.0);
+    vec3 q = p.xyz / p.w;
+    if (any(lessThan(q, vec3(0.0))) || any(greaterThan(q, vec3(1.0)))) return 1.0;  // outside the map: lit
+    float lit = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) lit += texture(shadow_map, vec3(q.xy + vec2(x, y) * shadow_texel, q.z));
+    return lit / 9.0;
+}
+
 vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     if (material_unlit) return material_emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
@@ -123,7 +140,9 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     if (terms == TERMS_A) return color;
     for (int i = 0; i < light_count; ++i) {
         if (lights[i].direction_enabled.w < 0.5) continue;
-        color += light_contribution(lights[i], position_world, n, to_eye);
+        vec3 c = light_contribution(lights[i], position_world, n, to_eye);
+        if (i == shadow_light) c *= shadow_visibility(position_world);
+        color += c;
     }
     return color;
 }

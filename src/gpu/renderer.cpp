@@ -3,7 +3,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/shadows.hpp"
+
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstring>
 
@@ -39,10 +42,95 @@ Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) 
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
     textures_.emplace("", std::make_pair(Texture(white), Texture(white, true)));
+
+    // The shadow map: depth compared in the sampler (sampler2DShadow), no
+    // filtering (the shader does 3x3 PCF), lit beyond its border.
+    glGenTextures(1, &shadow_depth_);
+    glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &shadow_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 Renderer::~Renderer() {
     if (lights_ubo_) glDeleteBuffers(1, &lights_ubo_);
+    if (shadow_fbo_) glDeleteFramebuffers(1, &shadow_fbo_);
+    if (shadow_depth_) glDeleteTextures(1, &shadow_depth_);
+}
+
+glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
+    // The scene's bounding sphere, from every part's box in world space.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
+        const glm::mat4 world = scene.objects[i].transform.world();
+        for (const auto& [a, b] : objects_[i].bounds)
+            for (int c = 0; c < 8; ++c) {
+                glm::vec3 corner(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z);
+                glm::vec3 w = glm::vec3(world * glm::vec4(corner, 1.0f));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+    }
+    glm::vec3 centre = (lo + hi) * 0.5f;
+    float radius = glm::length(hi - lo) * 0.5f;
+    const glm::mat4 light_vp = shadow_view_projection(light, centre, radius);
+
+    GLint previous_fbo = 0, previous_viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);  // slope-scaled bias against shadow acne
+    ShaderProgram& depth = programs_->shadow_depth;
+    depth.use();
+    for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
+        depth.set("light_MVP", light_vp * scene.objects[i].transform.world());
+        for (const GpuPart& part : objects_[i].parts)
+            if (part.material.opacity >= 1.0f) part.mesh.draw();  // translucent surfaces cast no shadow
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
+    glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+    shadow_drawn_ = true;
+    return shadow_texture_matrix(light_vp);
+}
+
+Image Renderer::shadow_map_image() {
+    if (!shadow_drawn_) return {};
+    std::vector<float> depth(std::size_t(kShadowMapSize) * kShadowMapSize);
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, shadow_fbo_);
+    glReadPixels(0, 0, kShadowMapSize, kShadowMapSize, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+    const int out = 512, step = kShadowMapSize / out;  // a 512x512 view is plenty
+    Image img(out, out, 3);
+    for (int y = 0; y < out; ++y)
+        for (int x = 0; x < out; ++x) {
+            float d = depth[std::size_t((out - 1 - y) * step) * kShadowMapSize + std::size_t(x * step)];
+            std::uint8_t v = std::uint8_t(std::lround((1.0f - d) * 255.0f));
+            std::uint8_t* p = img.at(x, y);
+            p[0] = p[1] = p[2] = v;
+        }
+    return img;
 }
 
 Renderer::Programs Renderer::build_programs() const {
@@ -52,6 +140,12 @@ Renderer::Programs Renderer::build_programs() const {
                                  {GL_FRAGMENT_SHADER, "flat.frag"}});
     p.gouraud = build(shader_dir_, {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}});
     p.phong = build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}});
+    p.shadow_depth = ShaderProgram(shader_dir_, {{GL_VERTEX_SHADER, "shadow_depth.vert"},
+                                                 {GL_FRAGMENT_SHADER, "shadow_depth.frag"}});
+    for (ShaderProgram* prog : {&p.flat, &p.gouraud, &p.phong}) {
+        prog->use();
+        prog->set("shadow_map", 1);  // texture unit 1; texImage is 0
+    }
     return p;
 }
 
@@ -106,8 +200,15 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
             o.key = keys[i];
             o.parts.clear();
             o.centres.clear();
+            o.bounds.clear();
             for (Part& part : fresh[i]->parts) {
                 o.centres.push_back(bounding_box_centre(part.mesh));
+                glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+                for (const Vertex& v : part.mesh.vertices) {
+                    lo = glm::min(lo, v.position);
+                    hi = glm::max(hi, v.position);
+                }
+                o.bounds.emplace_back(lo, hi);
                 GpuPart gp;
                 gp.mesh = MeshBuffer(part.mesh);
                 gp.material = part.material;
@@ -142,6 +243,11 @@ std::size_t Renderer::triangle_count() const {
 }
 
 void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport& vp) {
+    // --- Shadow map first: it has its own framebuffer and viewport ---
+    const int shadow_light = shadow_light_index(scene, view);
+    glm::mat4 shadow_matrix(1.0f);
+    if (shadow_light >= 0) shadow_matrix = draw_shadow_map(scene, scene.lights[std::size_t(shadow_light)]);
+
     // --- Clear this viewport only (the grid shares one framebuffer) ---
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
@@ -189,6 +295,12 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     prog.set("pitfall_no_renormalize", view.pitfalls.no_renormalize);
     prog.set("srgb_output", srgb);
     prog.set("debug_view", int(view.debug_view));
+    prog.set("shadow_light", shadow_light);
+    prog.set("shadow_matrix", shadow_matrix);
+    prog.set("shadow_texel", 1.0f / float(kShadowMapSize));
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, shadow_depth_);  // always a depth texture on the shadow sampler
+    glActiveTexture(GL_TEXTURE0);
     const glm::mat4 view_proj =
         scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view();
 

@@ -50,6 +50,11 @@ public:
 
     std::size_t triangle_count() const;
 
+    // The last shadow map drawn, as a grey image (near white, far black):
+    // the lab's view of what the light sees. Empty if none was drawn.
+    Image shadow_map_image();
+    static constexpr int kShadowMapSize = 2048;
+
 private:
     struct GpuPart {
         MeshBuffer mesh;
@@ -61,9 +66,11 @@ private:
         std::string key;
         std::vector<GpuPart> parts;
         std::vector<glm::vec3> centres;  // per part, object space
+        std::vector<std::pair<glm::vec3, glm::vec3>> bounds;  // per part: object-space box
     };
     struct Programs {
         ShaderProgram flat, gouraud, phong;
+        ShaderProgram shadow_depth;  // the shadow map pass
     };
 
     Programs build_programs() const;
@@ -76,6 +83,11 @@ private:
     std::vector<GpuObject> objects_;
     std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint lights_ubo_ = 0;
+    GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
+    bool shadow_drawn_ = false;
+    // Draws the opaque parts' depth from `light` into the shadow map and
+    // returns world -> shadow map coordinates. Restores framebuffer and viewport.
+    glm::mat4 draw_shadow_map(const Scene& scene, const Light& light);
     // Reused every frame for the draw order (no allocation once warm).
     std::vector<std::vector<glm::vec3>> centres_;
     std::vector<std::vector<float>> opacity_;

@@ -90,11 +90,13 @@ vec3 shade(const LightingInputs& in, const Material& material, const vec3& posit
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
     vec3 color = ambient_term(in.ambient_light, material) + material.emission;
     if (in.terms == TermSet::A) return color;
-    for (const Light& light : in.lights) {
+    for (std::size_t i = 0; i < in.lights.size(); ++i) {
+        const Light& light = in.lights[i];
         if (!light.enabled) continue;
         LightContribution c = light_contribution(light, material, position_world, normal, to_eye,
                                                  in.terms, in.specular_model, in.pitfalls);
-        color += c.diffuse + c.specular;
+        float visible = int(i) == in.shadow_light ? in.shadow_visibility : 1.0f;
+        color += (c.diffuse + c.specular) * visible;
     }
     return color;
 }

@@ -34,6 +34,7 @@ struct Light {
     // Name of a scene object this light moves with (the lightsaber's blade):
     // `position` and `direction` are then in that object's space. Empty: world.
     std::string follow;
+    bool cast_shadows = false;  // directional and spot lights: shadow mapping (one light per view)
 };
 
 struct Material {
@@ -63,6 +64,12 @@ struct LightingInputs {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    // The light whose diffuse and specular are scaled by `shadow_visibility`
+    // (1 lit, 0 in shadow) at the point being shaded; -1: none. The caller
+    // sets the visibility per evaluation (shadow map on the GPU, shadow rays
+    // in the CPU reference).
+    int shadow_light = -1;
+    float shadow_visibility = 1.0f;
 };
 
 // One light's share at one surface point, with every intermediate value the

@@ -2,7 +2,11 @@
 #include "reference/rasterizer.hpp"
 
 #include "lighting/lighting.hpp"
+#include "reference/shadow_rays.hpp"
 #include "scene/draw_order.hpp"
+#include "scene/shadows.hpp"
+
+#include <optional>
 
 #include <algorithm>
 #include <array>
@@ -89,6 +93,7 @@ LightingInputs lighting_inputs(const Scene& scene, const ViewSettings& view) {
     in.terms = view.terms;
     in.specular_model = view.specular_model;
     in.pitfalls = view.pitfalls;
+    in.shadow_light = shadow_light_index(scene, view);
     return in;
 }
 
@@ -103,7 +108,13 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
     const int RW = rx1 - rx0 + 1;
     std::vector<float> depth(std::size_t(RW) * (ry1 - ry0 + 1), 1.0f);  // glClearDepth(1), GL_LESS
 
-    const LightingInputs in = lighting_inputs(scene, view);
+    LightingInputs in = lighting_inputs(scene, view);
+    // Shadows: exact rays where the GPU reads its shadow map.
+    std::optional<ShadowRays> shadow_rays;
+    if (in.shadow_light >= 0) shadow_rays.emplace(scene, geometry);
+    auto set_shadow = [&](const glm::vec3& p) {
+        if (shadow_rays) in.shadow_visibility = shadow_rays->visibility(scene.lights[in.shadow_light], p);
+    };
     const DebugView dv = view.debug_view;
     const glm::vec3 eye = scene.camera.eye;
     const glm::mat4 view_proj = scene.camera.projection(float(W) / float(H)) * scene.camera.view();
@@ -151,6 +162,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                 cv.uv = src.uv;
                 if (view.shading == ShadingMode::Gouraud) {
                     glm::vec3 n = view.pitfalls.no_renormalize ? cv.normal : glm::normalize(cv.normal);
+                    set_shadow(cv.position_world);
                     cv.gouraud = shade_view(in, dv, mat, cv.position_world, n, eye);
                 }
             }
@@ -170,6 +182,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                     face_normal = glm::normalize(
                         glm::cross(v1.position_world - v0.position_world, v2.position_world - v0.position_world));
                     face_centre = (v0.position_world + v1.position_world + v2.position_world) / 3.0f;
+                    set_shadow(face_centre);
                     flat_color = shade_view(in, dv, mat, face_centre, face_normal, eye);
                 }
 
@@ -244,6 +257,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                             } else {
                                 glm::vec3 n = at.normal;
                                 if (!view.pitfalls.no_renormalize) n = glm::normalize(n);
+                                set_shadow(at.position_world);
                                 f.lit = shade_view(in, dv, mat, at.position_world, n, eye);
                             }
                             // The false-colour views show the factor alone, untextured.

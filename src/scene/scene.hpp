@@ -89,6 +89,7 @@ struct Scene {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Gamma gamma = Gamma::Linear;
+    bool shadows = true;  // lights with cast_shadows cast them (a switch for comparing)
 
     // Folder relative paths (textures, meshes) are resolved against: the
     // scene file's own folder; empty means the current directory.
@@ -107,9 +108,10 @@ struct ViewSettings {
     Pitfalls pitfalls;
     DebugView debug_view = DebugView::Shaded;  // the false-colour views of di, si and n
     Gamma gamma = Gamma::Linear;
+    bool shadows = true;
 
     static ViewSettings from_scene(const Scene& s) {
-        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma};
+        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma, s.shadows};
     }
 };
 

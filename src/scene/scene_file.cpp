@@ -491,7 +491,7 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
                  {"type", "position", "direction", "diffuse", "specular", "attenuation", "inner_cone",
-                  "outer_cone", "enabled", "follow"});
+                  "outer_cone", "enabled", "follow", "shadows"});
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
@@ -526,6 +526,11 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
                  float_text(l.outer_cone_degrees));
     if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
     if (auto* x = find(o, "follow")) l.follow = read_string(*x, child(path, "follow"));
+    if (auto* x = find(o, "shadows")) {
+        l.cast_shadows = read_bool(*x, child(path, "shadows"));
+        if (l.cast_shadows && l.type == LightType::Point)
+            fail(child(path, "shadows"), "only directional and spot lights cast shadows, got a point light");
+    }
     return l;
 }
 
@@ -652,7 +657,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (!root.is_object()) fail("", "expected an object at the top level, got " + got(root));
     warn_unknown(root, "", warnings,
                  {"camera", "background", "ambient", "lights", "objects", "shading", "terms",
-                  "specular_model", "gamma"});
+                  "specular_model", "gamma", "shadows"});
     Scene scene;
     if (auto* x = find(root, "camera")) scene.camera = read_camera(*x, "camera", warnings);
     if (auto* x = find(root, "background")) scene.background = read_colour(*x, "background");
@@ -672,6 +677,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (auto* x = find(root, "specular_model"))
         scene.specular_model = read_choice(*x, "specular_model", specular_names);
     if (auto* x = find(root, "gamma")) scene.gamma = read_choice(*x, "gamma", gamma_names);
+    if (auto* x = find(root, "shadows")) scene.shadows = read_bool(*x, "shadows");
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const std::string& name = scene.lights[i].follow;
         if (name.empty()) continue;
@@ -730,6 +736,7 @@ ordered_json light_json(const Light& l) {
     j["outer_cone"] = number(l.outer_cone_degrees);
     j["enabled"] = l.enabled;
     if (!l.follow.empty()) j["follow"] = l.follow;
+    if (l.cast_shadows) j["shadows"] = true;
     return j;
 }
 
@@ -852,6 +859,7 @@ std::string scene_to_json(const Scene& scene) {
     j["terms"] = to_string(scene.terms);
     j["specular_model"] = to_string(scene.specular_model);
     j["gamma"] = to_string(scene.gamma);
+    j["shadows"] = scene.shadows;
     return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 

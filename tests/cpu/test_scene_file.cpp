@@ -101,6 +101,7 @@ void expect_same(const Light& a, const Light& b) {
     EXPECT_EQ(a.outer_cone_degrees, b.outer_cone_degrees);
     EXPECT_EQ(a.enabled, b.enabled);
     EXPECT_EQ(a.follow, b.follow);
+    EXPECT_EQ(a.cast_shadows, b.cast_shadows);
 }
 
 void expect_same(const Object& a, const Object& b) {
@@ -142,6 +143,7 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.background, b.background);
     EXPECT_EQ(a.ambient, b.ambient);
     EXPECT_EQ(a.gamma, b.gamma);
+    EXPECT_EQ(a.shadows, b.shadows);
     EXPECT_EQ(a.specular_model, b.specular_model);
     ASSERT_EQ(a.lights.size(), b.lights.size());
     for (std::size_t i = 0; i < a.lights.size(); ++i) {
@@ -483,7 +485,7 @@ TEST(SceneFileRoundTrip, EveryKeyIsWrittenWithTwoSpaceIndent) {
     };
     using V = std::vector<std::string>;
     EXPECT_EQ(keys(j), (V{"ambient", "background", "camera", "gamma", "lights", "objects", "shading",
-                          "specular_model", "terms"}));
+                          "shadows", "specular_model", "terms"}));
     EXPECT_EQ(keys(j["camera"]), (V{"eye", "far", "fov_y", "near", "target", "up"}));
     EXPECT_EQ(keys(j["lights"][0]),
               (V{"attenuation", "diffuse", "direction", "enabled", "inner_cone", "outer_cone", "position",
@@ -1049,6 +1051,15 @@ TEST(SceneFileBeyond, SpinAndFollow) {
     expect_same(parse(scene_to_json(s)).scene, s);
     EXPECT_EQ(error_of(R"({"lights": [{"follow": "hilt"}]})"),
               R"(scene.json: lights[0].follow: no object is named "hilt")");
+}
+
+TEST(SceneFileBeyond, Shadows) {
+    Scene s = parse(R"({"shadows": false, "lights": [{"type": "directional", "shadows": true}]})").scene;
+    EXPECT_FALSE(s.shadows);
+    EXPECT_TRUE(s.lights[0].cast_shadows);
+    expect_same(parse(scene_to_json(s)).scene, s);
+    EXPECT_EQ(error_of(with_light(R"({"type": "point", "shadows": true})")),
+              "scene.json: lights[0].shadows: only directional and spot lights cast shadows, got a point light");
 }
 
 }  // namespace lightlab
