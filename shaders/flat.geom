@@ -16,6 +16,7 @@ flat out vec3 gs_out_color;
 out vec2 gs_out_tex;
 
 void main() {
+    surface_from_material();
     vec3 p0 = vs_out_pos[0], p1 = vs_out_pos[1], p2 = vs_out_pos[2];
     vec3 face_normal = normalize(cross(p1 - p0, p2 - p0));
     vec3 face_centre = (p0 + p1 + p2) / 3.0;

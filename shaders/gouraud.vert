@@ -14,6 +14,7 @@ out vec3 vs_out_color;
 out vec2 vs_out_tex;
 
 void main() {
+    surface_from_material();
     gl_Position = MVP * vec4(vs_in_pos, 1.0);
     vec3 position_world = (world * vec4(vs_in_pos, 1.0)).xyz;
     vec3 n = normal_to_world(vs_in_norm);

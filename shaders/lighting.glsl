@@ -51,6 +51,20 @@ uniform float material_shininess;
 uniform vec3 material_emission;  // added unlit
 uniform bool material_unlit;     // only the emission
 
+// The material at the point being shaded: the uniforms, varied by the
+// lighting maps in Phong shading (phong.frag sets these; the other modes
+// call surface_from_material()). Keep in sync with apply_maps() in
+// src/reference/rasterizer.cpp.
+vec3 surface_diffuse;   // Kd
+vec3 surface_specular;  // Ks
+vec3 surface_emission;
+
+void surface_from_material() {
+    surface_diffuse = material_diffuse;
+    surface_specular = material_specular;
+    surface_emission = material_emission;
+}
+
 // 1 inside the inner cone, 0 outside the outer, Hermite-smooth in between.
 float spot_cone(vec3 to_light, vec3 direction, float cos_inner, float cos_outer) {
     float cos_angle = dot(-to_light, direction);  // how far off the spot's axis
@@ -109,9 +123,9 @@ LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye
 vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
     if (terms == TERMS_A) return vec3(0.0);
     LightFactors f = light_factors(light, position_world, n, to_eye);
-    vec3 diffuse = light.diffuse.rgb * material_diffuse * f.di * f.attenuation;
+    vec3 diffuse = light.diffuse.rgb * surface_diffuse * f.di * f.attenuation;
     if (terms == TERMS_AD) return diffuse;
-    vec3 specular = light.specular.rgb * material_specular * f.si * f.attenuation;
+    vec3 specular = light.specular.rgb * surface_specular * f.si * f.attenuation;
     return diffuse + specular;
 }
 
@@ -134,9 +148,9 @@ float shadow_visibility(vec3 position_world) {
 }
 
 vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
-    if (material_unlit) return material_emission;
+    if (material_unlit) return surface_emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
-    vec3 color = ambient_term() + material_emission;
+    vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
     for (int i = 0; i < light_count; ++i) {
         if (lights[i].direction_enabled.w < 0.5) continue;

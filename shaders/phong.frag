@@ -7,15 +7,32 @@
 in vec3 vs_out_pos;
 in vec3 vs_out_norm;
 in vec2 vs_out_tex;
+in vec4 vs_out_tangent;
 
 uniform vec3 eye_world;
 uniform sampler2D texImage;
+// Lighting maps (white, white, black when absent; texture units 2 to 5).
+uniform sampler2D diffuse_map;
+uniform sampler2D specular_map;
+uniform sampler2D emission_map;
+uniform sampler2D normal_map;
+uniform bool has_normal_map;  // this part has one and the view uses them
 uniform bool pitfall_no_renormalize;  // interpolated normals are shorter than 1
 
 out vec4 fs_out_col;
 
 void main() {
     vec3 n = pitfall_no_renormalize ? vs_out_norm : normalize(vs_out_norm);
+    if (has_normal_map) {
+        // Tangent space (t, b, n) from the interpolated frame, t made perpendicular to n.
+        vec3 t = normalize(vs_out_tangent.xyz - n * dot(n, vs_out_tangent.xyz));
+        vec3 b = cross(n, t) * vs_out_tangent.w;
+        vec3 m = texture(normal_map, vs_out_tex).xyz * 2.0 - 1.0;
+        n = normalize(t * m.x + b * m.y + n * m.z);
+    }
+    surface_diffuse = material_diffuse * texture(diffuse_map, vs_out_tex).rgb;
+    surface_specular = material_specular * texture(specular_map, vs_out_tex).rgb;
+    surface_emission = material_emission + texture(emission_map, vs_out_tex).rgb;
     vec3 color = shade_view(vs_out_pos, n, eye_world);
     vec4 texel = texture(texImage, vs_out_tex);
     if (debug_view != DEBUG_SHADED) texel = vec4(1.0);  // the false colour alone

@@ -1,5 +1,5 @@
 // A Mesh on the GPU: one VAO with interleaved position, normal, uv
-// (attribute locations 0, 1, 2, as the shaders declare them).
+// (attribute locations 0, 1, 2, 3 = tangent, as the shaders declare them).
 #pragma once
 
 #include "scene/mesh.hpp"

@@ -15,6 +15,7 @@ namespace lightlab {
 namespace {
 
 constexpr GLuint kLightsBinding = 0;
+const std::string kBlack = "\x01black";  // texture cache key of the default emission map
 
 ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources) {
     ShaderProgram p(dir, sources);
@@ -42,6 +43,9 @@ Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) 
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
     textures_.emplace("", std::make_pair(Texture(white), Texture(white, true)));
+    Image black(1, 1, 4);
+    black.pixels = {0, 0, 0, 255};
+    textures_.emplace(kBlack, std::make_pair(Texture(black), Texture(black, true)));
 
     // The shadow map: depth compared in the sampler (sampler2DShadow), no
     // filtering (the shader does 3x3 PCF), lit beyond its border.
@@ -145,6 +149,10 @@ Renderer::Programs Renderer::build_programs() const {
     for (ShaderProgram* prog : {&p.flat, &p.gouraud, &p.phong}) {
         prog->use();
         prog->set("shadow_map", 1);  // texture unit 1; texImage is 0
+        prog->set("diffuse_map", 2);
+        prog->set("specular_map", 3);
+        prog->set("emission_map", 4);
+        prog->set("normal_map", 5);
     }
     return p;
 }
@@ -213,6 +221,7 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
                 gp.mesh = MeshBuffer(part.mesh);
                 gp.material = part.material;
                 std::tie(gp.texture, gp.texture_srgb) = textures_for(part.texture, warnings);
+                assign_maps(gp, part.maps, warnings);
                 o.parts.push_back(std::move(gp));
             }
         } else if (scene.objects[i].shape != ShapeKind::Mesh || scene.objects[i].has_material) {
@@ -221,6 +230,10 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
                 gp.material = scene.objects[i].material.lighting;
                 std::tie(gp.texture, gp.texture_srgb) =
                     textures_for(scene.resolve(scene.objects[i].material.texture), warnings);
+                const MaterialMaps& m = scene.objects[i].material.maps;
+                assign_maps(gp, {scene.resolve(m.diffuse), scene.resolve(m.specular), scene.resolve(m.emission),
+                                 scene.resolve(m.normal)},
+                            warnings);
             }
         }
     }
@@ -233,6 +246,18 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
             opacity_[i][p] = objects_[i].parts[p].material.opacity;
     }
     return warnings;
+}
+
+void Renderer::assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings) {
+    gp.diffuse_map = textures_for(maps.diffuse, warnings);  // "" is white
+    gp.specular_map = textures_for(maps.specular, warnings).first;
+    if (maps.emission.empty()) {
+        auto it = textures_.find(kBlack);
+        gp.emission_map = {&it->second.first, &it->second.second};
+    } else {
+        gp.emission_map = textures_for(maps.emission, warnings);
+    }
+    gp.normal_map = maps.normal.empty() ? nullptr : textures_for(maps.normal, warnings).first;
 }
 
 std::size_t Renderer::triangle_count() const {
@@ -331,6 +356,12 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         prog.set("material_unlit", part.material.unlit);
         prog.set("material_opacity", part.material.opacity);
         (srgb ? part.texture_srgb : part.texture)->bind(0);
+        (srgb ? part.diffuse_map.second : part.diffuse_map.first)->bind(2);
+        part.specular_map->bind(3);
+        (srgb ? part.emission_map.second : part.emission_map.first)->bind(4);
+        const bool normal_mapped = part.normal_map && view.normal_maps;
+        if (normal_mapped) part.normal_map->bind(5);
+        prog.set("has_normal_map", normal_mapped);
         part.mesh.draw();
     }
     if (blending) {

@@ -61,7 +61,12 @@ private:
         Material material;
         const Texture* texture = nullptr;       // linear: the sheet's pipeline
         const Texture* texture_srgb = nullptr;  // the same image decoded from sRGB
+        // Lighting maps: colour maps in both decodings, data maps linear.
+        std::pair<const Texture*, const Texture*> diffuse_map, emission_map;
+        const Texture* specular_map = nullptr;
+        const Texture* normal_map = nullptr;  // null: none
     };
+    void assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings);
     struct GpuObject {
         std::string key;
         std::vector<GpuPart> parts;

@@ -21,7 +21,8 @@ namespace {
 RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
     return {glm::mix(a.clip, b.clip, t),       glm::mix(a.position_world, b.position_world, t),
             glm::mix(a.normal, b.normal, t),   glm::mix(a.uv, b.uv, t),
-            glm::mix(a.gouraud, b.gouraud, t), glm::mix(a.corner, b.corner, t)};
+            glm::mix(a.gouraud, b.gouraud, t), glm::mix(a.corner, b.corner, t),
+            glm::mix(a.tangent, b.tangent, t)};
 }
 
 // Sutherland-Hodgman against one clip plane dot(plane, clip) >= 0.
@@ -150,6 +151,11 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
             const int triangle_base = first_triangle[oi][pi];
             const Image* tex = nullptr;  // read on the first fragment: a probe's pixel may need none
             const Material& mat = part.material;
+            const bool normal_mapped = !part.maps.normal.empty() && view.normal_maps;
+            const bool has_maps = part.maps.any();
+            bool maps_loaded = false;
+            const Image *diffuse_map = nullptr, *specular_map = nullptr, *emission_map = nullptr,
+                        *normal_map = nullptr;
 
             // --- Vertex stage ---
             std::vector<RasterVertex> verts(part.mesh.vertices.size());
@@ -160,6 +166,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                 cv.position_world = glm::vec3(world * glm::vec4(src.position, 1.0f));
                 cv.normal = normal_to_world(world, world_it, src.normal, view.pitfalls);
                 cv.uv = src.uv;
+                cv.tangent = glm::vec4(glm::mat3(world) * glm::vec3(src.tangent), src.tangent.w);  // phong.vert
                 if (view.shading == ShadingMode::Gouraud) {
                     glm::vec3 n = view.pitfalls.no_renormalize ? cv.normal : glm::normalize(cv.normal);
                     set_shadow(cv.position_world);
@@ -248,6 +255,7 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                             at.uv = interp(&RasterVertex::uv);
                             at.gouraud = interp(&RasterVertex::gouraud);
                             at.corner = interp(&RasterVertex::corner);
+                            at.tangent = interp(&RasterVertex::tangent);
 
                             // --- Fragment stage ---
                             if (view.shading == ShadingMode::Flat) {
@@ -257,8 +265,30 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                             } else {
                                 glm::vec3 n = at.normal;
                                 if (!view.pitfalls.no_renormalize) n = glm::normalize(n);
+                                // Lighting maps, as phong.frag applies them.
+                                Material surface = mat;
+                                if (has_maps) {
+                                    if (!maps_loaded) {
+                                        maps_loaded = true;
+                                        diffuse_map = &textures.get(part.maps.diffuse);
+                                        specular_map = &textures.get(part.maps.specular);
+                                        if (!part.maps.emission.empty()) emission_map = &textures.get(part.maps.emission);
+                                        if (normal_mapped) normal_map = &textures.get(part.maps.normal);
+                                    }
+                                    if (normal_mapped) {
+                                        glm::vec3 tw = glm::vec3(at.tangent);
+                                        glm::vec3 t = glm::normalize(tw - n * glm::dot(n, tw));
+                                        glm::vec3 b = glm::cross(n, t) * at.tangent.w;
+                                        glm::vec3 m = glm::vec3(sample_bilinear_repeat(*normal_map, at.uv)) * 2.0f - 1.0f;
+                                        n = glm::normalize(t * m.x + b * m.y + n * m.z);
+                                    }
+                                    surface.diffuse *= glm::vec3(sample_bilinear_repeat(*diffuse_map, at.uv, srgb));
+                                    surface.specular *= glm::vec3(sample_bilinear_repeat(*specular_map, at.uv));
+                                    if (emission_map)
+                                        surface.emission += glm::vec3(sample_bilinear_repeat(*emission_map, at.uv, srgb));
+                                }
                                 set_shadow(at.position_world);
-                                f.lit = shade_view(in, dv, mat, at.position_world, n, eye);
+                                f.lit = shade_view(in, dv, surface, at.position_world, n, eye);
                             }
                             // The false-colour views show the factor alone, untextured.
                             f.texel = glm::vec3(1.0f);

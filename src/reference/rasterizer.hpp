@@ -59,6 +59,7 @@ struct RasterVertex {
     glm::vec2 uv{0.0f};
     glm::vec3 gouraud{0.0f};  // Gouraud only: the vertex's lit (or false) colour
     glm::vec3 corner{0.0f};   // weights of the triangle's own three vertices; clipping mixes them
+    glm::vec4 tangent{0.0f};  // world tangent, w the handedness (normal mapping)
 };
 
 // One fragment that passed the depth test: which triangle, where on it, and

@@ -21,6 +21,7 @@ struct Part {
     Mesh mesh;
     Material material;
     std::string texture;
+    MaterialMaps maps;  // resolved paths
 };
 
 struct ObjectGeometry {

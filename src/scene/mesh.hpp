@@ -13,7 +13,13 @@ struct Vertex {
     glm::vec3 position{0.0f};  // object space
     glm::vec3 normal{0.0f, 1.0f, 0.0f};  // object space, unit
     glm::vec2 uv{0.0f};
+    // Normal mapping: the direction of increasing u on the surface (object
+    // space, unit), w = +-1 the handedness of (tangent, bitangent, normal).
+    // Zero unless the part has a normal map (compute_tangents).
+    glm::vec4 tangent{0.0f};
 };
+
+
 
 // Triangles are counter-clockwise seen from the front (the side the normals
 // point to), as OpenGL's default front face.
@@ -23,5 +29,9 @@ struct Mesh {
 
     std::size_t triangle_count() const { return indices.size() / 3; }
 };
+
+// Per-vertex tangents from the UV layout (Lengyel's method), orthogonalized
+// against each vertex normal (scene/geometry.cpp).
+void compute_tangents(Mesh& mesh);
 
 }  // namespace lightlab

@@ -53,9 +53,21 @@ struct ShapeParams {
     std::string mesh;              // model file, as written in the scene file
 };
 
+// Lighting maps (docs/beyond-the-sheet.md): images that vary the material
+// over the surface, applied per fragment in Phong shading.
+struct MaterialMaps {
+    std::string diffuse;   // multiplies Kd
+    std::string specular;  // multiplies Ks
+    std::string emission;  // added to the emission
+    std::string normal;    // tangent-space normals (RGB = xyz * 0.5 + 0.5)
+
+    bool any() const { return !diffuse.empty() || !specular.empty() || !emission.empty() || !normal.empty(); }
+};
+
 struct SceneMaterial {
     Material lighting;
     std::string texture;  // as written in the scene file; empty means white
+    MaterialMaps maps;    // as written in the scene file
 };
 
 // An object turning about its own origin (its translate point) over time.
@@ -109,6 +121,7 @@ struct ViewSettings {
     DebugView debug_view = DebugView::Shaded;  // the false-colour views of di, si and n
     Gamma gamma = Gamma::Linear;
     bool shadows = true;
+    bool normal_maps = true;  // off: the same surfaces without their normal maps, to compare
 
     static ViewSettings from_scene(const Scene& s) {
         return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma, s.shadows};

@@ -566,7 +566,8 @@ Transform read_transform(const json& o, const std::string& path, Warnings& warni
 SceneMaterial read_material(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
-                 {"ambient", "diffuse", "specular", "shininess", "texture", "emission", "unlit", "opacity"});
+                 {"ambient", "diffuse", "specular", "shininess", "texture", "emission", "unlit", "opacity",
+                  "diffuse_map", "specular_map", "emission_map", "normal_map"});
     SceneMaterial m;
     if (auto* x = find(o, "ambient")) m.lighting.ambient = read_colour(*x, child(path, "ambient"));
     if (auto* x = find(o, "diffuse")) m.lighting.diffuse = read_colour(*x, child(path, "diffuse"));
@@ -579,6 +580,10 @@ SceneMaterial read_material(const json& v, const std::string& path, Warnings& wa
     }
     if (auto* x = find(o, "texture")) m.texture = read_string(*x, child(path, "texture"));
     if (auto* x = find(o, "emission")) m.lighting.emission = read_colour(*x, child(path, "emission"));
+    if (auto* x = find(o, "diffuse_map")) m.maps.diffuse = read_string(*x, child(path, "diffuse_map"));
+    if (auto* x = find(o, "specular_map")) m.maps.specular = read_string(*x, child(path, "specular_map"));
+    if (auto* x = find(o, "emission_map")) m.maps.emission = read_string(*x, child(path, "emission_map"));
+    if (auto* x = find(o, "normal_map")) m.maps.normal = read_string(*x, child(path, "normal_map"));
     if (auto* x = find(o, "unlit")) m.lighting.unlit = read_bool(*x, child(path, "unlit"));
     if (auto* x = find(o, "opacity")) {
         std::string p = child(path, "opacity");
@@ -787,6 +792,10 @@ ordered_json object_json(const Object& o) {
                          {"emission", vec(m.emission)},
                          {"unlit", m.unlit},
                          {"opacity", number(m.opacity)}};
+        const MaterialMaps& maps = o.material.maps;
+        for (auto [key, value] : {std::pair{"diffuse_map", &maps.diffuse}, {"specular_map", &maps.specular},
+                                  {"emission_map", &maps.emission}, {"normal_map", &maps.normal}})
+            if (!value->empty()) j["material"][key] = *value;
     }
     return j;
 }

@@ -131,6 +131,10 @@ void expect_same(const Object& a, const Object& b) {
     EXPECT_EQ(a.material.lighting.emission, b.material.lighting.emission);
     EXPECT_EQ(a.material.lighting.unlit, b.material.lighting.unlit);
     EXPECT_EQ(a.material.lighting.opacity, b.material.lighting.opacity);
+    EXPECT_EQ(a.material.maps.diffuse, b.material.maps.diffuse);
+    EXPECT_EQ(a.material.maps.specular, b.material.maps.specular);
+    EXPECT_EQ(a.material.maps.emission, b.material.maps.emission);
+    EXPECT_EQ(a.material.maps.normal, b.material.maps.normal);
 }
 
 void expect_same(const Scene& a, const Scene& b) {
@@ -1060,6 +1064,19 @@ TEST(SceneFileBeyond, Shadows) {
     expect_same(parse(scene_to_json(s)).scene, s);
     EXPECT_EQ(error_of(with_light(R"({"type": "point", "shadows": true})")),
               "scene.json: lights[0].shadows: only directional and spot lights cast shadows, got a point light");
+}
+
+TEST(SceneFileBeyond, LightingMaps) {
+    Scene s = parse(with_object(R"({"shape": "cube", "material": {"diffuse_map": "d.png", "specular_map": "s.png",
+                                                                  "emission_map": "e.png", "normal_map": "n.png"}})")).scene;
+    const MaterialMaps& m = s.objects[0].material.maps;
+    EXPECT_EQ(m.diffuse, "d.png");
+    EXPECT_EQ(m.specular, "s.png");
+    EXPECT_EQ(m.emission, "e.png");
+    EXPECT_EQ(m.normal, "n.png");
+    expect_same(parse(scene_to_json(s)).scene, s);
+    EXPECT_EQ(error_of(with_object(R"({"shape": "cube", "material": {"normal_map": 3}})")),
+              "scene.json: objects[0].material.normal_map: expected a string, got 3");
 }
 
 }  // namespace lightlab
