@@ -44,6 +44,7 @@ add_library(lightlab_core STATIC
   src/scene/geometry.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
+  src/scene/orbit_camera.cpp
   src/reference/rasterizer.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
@@ -58,8 +59,10 @@ add_library(lightlab_gpu STATIC
   src/gpu/texture.cpp
   src/gpu/framebuffer.cpp
   src/gpu/renderer.cpp
+  src/gpu/screen_capture.cpp
+  src/platform/sdl_window.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
+target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2)
 
 # --- lightlab_app: the commands (render, grid, window, bench) ---
 add_library(lightlab_app STATIC
@@ -67,6 +70,9 @@ add_library(lightlab_app STATIC
   src/app/render_job.cpp
   src/app/label_text.cpp
   src/app/cli.cpp
+  src/app/camera_input.cpp
+  src/app/window_app.cpp
+  src/ui/scene_panel.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

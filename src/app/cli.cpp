@@ -3,6 +3,7 @@
 
 #include "app/data_dir.hpp"
 #include "app/render_job.hpp"
+#include "app/window_app.hpp"
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
 #include "scene/geometry.hpp"
@@ -95,6 +96,7 @@ int run_cli(int argc, char** argv) {
                  "lightlab"};
     app.set_version_flag("--version", "LightLab 0.1");
     app.add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")->check(CLI::ExistingFile);
+    std::string window_size_text;
 
     const std::map<std::string, ShadingMode> shadings{
         {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
@@ -122,6 +124,19 @@ int run_cli(int argc, char** argv) {
     grid->add_option("--cell", cell_text, "Size of each cell WxH (default 320x240)")->check(size_validator());
     add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
     grid->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 4)")->check(CLI::Range(0, 16));
+    // The window's options (top level); scriptable for tests.
+    app.add_option("--window-size", window_size_text, "Window size WxH (default 1280x800)")->check(size_validator());
+    app.add_option("--frames", cfg.window.frames, "Quit after N frames (for scripts; default: run until closed)")
+        ->check(CLI::Range(1, 100000000));
+    app.add_option("--screenshot", cfg.window.screenshot_path, "Write the last frame as a PNG when the window quits");
+    app.add_option("--view", cfg.window.view, "Start with this view: single, grid (3x3), row (1x3), pitfall-split")
+        ->check(CLI::IsMember({"single", "grid", "row", "pitfall-split"}));
+    app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");
+    app.add_flag_callback("--no-panel", [&cfg] { cfg.window.panel = false; }, "Start with the panel hidden (Tab shows it)");
+    app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");
+    add_enum(&app, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
+    add_enum(&app, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
+    add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
     app.require_subcommand(0, 1);
 
     try {
@@ -138,15 +153,12 @@ int run_cli(int argc, char** argv) {
         return kExitBadInput;
     }
     if (!size_text.empty()) std::tie(cfg.width, cfg.height) = parse_size(size_text);
+    if (!window_size_text.empty()) std::tie(cfg.window.width, cfg.window.height) = parse_size(window_size_text);
     if (!cell_text.empty()) std::tie(cfg.cell_width, cfg.cell_height) = parse_size(cell_text);
     cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
 
     try {
-        if (cfg.command == Command::Window) {
-            std::fprintf(stderr, "lightlab: the interactive window is not available in this build; "
-                                 "use `lightlab render` or `lightlab grid` (see --help)\n");
-            return kExitBadInput;
-        }
+        if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);
     } catch (const SceneError& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -11,6 +11,16 @@ namespace lightlab {
 
 enum class Command { Window, Render, Grid };
 
+// The window's scriptable options (tests drive the window with these).
+struct WindowOptions {
+    int width = 1280, height = 800;  // --window-size, in window coordinates
+    int frames = 0;                  // --frames N: quit after N frames; 0 = run until closed
+    std::string screenshot_path;     // --screenshot FILE: the last frame as PNG
+    std::string view = "single";     // --view single|grid|row|pitfall-split (--grid = grid)
+    bool panel = true;               // --no-panel hides every ImGui window (clean images)
+    bool vsync = true;               // --no-vsync
+};
+
 // One configuration for interactive and headless runs.
 struct RunConfig {
     Command command = Command::Window;
@@ -22,6 +32,7 @@ struct RunConfig {
     std::optional<ShadingMode> shading;       // overrides of the scene's values
     std::optional<TermSet> terms;
     std::optional<SpecularModel> specular_model;
+    WindowOptions window;                     // the interactive window
 };
 
 // Parse and run; returns the process exit code (0 ok, 2 bad input, 1 other

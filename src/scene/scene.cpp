@@ -3,6 +3,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace lightlab {
@@ -27,6 +29,24 @@ std::string Scene::resolve(const std::string& path) const {
     std::filesystem::path p(path);
     if (p.is_absolute() || base_dir.empty()) return p.string();
     return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+void animate_lights(Scene& scene, float seconds) {
+    const std::size_t n = std::min(scene.lights.size(), scene.light_animations.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const LightAnimation& a = scene.light_animations[i];
+        if (!a.enabled) continue;
+        Light& l = scene.lights[i];
+        const float turn = glm::radians(a.degrees_per_second * seconds);
+        if (l.type == LightType::Point) {
+            glm::vec2 from(l.position.x - a.centre.x, l.position.z - a.centre.z);
+            // Counter-clockwise seen from above (+y): from +x towards -z.
+            float angle = (glm::length(from) > 0.0f ? std::atan2(-from.y, from.x) : 0.0f) + turn;
+            l.position = a.centre + a.radius * glm::vec3(std::cos(angle), 0.0f, -std::sin(angle));
+        } else {
+            l.direction = glm::vec3(glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0, 1, 0)) * glm::vec4(l.direction, 0.0f));
+        }
+    }
 }
 
 const char* to_string(ShadingMode m) {

@@ -67,11 +67,26 @@ struct Object {
     SceneMaterial material;
 };
 
+// A light moving on a horizontal circle, as the course's example animates
+// its light. The window advances it each frame (animate_lights); renderers
+// only see the light's resulting position or direction.
+struct LightAnimation {
+    bool enabled = false;
+    glm::vec3 centre{0.0f, 5.0f, 0.0f};  // point lights circle around it at its height
+    float radius = 3.0f;                 // > 0
+    float degrees_per_second = 45.0f;    // counter-clockwise seen from above when > 0
+
+    bool operator==(const LightAnimation&) const = default;
+};
+
 struct Scene {
     Camera camera;
     glm::vec3 background{0.125f, 0.25f, 0.5f};
     glm::vec3 ambient{0.2f};  // La
     std::vector<Light> lights;
+    // One per light, same order (the scene file keeps them in step); a
+    // shorter vector means the lights past its end are not animated.
+    std::vector<LightAnimation> light_animations;
     std::vector<Object> objects;
     ShadingMode shading = ShadingMode::Phong;
     TermSet terms = TermSet::ADS;
@@ -95,6 +110,11 @@ struct ViewSettings {
 
     static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}}; }
 };
+
+// Advance the animated lights by `seconds`: a point light moves along its
+// circle from the angle it is at (snapping onto the circle); a directional
+// light's direction turns around world y, keeping its elevation.
+void animate_lights(Scene& scene, float seconds);
 
 const char* to_string(ShadingMode m);
 const char* to_string(TermSet t);

@@ -477,10 +477,24 @@ Camera read_camera(const json& v, const std::string& path, Warnings& warnings) {
     return c;
 }
 
-Light read_light(const json& v, const std::string& path, Warnings& warnings) {
+LightAnimation read_light_animation(const json& v, const std::string& path, Warnings& warnings) {
+    const json& o = expect_object(v, path);
+    warn_unknown(o, path, warnings, {"enabled", "centre", "radius", "degrees_per_second"});
+    LightAnimation a;
+    a.enabled = true;  // writing the key asks for the animation unless it says otherwise
+    if (auto* x = find(o, "enabled")) a.enabled = read_bool(*x, child(path, "enabled"));
+    if (auto* x = find(o, "centre")) a.centre = read_vec3(*x, child(path, "centre"));
+    if (auto* x = find(o, "radius")) a.radius = read_positive(*x, child(path, "radius"));
+    if (auto* x = find(o, "degrees_per_second"))
+        a.degrees_per_second = read_float(*x, child(path, "degrees_per_second"), "a number");
+    return a;
+}
+
+Light read_light(const json& v, const std::string& path, Warnings& warnings, LightAnimation& animation) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
-                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "enabled"});
+                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "enabled", "animation"});
+    if (auto* x = find(o, "animation")) animation = read_light_animation(*x, child(path, "animation"), warnings);
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
@@ -614,8 +628,11 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (auto* x = find(root, "ambient")) scene.ambient = read_colour(*x, "ambient");
     if (auto* x = find(root, "lights")) {
         const json& a = expect_array(*x, "lights");
-        for (std::size_t i = 0; i < a.size(); ++i)
-            scene.lights.push_back(read_light(a[i], index("lights", i), warnings));
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            LightAnimation animation;
+            scene.lights.push_back(read_light(a[i], index("lights", i), warnings, animation));
+            scene.light_animations.push_back(animation);
+        }
     }
     if (auto* x = find(root, "objects")) {
         const json& a = expect_array(*x, "objects");
@@ -665,7 +682,7 @@ ordered_json number(float f) {
 
 ordered_json vec(const glm::vec3& v) { return ordered_json::array({number(v.x), number(v.y), number(v.z)}); }
 
-ordered_json light_json(const Light& l) {
+ordered_json light_json(const Light& l, const LightAnimation* animation) {
     ordered_json j;
     j["type"] = to_string(l.type);
     j["position"] = vec(l.position);
@@ -674,6 +691,12 @@ ordered_json light_json(const Light& l) {
     j["specular"] = vec(l.specular);
     j["attenuation"] = vec(l.attenuation);
     j["enabled"] = l.enabled;
+    // Written only when set, so scenes without animation keep their keys.
+    if (animation && *animation != LightAnimation{})
+        j["animation"] = {{"enabled", animation->enabled},
+                          {"centre", vec(animation->centre)},
+                          {"radius", number(animation->radius)},
+                          {"degrees_per_second", number(animation->degrees_per_second)}};
     return j;
 }
 
@@ -784,7 +807,9 @@ std::string scene_to_json(const Scene& scene) {
     j["background"] = vec(scene.background);
     j["ambient"] = vec(scene.ambient);
     j["lights"] = ordered_json::array();
-    for (const Light& l : scene.lights) j["lights"].push_back(light_json(l));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        j["lights"].push_back(
+            light_json(scene.lights[i], i < scene.light_animations.size() ? &scene.light_animations[i] : nullptr));
     j["objects"] = ordered_json::array();
     for (const Object& o : scene.objects) j["objects"].push_back(object_json(o));
     j["shading"] = to_string(scene.shading);

@@ -1,0 +1,458 @@
+// The interactive window's frame loop (see window_app.hpp).
+#include "app/window_app.hpp"
+
+#include "app/camera_input.hpp"
+#include "app/data_dir.hpp"
+#include "app/label_text.hpp"
+#include "app/render_job.hpp"
+#include "gpu/screen_capture.hpp"
+#include "platform/sdl_window.hpp"
+#include "scene/geometry.hpp"
+#include "scene/orbit_camera.hpp"
+#include "scene/scene_file.hpp"
+
+#include <SDL.h>
+#include <epoxy/gl.h>
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <backends/imgui_impl_sdl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <system_error>
+
+namespace lightlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr float kPanelWidth = 400.0f;        // points
+constexpr double kShaderPollSeconds = 0.5;   // how often shader files' mtimes are checked
+constexpr float kGridGapPoints = 4.0f;
+constexpr float kGapGrey = 32.0f / 255.0f;   // the grid PNG's margin colour
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// ---------------------------------------------------------------------------
+// Views: the scene area split into cells, each one Renderer::draw
+// ---------------------------------------------------------------------------
+
+struct ViewCell {
+    Viewport viewport;
+    ViewSettings view;
+    std::string label;  // empty: none
+};
+
+std::string pitfall_list(const Pitfalls& p) {
+    std::string s;
+    auto add = [&](bool on, const char* name) {
+        if (on) s += (s.empty() ? "" : ", ") + std::string(name);
+    };
+    add(p.normal_with_world, "normals by world");
+    add(p.normal_w1, "normal w = 1");
+    add(p.no_renormalize, "not re-normalized");
+    add(p.specular_without_gate, "specular without gate");
+    return s.empty() ? "none switched on" : s;
+}
+
+// `area` in GL pixels (y from the bottom); `gap` pixels between cells.
+std::vector<ViewCell> layout_cells(ViewLayout layout, const Viewport& area, const Scene& scene,
+                                   const Pitfalls& pitfalls, int gap) {
+    ViewSettings base = ViewSettings::from_scene(scene);
+    std::vector<ViewCell> cells;
+    // Cell (column c of `cols`, row r of `rows` counted from the top).
+    auto cell = [&](int c, int r, int cols, int rows) {
+        int w = std::max(1, (area.width - (cols - 1) * gap) / cols);
+        int h = std::max(1, (area.height - (rows - 1) * gap) / rows);
+        return Viewport{area.x + c * (w + gap), area.y + area.height - (r + 1) * h - r * gap, w, h};
+    };
+    switch (layout) {
+        case ViewLayout::Single: {
+            ViewSettings v = base;
+            v.pitfalls = pitfalls;
+            cells.push_back({area, v, ""});
+            break;
+        }
+        case ViewLayout::Grid:
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c) {
+                    ViewSettings v = base;
+                    v.shading = kGridRows[r];
+                    v.terms = kGridColumns[c];
+                    v.pitfalls = pitfalls;
+                    cells.push_back({cell(c, r, 3, 3), v,
+                                     std::string(grid_row_label(kGridRows[r])) + " / " +
+                                         grid_column_label(kGridColumns[c])});
+                }
+            break;
+        case ViewLayout::Row:
+            for (int c = 0; c < 3; ++c) {
+                ViewSettings v = base;
+                v.shading = kGridRows[c];
+                v.pitfalls = pitfalls;
+                cells.push_back({cell(c, 0, 3, 1), v,
+                                 std::string(grid_row_label(kGridRows[c])) + " (" + to_string(base.terms) + ")"});
+            }
+            break;
+        case ViewLayout::PitfallSplit: {
+            ViewSettings right = base, wrong = base;
+            wrong.pitfalls = pitfalls;
+            cells.push_back({cell(0, 0, 2, 1), right, "Correct"});
+            cells.push_back({cell(1, 0, 2, 1), wrong, "Pitfalls: " + pitfall_list(pitfalls)});
+            break;
+        }
+    }
+    return cells;
+}
+
+// ---------------------------------------------------------------------------
+// Shader files watched by modification time
+// ---------------------------------------------------------------------------
+
+class ShaderWatcher {
+public:
+    // True when any file's mtime differs from the last look (a file that
+    // vanished counts as changed; editors replace files by rename).
+    bool changed(const std::vector<std::string>& files) {
+        bool any = false;
+        for (const std::string& f : files) {
+            std::error_code ec;
+            auto t = fs::last_write_time(f, ec);
+            auto stamp = ec ? fs::file_time_type::min() : t;
+            auto it = seen_.find(f);
+            if (it == seen_.end()) seen_[f] = stamp;
+            else if (it->second != stamp) {
+                it->second = stamp;
+                any = true;
+            }
+        }
+        return any;
+    }
+
+private:
+    std::map<std::string, fs::file_time_type> seen_;
+};
+
+std::string screenshot_name() {
+    std::time_t t = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+    std::string base = std::string("lightlab-") + stamp;
+    std::string name = base + ".png";
+    for (int i = 2; fs::exists(name); ++i) name = base + "-" + std::to_string(i) + ".png";
+    return fs::absolute(name).string();
+}
+
+ViewLayout parse_layout(const std::string& s) {
+    if (s == "grid") return ViewLayout::Grid;
+    if (s == "row") return ViewLayout::Row;
+    if (s == "pitfall-split") return ViewLayout::PitfallSplit;
+    return ViewLayout::Single;
+}
+
+// The whole scene's bounds (F with nothing selected).
+BoundingSphere scene_bounds(const Scene& scene) {
+    std::vector<glm::vec3> points;
+    for (const Object& o : scene.objects) {
+        BoundingSphere b = object_bounds(scene, o);
+        for (int axis = 0; axis < 3; ++axis)
+            for (float sign : {-1.0f, 1.0f}) {
+                glm::vec3 p = b.centre;
+                p[axis] += sign * b.radius;
+                points.push_back(p);
+            }
+    }
+    return bounding_sphere(points);
+}
+
+void apply_overrides(Scene& s, const RunConfig& cfg) {
+    if (cfg.shading) s.shading = *cfg.shading;
+    if (cfg.terms) s.terms = *cfg.terms;
+    if (cfg.specular_model) s.specular_model = *cfg.specular_model;
+}
+
+// ImGui with DejaVu Sans (it has every Hungarian letter: ő, ű) at the
+// window's pixel density.
+void setup_imgui(SdlWindow& window, float pixel_scale) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
+    ImGui::StyleColorsDark();
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0100, 0x017F, 0x2000, 0x206F, 0};  // Latin-1, Extended-A, punctuation
+    std::string font = LabelFont::default_font_path();
+    if (fs::exists(font) && io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f * pixel_scale, nullptr, ranges))
+        io.FontGlobalScale = 1.0f / pixel_scale;  // sharp text on high-DPI screens, same size in points
+    ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+}  // namespace
+
+int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
+    // --- The scene first: a bad file ends here, before a window opens ---
+    const std::string first_path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
+    SceneLoadResult loaded = load_scene_file(first_path);
+    Scene scene = std::move(loaded.scene);
+    apply_overrides(scene, cfg);
+    scene.light_animations.resize(scene.lights.size());
+
+    const auto start = std::chrono::steady_clock::now();
+    PanelState st;
+    st.scene_path = first_path;
+    st.load_path = first_path;
+    st.layout = parse_layout(cfg.window.view);
+    st.vsync = cfg.window.vsync;
+    for (const std::string& w : loaded.warnings) {
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+        st.error(w, 0.0);
+    }
+
+    SdlWindow window("LightLab: " + fs::path(first_path).filename().string(), cfg.window.width, cfg.window.height);
+    if (!window.set_vsync(st.vsync) && st.vsync) st.vsync = window.vsync();
+    install_gl_debug_output(false);
+    Renderer renderer(shader_dir());
+    for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+        st.error(w, 0.0);
+    }
+    st.gl_renderer = window.renderer();
+
+    float pixel_scale = float(window.drawable_size().width) / float(std::max(1, window.window_size().width));
+    setup_imgui(window, std::max(1.0f, pixel_scale));
+    ImGuiIO& io = ImGui::GetIO();
+
+    CameraController camera(scene.camera);
+    ShaderWatcher watcher;
+    watcher.changed(renderer.shader_files());  // first look: remember the times
+    double last_poll = 0.0, last_frame = 0.0;
+    bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
+    int frame = 0;
+    Viewport area{0, 0, 1, 1};
+    int exit_code = 0;
+
+    auto message_error = [&](const std::string& text) {
+        std::fprintf(stderr, "%s\n", text.c_str());
+        st.error(text, seconds_since(start));
+    };
+    auto message_info = [&](const std::string& text) {
+        std::fprintf(stderr, "%s\n", text.c_str());
+        st.info(text, seconds_since(start));
+    };
+    auto reload_shaders = [&] {
+        std::string log;
+        if (renderer.reload_shaders(&log)) {
+            st.shader_error.clear();
+            message_info("lightlab: shaders reloaded");
+        } else {
+            st.shader_error = log;
+            std::fprintf(stderr, "lightlab: shader error, keeping the last good shaders:\n%s\n", log.c_str());
+        }
+        watcher.changed(renderer.shader_files());
+    };
+    auto save = [&] {
+        try {
+            save_scene_file(scene, st.scene_path);
+            message_info("saved " + st.scene_path);
+        } catch (const SceneError& e) {
+            message_error(e.what());
+        }
+    };
+    auto load = [&](const std::string& path) {
+        try {
+            SceneLoadResult r = load_scene_file(path);
+            r.scene.light_animations.resize(r.scene.lights.size());
+            std::vector<std::string> warnings = renderer.sync(r.scene);  // throws before changing anything
+            scene = std::move(r.scene);
+            st.scene_path = path;
+            st.selected_object = st.selected_light = -1;
+            st.hidden_textures.clear();
+            camera.restart(scene.camera);
+            window.set_title("LightLab: " + fs::path(path).filename().string());
+            for (const std::string& w : r.warnings) message_error(w);
+            for (const std::string& w : warnings) message_error(w);
+            message_info("loaded " + path);
+        } catch (const std::exception& e) {  // SceneError, GeometryError: the current scene stays
+            message_error(e.what());
+        }
+    };
+    auto frame_selection = [&] {
+        try {
+            BoundingSphere b = st.selected_object >= 0 && st.selected_object < int(scene.objects.size())
+                                   ? object_bounds(scene, scene.objects[st.selected_object])
+                                   : scene_bounds(scene);
+            camera.frame(b, float(area.width) / float(std::max(1, area.height)));
+        } catch (const std::exception& e) {
+            message_error(e.what());
+        }
+    };
+
+    while (!quit) {
+        // --- Events ---
+        SDL_Event e;
+        while (SDL_PollEvent(&e)) {
+            ImGui_ImplSDL2_ProcessEvent(&e);
+            if (e.type == SDL_QUIT) quit = true;
+            if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit = true;
+            const bool ui_mouse = panel_visible && io.WantCaptureMouse;
+            const bool ui_keys = panel_visible && io.WantCaptureKeyboard;
+            if (hooks.on_event && hooks.on_event(e, ui_mouse)) continue;
+            if (camera.handle_event(e, ui_mouse, float(area.height) / std::max(pixel_scale, 1e-3f))) continue;
+            if (e.type != SDL_KEYDOWN || ui_keys) continue;
+            const bool ctrl = (e.key.keysym.mod & KMOD_CTRL) != 0;
+            switch (e.key.keysym.sym) {
+                case SDLK_ESCAPE: quit = true; break;
+                case SDLK_1: scene.shading = ShadingMode::Flat; break;
+                case SDLK_2: scene.shading = ShadingMode::Gouraud; break;
+                case SDLK_3: scene.shading = ShadingMode::Phong; break;
+                case SDLK_4: scene.terms = TermSet::A; break;
+                case SDLK_5: scene.terms = TermSet::AD; break;
+                case SDLK_6: scene.terms = TermSet::ADS; break;
+                case SDLK_g: st.layout = st.layout == ViewLayout::Grid ? ViewLayout::Single : ViewLayout::Grid; break;
+                case SDLK_c: camera.toggle_mode(); break;
+                case SDLK_f: frame_selection(); break;
+                case SDLK_HOME: camera.reset(); break;
+                case SDLK_TAB: panel_visible = !panel_visible; break;
+                case SDLK_F12: screenshot_now = true; break;
+                case SDLK_s:
+                    if (ctrl) save();
+                    break;
+                case SDLK_o:
+                    if (ctrl) panel_visible = st.focus_load_field = true;
+                    break;
+                case SDLK_r:
+                    if (ctrl) reload_shaders();
+                    break;
+                default: break;
+            }
+        }
+        // A minimized window draws nothing: sleep until something happens.
+        if (window.minimized() && !quit) {
+            SDL_WaitEvent(nullptr);
+            continue;
+        }
+
+        // --- Update: time, camera, animation, shader files ---
+        const double now = seconds_since(start);
+        const float dt = float(std::min(now - last_frame, 0.25));  // a stall must not throw the camera away
+        if (frame > 0) st.frame_ms = st.frame_ms == 0.0 ? dt * 1000.0 : st.frame_ms * 0.9 + dt * 100.0;
+        last_frame = now;
+        camera.auto_orbit = st.auto_orbit;
+        camera.auto_orbit_degrees_per_second = st.auto_orbit_degrees_per_second;
+        camera.fly_speed = st.fly_speed;
+        camera.update(dt, panel_visible && io.WantCaptureKeyboard);
+        scene.camera = camera.camera();
+        animate_lights(scene, dt);
+        if (now - last_poll >= kShaderPollSeconds) {
+            last_poll = now;
+            if (watcher.changed(renderer.shader_files())) reload_shaders();
+        }
+
+        // --- Layout: the scene area right of the panel ---
+        const WindowSize drawable = window.drawable_size(), win = window.window_size();
+        pixel_scale = float(drawable.width) / float(std::max(1, win.width));
+        const int panel_px = panel_visible ? std::min(int(kPanelWidth * pixel_scale), drawable.width / 2) : 0;
+        area = {panel_px, 0, std::max(1, drawable.width - panel_px), std::max(1, drawable.height)};
+        const int gap = std::max(1, int(kGridGapPoints * pixel_scale));
+        std::vector<ViewCell> cells = layout_cells(st.layout, area, scene, st.pitfalls, gap);
+
+        // --- UI: panel edits apply to the scene before it is drawn ---
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplSDL2_NewFrame();
+        ImGui::NewFrame();
+        Scene before = scene;  // restored if an edit cannot be built (a model that does not load)
+        if (panel_visible) {
+            st.fly_mode = camera.mode() == CameraMode::Fly;
+            st.triangles = renderer.triangle_count();
+            PanelRequests rq = draw_scene_panel(scene, st, float(panel_px) / pixel_scale, float(win.height));
+            if (hooks.draw_panels) hooks.draw_panels(scene);
+            if (rq.save) save();
+            if (rq.load) load(st.load_path);
+            if (rq.reload_shaders) reload_shaders();
+            if (rq.screenshot) screenshot_now = true;
+            if (rq.frame_selection) frame_selection();
+            if (rq.reset_camera) camera.reset();
+            if (rq.toggle_camera_mode) camera.toggle_mode();
+            if (rq.vsync_changed && !window.set_vsync(st.vsync)) {
+                message_error("vsync: the driver refused the change");
+                st.vsync = window.vsync();
+            }
+            if (rq.add_model && !st.new_model_path.empty()) {
+                Object o;
+                o.shape = ShapeKind::Mesh;
+                std::error_code ec;
+                fs::path p = fs::absolute(st.new_model_path, ec);
+                // Held relative to the scene's folder when it can be, as scene files write it.
+                o.params.mesh = scene.base_dir.empty() ? p.string() : fs::proximate(p, scene.base_dir, ec).string();
+                o.name = p.stem().string();
+                scene.objects.push_back(o);
+                st.selected_object = int(scene.objects.size()) - 1;
+            }
+        }
+        // Labels and messages stay when the panel is hidden (Tab, --no-panel).
+        for (const ViewCell& c : cells)
+            if (!c.label.empty())
+                draw_view_label(c.viewport.x / pixel_scale,
+                                (drawable.height - c.viewport.y - c.viewport.height) / pixel_scale, c.label.c_str());
+        draw_messages(st, now, area.x / pixel_scale, float(win.height), area.width / pixel_scale);
+        try {
+            for (const std::string& w : renderer.sync(scene)) message_error(w);
+        } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
+            message_error(ex.what());
+            scene = std::move(before);
+            st.selected_object = std::min(st.selected_object, int(scene.objects.size()) - 1);
+        }
+        if (st.layout != ViewLayout::Single) cells = layout_cells(st.layout, area, scene, st.pitfalls, gap);
+        ImGui::Render();
+
+        // --- Draw: the views, their overlays, the UI ---
+        glDisable(GL_SCISSOR_TEST);
+        glViewport(0, 0, drawable.width, drawable.height);
+        glClearColor(kGapGrey, kGapGrey, kGapGrey, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        for (const ViewCell& c : cells) {
+            renderer.draw(scene, c.view, c.viewport);
+            if (hooks.draw_overlays) hooks.draw_overlays(scene, c.view, c.viewport);
+        }
+        glViewport(0, 0, drawable.width, drawable.height);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        // --- Screenshots: F12 now, --screenshot on the last frame ---
+        ++frame;
+        if (cfg.window.frames > 0 && frame >= cfg.window.frames) quit = true;
+        if (screenshot_now) {
+            screenshot_now = false;
+            std::string path = screenshot_name();
+            try {
+                write_png(read_back_buffer(drawable.width, drawable.height), path);
+                st.last_screenshot = path;
+                message_info("screenshot " + path);
+            } catch (const ImageError& ex) {
+                message_error(ex.what());
+            }
+        }
+        if (quit && !cfg.window.screenshot_path.empty()) {
+            try {
+                write_png(read_back_buffer(drawable.width, drawable.height), cfg.window.screenshot_path);
+            } catch (const ImageError& ex) {
+                std::fprintf(stderr, "%s\n", ex.what());
+                exit_code = 2;
+            }
+        }
+        window.swap();
+    }
+
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplSDL2_Shutdown();
+    ImGui::DestroyContext();
+    return exit_code;
+}
+
+}  // namespace lightlab

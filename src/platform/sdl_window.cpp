@@ -1,0 +1,71 @@
+// SDL2 window + OpenGL 3.3 core context.
+#include "platform/sdl_window.hpp"
+
+#include <SDL.h>
+#include <epoxy/gl.h>
+
+namespace lightlab {
+
+SdlWindow::SdlWindow(const std::string& title, int width, int height) {
+    // The window must not stop the desktop's compositor (SDL's default on X11).
+    SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+    if (SDL_Init(SDL_INIT_VIDEO) != 0) throw ContextError(std::string("SDL: cannot open a window: ") + SDL_GetError());
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height,
+                               SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+    if (!window_) {
+        std::string e = SDL_GetError();
+        SDL_Quit();
+        throw ContextError("SDL: cannot create the window: " + e);
+    }
+    context_ = SDL_GL_CreateContext(window_);
+    if (!context_) {
+        std::string e = SDL_GetError();
+        SDL_DestroyWindow(window_);
+        SDL_Quit();
+        throw ContextError("SDL: cannot create an OpenGL 3.3 core context: " + e);
+    }
+    SDL_GL_MakeCurrent(window_, context_);
+    set_vsync(true);
+}
+
+SdlWindow::~SdlWindow() {
+    if (context_) SDL_GL_DeleteContext(context_);
+    if (window_) SDL_DestroyWindow(window_);
+    SDL_Quit();
+}
+
+std::string SdlWindow::renderer() const {
+    const GLubyte* r = glGetString(GL_RENDERER);
+    return r ? reinterpret_cast<const char*>(r) : "unknown";
+}
+
+WindowSize SdlWindow::window_size() const {
+    WindowSize s;
+    SDL_GetWindowSize(window_, &s.width, &s.height);
+    return s;
+}
+
+WindowSize SdlWindow::drawable_size() const {
+    WindowSize s;
+    SDL_GL_GetDrawableSize(window_, &s.width, &s.height);
+    return s;
+}
+
+bool SdlWindow::minimized() const { return (SDL_GetWindowFlags(window_) & SDL_WINDOW_MINIMIZED) != 0; }
+
+bool SdlWindow::set_vsync(bool on) {
+    bool ok = SDL_GL_SetSwapInterval(on ? 1 : 0) == 0;
+    vsync_ = ok ? on : SDL_GL_GetSwapInterval() != 0;
+    return ok;
+}
+
+void SdlWindow::swap() { SDL_GL_SwapWindow(window_); }
+
+void SdlWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }
+
+}  // namespace lightlab
