@@ -134,6 +134,19 @@ int run_cli(int argc, char** argv) {
     app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");
     app.add_flag_callback("--no-panel", [&cfg] { cfg.window.panel = false; }, "Start with the panel hidden (Tab shows it)");
     app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");
+    const std::map<std::string, bool Pitfalls::*> pitfall_names{
+        {"normal_with_world", &Pitfalls::normal_with_world},
+        {"normal_w1", &Pitfalls::normal_w1},
+        {"no_renormalize", &Pitfalls::no_renormalize},
+        {"specular_without_gate", &Pitfalls::specular_without_gate}};
+    app.add_option_function<std::vector<std::string>>(
+           "--pitfall",
+           [&cfg, pitfall_names](const std::vector<std::string>& names) {
+               for (const std::string& n : names) cfg.window.pitfalls.*pitfall_names.at(n) = true;
+           },
+           "Switch a pitfall on at start (repeatable): normal_with_world, normal_w1, no_renormalize, "
+           "specular_without_gate")
+        ->check(CLI::IsMember(pitfall_names));
     add_enum(&app, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
     add_enum(&app, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
     add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");

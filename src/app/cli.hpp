@@ -19,6 +19,7 @@ struct WindowOptions {
     std::string view = "single";     // --view single|grid|row|pitfall-split (--grid = grid)
     bool panel = true;               // --no-panel hides every ImGui window (clean images)
     bool vsync = true;               // --no-vsync
+    Pitfalls pitfalls;               // --pitfall NAME (repeatable): switched on at start
 };
 
 // One configuration for interactive and headless runs.

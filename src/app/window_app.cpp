@@ -210,6 +210,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
     st.load_path = first_path;
     st.layout = parse_layout(cfg.window.view);
     st.vsync = cfg.window.vsync;
+    st.pitfalls = cfg.window.pitfalls;
     for (const std::string& w : loaded.warnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
