@@ -88,8 +88,7 @@ std::vector<ViewCell> layout_cells(ViewLayout layout, const Viewport& area, cons
                     v.terms = kGridColumns[c];
                     v.pitfalls = pitfalls;
                     cells.push_back({cell(c, r, 3, 3), v,
-                                     std::string(grid_row_label(kGridRows[r])) + " / " +
-                                         grid_column_label(kGridColumns[c])});
+                                     std::string(grid_row_label(kGridRows[r])) + " / " + to_string(kGridColumns[c])});
                 }
             break;
         case ViewLayout::Row:
@@ -232,7 +231,12 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
 
     CameraController camera(scene.camera);
     ShaderWatcher watcher;
-    watcher.changed(renderer.shader_files());  // first look: remember the times
+    auto shader_paths = [&renderer] {  // shader_files() names them relative to the shader folder
+        std::vector<std::string> paths;
+        for (const std::string& f : renderer.shader_files()) paths.push_back((fs::path(renderer.shader_dir()) / f).string());
+        return paths;
+    };
+    watcher.changed(shader_paths());  // first look: remember the times
     double last_poll = 0.0, last_frame = 0.0;
     bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
     int frame = 0;
@@ -256,7 +260,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
             st.shader_error = log;
             std::fprintf(stderr, "lightlab: shader error, keeping the last good shaders:\n%s\n", log.c_str());
         }
-        watcher.changed(renderer.shader_files());
+        watcher.changed(shader_paths());
     };
     auto save = [&] {
         try {
@@ -353,7 +357,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         animate_lights(scene, dt);
         if (now - last_poll >= kShaderPollSeconds) {
             last_poll = now;
-            if (watcher.changed(renderer.shader_files())) reload_shaders();
+            if (watcher.changed(shader_paths())) reload_shaders();
         }
 
         // --- Layout: the scene area right of the panel ---

@@ -19,8 +19,11 @@ grep -q '"shading": *"flat"' "$scene" || fail "the saved scene is not flat-shade
 grep -q '"terms": *"a"' "$scene" || fail "the saved scene's terms are not a"
 "$BIN" render --scene "$scene" --out "$OUT/saved.png" --size $size --msaa 0 2>"$OUT/render.log" >/dev/null ||
   fail "the saved scene does not load: $(cat "$OUT/render.log")"
-n=$(differing "$OUT/window.png" "$OUT/saved.png" 1%)
-(( n <= 400 * 300 / 200 )) || fail "the saved scene renders differently from the window ($n pixels)"
+# Compared above the "saved ..." message at the bottom of the window.
+convert "$OUT/window.png" -crop 400x200+0+0 +repage "$OUT/window-top.png"
+convert "$OUT/saved.png" -crop 400x200+0+0 +repage "$OUT/saved-top.png"
+n=$(differing "$OUT/window-top.png" "$OUT/saved-top.png" 1%)
+(( n <= 400 * 200 / 200 )) || fail "the saved scene renders differently from the window ($n pixels)"
 
 # Saving a second time from the loaded file gives the same text (a fixed point).
 cp "$scene" "$OUT/first-save.json"

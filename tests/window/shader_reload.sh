@@ -45,15 +45,16 @@ if [[ -n "$shot" ]]; then
   (( n > 300 )) || fail "no error message on screen ($n pixels differ at the bottom)"
 fi
 
-# Ctrl+R with a broken file: the same error, no crash.
-echo "still not GLSL;" >> "$DATA/shaders/gouraud.vert"
+# Ctrl+R with a broken file: the same error again, no crash.
 start_window "$OUT/ctrl-r.log" "${args[@]}" --shading gouraud || finish
-wait_for_line "$OUT/ctrl-r.log" "shader error" 10 || true   # the watcher may see it first
-: > "$OUT/ctrl-r.log.before"; cp "$OUT/ctrl-r.log" "$OUT/ctrl-r.log.before"
+echo "still not GLSL;" >> "$DATA/shaders/gouraud.vert"
+wait_for_line "$OUT/ctrl-r.log" "shader error" 10 || fail "the broken gouraud.vert is not reported"
+sleep 1  # the watcher has seen it: from now on only Ctrl+R recompiles
+n_before=$(grep -c "shader error" "$OUT/ctrl-r.log")
 keys ctrl+r
-n_before=$(grep -c "shader error" "$OUT/ctrl-r.log.before"); n_after=$(grep -c "shader error" "$OUT/ctrl-r.log")
-(( n_after > n_before )) || fail "Ctrl+R did not recompile (errors before $n_before, after $n_after)"
-grep -q "gouraud\.vert:" "$OUT/ctrl-r.log" || fail "Ctrl+R error names gouraud.vert"
+n_after=$(grep -c "shader error" "$OUT/ctrl-r.log")
+(( n_after == n_before + 1 )) || fail "Ctrl+R did not recompile once (errors before $n_before, after $n_after)"
+grep -q "gouraud\.vert:" "$OUT/ctrl-r.log" || fail "the error names gouraud.vert"
 quit_window
 [[ $QUIT_RC -eq 0 ]] || fail "exit $QUIT_RC after Ctrl+R with a broken shader"
 finish

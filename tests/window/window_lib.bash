@@ -3,6 +3,10 @@
 # ImageMagick. Each test script gets the binary and an output folder.
 source "$(dirname "${BASH_SOURCE[0]}")/../cli/cli_lib.bash"
 
+BIN=$(realpath "$BIN")
+OUT=$(realpath "$OUT")/$(basename "$0" .sh)  # CTest gives every window test the same folder
+mkdir -p "$OUT"
+
 for tool in Xvfb xdotool compare convert; do
   command -v "$tool" >/dev/null || { echo "FAIL: $tool is missing (scripts/packages.txt)" >&2; exit 1; }
 done
