@@ -241,6 +241,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
     bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
     int frame = 0;
     Viewport area{0, 0, 1, 1};
+    float panel_points = kPanelWidth;  // the panel strip's width last frame, in window coordinates
     int exit_code = 0;
 
     auto message_error = [&](const std::string& text) {
@@ -306,7 +307,14 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
             ImGui_ImplSDL2_ProcessEvent(&e);
             if (e.type == SDL_QUIT) quit = true;
             if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit = true;
-            const bool ui_mouse = panel_visible && io.WantCaptureMouse;
+            // ImGui's flag is a frame old; the panel's strip is known now, so a
+            // click or wheel over it never reaches the camera, however slow the frame.
+            int mouse_x = 0;
+            if (e.type == SDL_MOUSEBUTTONDOWN) mouse_x = e.button.x;
+            else if (e.type == SDL_MOUSEWHEEL) SDL_GetMouseState(&mouse_x, nullptr);
+            const bool over_panel = panel_visible && (e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL) &&
+                                    float(mouse_x) < panel_points;
+            const bool ui_mouse = over_panel || (panel_visible && io.WantCaptureMouse);
             const bool ui_keys = panel_visible && io.WantCaptureKeyboard;
             if (hooks.on_event && hooks.on_event(e, ui_mouse)) continue;
             if (camera.handle_event(e, ui_mouse, float(area.height) / std::max(pixel_scale, 1e-3f))) continue;
@@ -364,6 +372,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         const WindowSize drawable = window.drawable_size(), win = window.window_size();
         pixel_scale = float(drawable.width) / float(std::max(1, win.width));
         const int panel_px = panel_visible ? std::min(int(kPanelWidth * pixel_scale), drawable.width / 2) : 0;
+        panel_points = float(panel_px) / pixel_scale;
         area = {panel_px, 0, std::max(1, drawable.width - panel_px), std::max(1, drawable.height)};
         const int gap = std::max(1, int(kGridGapPoints * pixel_scale));
         std::vector<ViewCell> cells = layout_cells(st.layout, area, scene, st.pitfalls, gap);
