@@ -131,6 +131,10 @@ int run_cli(int argc, char** argv) {
     app.add_option("--screenshot", cfg.window.screenshot_path, "Write the last frame as a PNG when the window quits");
     app.add_option("--view", cfg.window.view, "Start with this view: single, grid (3x3), row (1x3), pitfall-split")
         ->check(CLI::IsMember({"single", "grid", "row", "pitfall-split"}));
+    app.add_option("--frame-time", cfg.window.frame_time_ms,
+                   "Advance animations (auto-orbit, lights, fly moves) by MS per frame instead of the clock, "
+                   "for reproducible scripts")
+        ->check(CLI::Range(0.001, 1000.0));
     app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");
     app.add_flag_callback("--no-panel", [&cfg] { cfg.window.panel = false; }, "Start with the panel hidden (Tab shows it)");
     app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");

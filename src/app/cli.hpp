@@ -20,6 +20,7 @@ struct WindowOptions {
     bool panel = true;               // --no-panel hides every ImGui window (clean images)
     bool vsync = true;               // --no-vsync
     Pitfalls pitfalls;               // --pitfall NAME (repeatable): switched on at start
+    double frame_time_ms = 0.0;      // --frame-time MS: animations step this much per frame; 0 = the clock
 };
 
 // One configuration for interactive and headless runs.

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <map>
 #include <system_error>
+#include <vector>
 
 namespace lightlab {
 
@@ -241,6 +242,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
     bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
     int frame = 0;
     Viewport area{0, 0, 1, 1};
+    std::vector<SDL_Event> deferred_key_ups;  // see "Events" below
     float panel_points = kPanelWidth;  // the panel strip's width last frame, in window coordinates
     int exit_code = 0;
 
@@ -302,8 +304,23 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
 
     while (!quit) {
         // --- Events ---
+        // ImGui 1.86 reads key state once per frame: a key pressed and
+        // released within one slow frame (llvmpipe, a script) would be lost,
+        // so such a release waits for the next frame.
+        std::vector<SDL_Event> batch = std::move(deferred_key_ups);
+        deferred_key_ups.clear();
+        std::vector<SDL_Scancode> pressed_now;
         SDL_Event e;
-        while (SDL_PollEvent(&e)) {
+        for (std::size_t next = 0;; ++next) {
+            if (next < batch.size()) e = batch[next];
+            else if (!SDL_PollEvent(&e)) break;
+            const bool replayed = next < batch.size();
+            if (e.type == SDL_KEYDOWN) pressed_now.push_back(e.key.keysym.scancode);
+            if (!replayed && e.type == SDL_KEYUP &&
+                std::find(pressed_now.begin(), pressed_now.end(), e.key.keysym.scancode) != pressed_now.end()) {
+                deferred_key_ups.push_back(e);
+                continue;
+            }
             ImGui_ImplSDL2_ProcessEvent(&e);
             if (e.type == SDL_QUIT) quit = true;
             if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit = true;
@@ -354,8 +371,10 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
 
         // --- Update: time, camera, animation, shader files ---
         const double now = seconds_since(start);
-        const float dt = float(std::min(now - last_frame, 0.25));  // a stall must not throw the camera away
-        if (frame > 0) st.frame_ms = st.frame_ms == 0.0 ? dt * 1000.0 : st.frame_ms * 0.9 + dt * 100.0;
+        const double real_ms = (now - last_frame) * 1000.0;
+        if (frame > 0) st.frame_ms = st.frame_ms == 0.0 ? real_ms : st.frame_ms * 0.9 + real_ms * 0.1;  // smoothed
+        float dt = float(std::min(now - last_frame, 0.25));  // a stall must not throw the camera away
+        if (cfg.window.frame_time_ms > 0.0) dt = float(cfg.window.frame_time_ms / 1000.0);  // --frame-time: reproducible
         last_frame = now;
         camera.auto_orbit = st.auto_orbit;
         camera.auto_orbit_degrees_per_second = st.auto_orbit_degrees_per_second;
