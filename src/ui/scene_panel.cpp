@@ -215,12 +215,12 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
         }
         ImGui::EndListBox();
     }
-    static int add_kind = 1;
     ImGui::SetNextItemWidth(100);
-    ImGui::Combo("##kind", &add_kind, kShapeNames, 5);
+    ImGui::Combo("##kind", &st.add_shape_kind, kShapeNames, 5);
+    st.add_shape_kind = std::clamp(st.add_shape_kind, 0, 4);
     ImGui::SameLine();
     if (ImGui::Button("Add shape")) {
-        scene.objects.push_back(make_object(kShapes[add_kind], int(scene.objects.size())));
+        scene.objects.push_back(make_object(kShapes[st.add_shape_kind], int(scene.objects.size())));
         st.selected_object = int(scene.objects.size()) - 1;
     }
     ImGui::SameLine();

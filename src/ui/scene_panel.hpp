@@ -50,6 +50,7 @@ struct PanelState {
     std::string load_path;        // the path field (Ctrl+O focuses it)
     bool focus_load_field = false;
     std::string new_model_path;   // "add a model file" field
+    int add_shape_kind = 1;       // the "add shape" choice: plane, sphere, torus, cube, teapot
     std::string last_screenshot;  // shown after F12
     std::map<int, std::string> hidden_textures;  // texture paths switched off, by object index
 
