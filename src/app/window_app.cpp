@@ -157,19 +157,20 @@ ViewLayout parse_layout(const std::string& s) {
     return ViewLayout::Single;
 }
 
-// The whole scene's bounds (F with nothing selected).
+// The whole scene's bounds (F with nothing selected): the sphere around the
+// objects' spheres, centred on the box that holds them.
 BoundingSphere scene_bounds(const Scene& scene) {
-    std::vector<glm::vec3> points;
-    for (const Object& o : scene.objects) {
-        BoundingSphere b = object_bounds(scene, o);
-        for (int axis = 0; axis < 3; ++axis)
-            for (float sign : {-1.0f, 1.0f}) {
-                glm::vec3 p = b.centre;
-                p[axis] += sign * b.radius;
-                points.push_back(p);
-            }
+    std::vector<BoundingSphere> spheres;
+    for (const Object& o : scene.objects) spheres.push_back(object_bounds(scene, o));
+    if (spheres.empty()) return {};
+    glm::vec3 lo = spheres[0].centre - spheres[0].radius, hi = spheres[0].centre + spheres[0].radius;
+    for (const BoundingSphere& b : spheres) {
+        lo = glm::min(lo, b.centre - b.radius);
+        hi = glm::max(hi, b.centre + b.radius);
     }
-    return bounding_sphere(points);
+    BoundingSphere all{(lo + hi) * 0.5f, 0.0f};
+    for (const BoundingSphere& b : spheres) all.radius = std::max(all.radius, glm::length(b.centre - all.centre) + b.radius);
+    return all;
 }
 
 void apply_overrides(Scene& s, const RunConfig& cfg) {

@@ -30,9 +30,16 @@ n=$(differing "$OUT/still-scene.png" "$OUT/over-scene-scene.png" 1%)
 n=$(differing "$OUT/still-scene.png" "$OUT/over-panel-scene.png")
 (( n == 0 )) || fail "a drag over the panel moved the camera ($n pixels changed)"
 
+# --- F frames the scene (nothing selected), Home goes back to the start ---
+start_window "$OUT/frame.log" --no-panel --no-vsync --window-size ${W}x$H --screenshot "$OUT/frame.png" && { keys f; quit_window; }
+start_window "$OUT/home.log" --no-panel --no-vsync --window-size ${W}x$H --screenshot "$OUT/home.png" && { keys f Home; quit_window; }
+drag_shot still-np -1 0 --no-panel
+(( $(differing "$OUT/still-np.png" "$OUT/frame.png" 1%) > 5000 )) || fail "F did not frame the scene"
+n=$(differing "$OUT/still-np.png" "$OUT/home.png" 1%)
+(( n <= W * H / 500 )) || fail "Home after F did not return to the start ($n pixels differ)"
+
 # --- fly camera: C keeps the view, W (held) moves forward ---
 start_window "$OUT/fly-c.log" --no-panel --no-vsync --window-size ${W}x$H --screenshot "$OUT/fly-c.png" && { keys c; quit_window; }
-drag_shot still-np -1 0 --no-panel
 n=$(differing "$OUT/still-np.png" "$OUT/fly-c.png" 1%)
 (( n <= W * H / 500 )) || fail "C (orbit -> fly) changed the view ($n pixels)"
 start_window "$OUT/fly-w.log" --no-panel --no-vsync --window-size ${W}x$H --screenshot "$OUT/fly-w.png" &&
