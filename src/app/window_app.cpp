@@ -3,13 +3,20 @@
 
 #include "app/camera_input.hpp"
 #include "app/data_dir.hpp"
-#include "app/label_text.hpp"
 #include "app/render_job.hpp"
+#include "gpu/overlay_renderer.hpp"
 #include "gpu/screen_capture.hpp"
 #include "platform/sdl_window.hpp"
+#include "scene/animation.hpp"
 #include "scene/geometry.hpp"
 #include "scene/orbit_camera.hpp"
 #include "scene/scene_file.hpp"
+#include "ui/overlay.hpp"
+#include "ui/overlay_panel.hpp"
+#include "ui/probe.hpp"
+#include "ui/probe_panel.hpp"
+#include "ui/strings.hpp"
+#include "ui/ui_font.hpp"
 
 #include <SDL.h>
 #include <epoxy/gl.h>
@@ -22,7 +29,9 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <cstdlib>
 #include <map>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -65,8 +74,9 @@ std::string pitfall_list(const Pitfalls& p) {
 
 // `area` in GL pixels (y from the bottom); `gap` pixels between cells.
 std::vector<ViewCell> layout_cells(ViewLayout layout, const Viewport& area, const Scene& scene,
-                                   const Pitfalls& pitfalls, int gap) {
+                                   const Pitfalls& pitfalls, DebugView debug_view, int gap) {
     ViewSettings base = ViewSettings::from_scene(scene);
+    base.debug_view = debug_view;  // the false-colour views apply to every cell
     std::vector<ViewCell> cells;
     // Cell (column c of `cols`, row r of `rows` counted from the top).
     auto cell = [&](int c, int r, int cols, int rows) {
@@ -179,25 +189,63 @@ void apply_overrides(Scene& s, const RunConfig& cfg) {
     if (cfg.specular_model) s.specular_model = *cfg.specular_model;
 }
 
-// ImGui with DejaVu Sans (it has every Hungarian letter: ő, ű) at the
-// window's pixel density.
-void setup_imgui(SdlWindow& window, float pixel_scale) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
-    ImGui::StyleColorsDark();
-    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0100, 0x017F, 0x2000, 0x206F, 0};  // Latin-1, Extended-A, punctuation
-    std::string font = LabelFont::default_font_path();
-    if (fs::exists(font) && io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f * pixel_scale, nullptr, ranges))
-        io.FontGlobalScale = 1.0f / pixel_scale;  // sharp text on high-DPI screens, same size in points
-    ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-}
+// The CPU meshes of the scene's objects, which the probe and the overlays
+// need: rebuilt only where an object's geometry key changed (as the
+// Renderer's GPU copies), materials refreshed every time (they are edited live).
+class GeometryCache {
+public:
+    // Throws GeometryError (a model that does not load) and leaves the cache as it was.
+    const std::vector<ObjectGeometry>& update(const Scene& scene) {
+        std::vector<std::string> keys(scene.objects.size());
+        std::vector<ObjectGeometry> fresh(scene.objects.size());
+        std::vector<bool> rebuilt(scene.objects.size(), false);
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            keys[i] = geometry_key(scene, scene.objects[i]);
+            if (i >= keys_.size() || keys_[i] != keys[i]) {
+                fresh[i] = build_geometry(scene, scene.objects[i]);
+                rebuilt[i] = true;
+            }
+        }
+        geometry_.resize(scene.objects.size());
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& o = scene.objects[i];
+            if (rebuilt[i]) geometry_[i] = std::move(fresh[i]);
+            else if (o.shape != ShapeKind::Mesh || o.has_material)
+                for (Part& part : geometry_[i].parts) {  // as build_geometry does for a scene material
+                    part.material = o.material.lighting;
+                    part.texture = scene.resolve(o.material.texture);
+                }
+        }
+        keys_ = std::move(keys);
+        return geometry_;
+    }
+    const std::vector<ObjectGeometry>& geometry() const { return geometry_; }
+
+private:
+    std::vector<std::string> keys_;
+    std::vector<ObjectGeometry> geometry_;
+};
+
+// A probe asked for (a click, P) at a point in window coordinates, done once
+// the frame's scene and views are known.
+struct ProbeRequest {
+    bool pending = false;
+    float x = 0.0f, y = 0.0f;  // window coordinates, y from the top
+};
+
+// The probe's state between frames.
+struct ProbeState {
+    std::optional<ProbeResult> result;
+    bool background = false;
+    std::optional<Rgb8> gpu_pixel;
+    int cell = -1;             // the view it was taken in
+    int read_x = 0, read_y = 0;  // the drawable pixel (GL y from the bottom) to read back
+    bool read_pending = false;
+};
 
 }  // namespace
 
-int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
+int run_window(const RunConfig& cfg) {
     // --- The scene first: a bad file ends here, before a window opens ---
     const std::string first_path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
     SceneLoadResult loaded = load_scene_file(first_path);
@@ -221,21 +269,41 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
     if (!window.set_vsync(st.vsync) && st.vsync) st.vsync = window.vsync();
     install_gl_debug_output(false);
     Renderer renderer(shader_dir());
+    OverlayRenderer overlays(shader_dir());
+    GeometryCache geometry;
+    OverlaySettings overlay_settings;
+    DebugView debug_view = DebugView::Shaded;
+    ProbeRequest probe_request;
+    ProbeState probe;
     for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
     }
+    geometry.update(scene);
     st.gl_renderer = window.renderer();
 
     float pixel_scale = float(window.drawable_size().width) / float(std::max(1, window.window_size().width));
-    setup_imgui(window, std::max(1.0f, pixel_scale));
+    // --- ImGui, with DejaVu Sans (ő and ű) at the display's pixel density ---
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
+    ImGui::StyleColorsDark();
+    {
+        const float font_scale = std::max(1.0f, pixel_scale);
+        std::string font_error;
+        if (load_ui_font(15.0f * font_scale, &font_error)) io.FontGlobalScale = 1.0f / font_scale;  // sharp on high DPI
+        else st.error(font_error, 0.0);
+    }
+    ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
+    ImGui_ImplOpenGL3_Init("#version 330 core");
 
     CameraController camera(scene.camera);
     ShaderWatcher watcher;
-    auto shader_paths = [&renderer] {  // shader_files() names them relative to the shader folder
+    auto shader_paths = [&renderer, &overlays] {  // shader_files() names them relative to the shader folder
         std::vector<std::string> paths;
         for (const std::string& f : renderer.shader_files()) paths.push_back((fs::path(renderer.shader_dir()) / f).string());
+        for (const std::string& f : overlays.shader_files()) paths.push_back((fs::path(renderer.shader_dir()) / f).string());
         return paths;
     };
     watcher.changed(shader_paths());  // first look: remember the times
@@ -244,6 +312,9 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
     int frame = 0;
     Viewport area{0, 0, 1, 1};
     std::vector<SDL_Event> deferred_key_ups;  // see "Events" below
+    bool click_down = false;                   // a left press that may become a probe click
+    int click_x = 0, click_y = 0;
+    double animation_seconds = 0.0;            // the scene's clock for spins (scene/animation.hpp)
     float panel_points = kPanelWidth;  // the panel strip's width last frame, in window coordinates
     int exit_code = 0;
 
@@ -256,8 +327,11 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         st.info(text, seconds_since(start));
     };
     auto reload_shaders = [&] {
-        std::string log;
-        if (renderer.reload_shaders(&log)) {
+        std::string log, overlay_log;
+        const bool scene_ok = renderer.reload_shaders(&log);
+        const bool overlay_ok = overlays.reload_shaders(&overlay_log);
+        if (!overlay_ok) log += (log.empty() ? "" : "\n") + overlay_log;
+        if (scene_ok && overlay_ok) {
             st.shader_error.clear();
             message_info("lightlab: shaders reloaded");
         } else {
@@ -279,7 +353,9 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
             SceneLoadResult r = load_scene_file(path);
             r.scene.light_animations.resize(r.scene.lights.size());
             std::vector<std::string> warnings = renderer.sync(r.scene);  // throws before changing anything
+            geometry.update(r.scene);
             scene = std::move(r.scene);
+            probe = ProbeState{};
             st.scene_path = path;
             st.selected_object = st.selected_light = -1;
             st.hidden_textures.clear();
@@ -334,7 +410,17 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
                                     float(mouse_x) < panel_points;
             const bool ui_mouse = over_panel || (panel_visible && io.WantCaptureMouse);
             const bool ui_keys = panel_visible && io.WantCaptureKeyboard;
-            if (hooks.on_event && hooks.on_event(e, ui_mouse)) continue;
+            // A left click that does not move (a drag orbits) probes the pixel under it.
+            if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button == SDL_BUTTON_LEFT && !ui_mouse) {
+                click_down = true;
+                click_x = e.button.x;
+                click_y = e.button.y;
+            }
+            if (e.type == SDL_MOUSEBUTTONUP && e.button.button == SDL_BUTTON_LEFT && click_down) {
+                click_down = false;
+                if (std::abs(e.button.x - click_x) <= 2 && std::abs(e.button.y - click_y) <= 2)
+                    probe_request = {true, float(e.button.x), float(e.button.y)};
+            }
             if (camera.handle_event(e, ui_mouse, float(area.height) / std::max(pixel_scale, 1e-3f))) continue;
             if (e.type != SDL_KEYDOWN || ui_keys) continue;
             const bool ctrl = (e.key.keysym.mod & KMOD_CTRL) != 0;
@@ -351,6 +437,13 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
                 case SDLK_f: frame_selection(); break;
                 case SDLK_HOME: camera.reset(); break;
                 case SDLK_TAB: panel_visible = !panel_visible; break;
+                case SDLK_F1: overlay_settings.wireframe = !overlay_settings.wireframe; break;
+                case SDLK_p: {
+                    int mx = 0, my = 0;
+                    SDL_GetMouseState(&mx, &my);
+                    probe_request = {true, float(mx), float(my)};
+                    break;
+                }
                 case SDLK_F12: screenshot_now = true; break;
                 case SDLK_s:
                     if (ctrl) save();
@@ -383,6 +476,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         camera.update(dt, panel_visible && io.WantCaptureKeyboard);
         scene.camera = camera.camera();
         animate_lights(scene, dt);
+        animation_seconds += dt;
         if (now - last_poll >= kShaderPollSeconds) {
             last_poll = now;
             if (watcher.changed(shader_paths())) reload_shaders();
@@ -395,7 +489,7 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         panel_points = float(panel_px) / pixel_scale;
         area = {panel_px, 0, std::max(1, drawable.width - panel_px), std::max(1, drawable.height)};
         const int gap = std::max(1, int(kGridGapPoints * pixel_scale));
-        std::vector<ViewCell> cells = layout_cells(st.layout, area, scene, st.pitfalls, gap);
+        std::vector<ViewCell> cells = layout_cells(st.layout, area, scene, st.pitfalls, debug_view, gap);
 
         // --- UI: panel edits apply to the scene before it is drawn ---
         ImGui_ImplOpenGL3_NewFrame();
@@ -406,7 +500,17 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
             st.fly_mode = camera.mode() == CameraMode::Fly;
             st.triangles = renderer.triangle_count();
             PanelRequests rq = draw_scene_panel(scene, st, float(panel_px) / pixel_scale, float(win.height));
-            if (hooks.draw_panels) hooks.draw_panels(scene);
+            // The probe and the overlays: a second window at the top right.
+            const float probe_width = 380.0f;
+            ImGui::SetNextWindowPos(ImVec2(float(win.width) - probe_width - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
+            ImGui::SetNextWindowSize(ImVec2(probe_width, float(win.height) * 0.6f), ImGuiCond_FirstUseEver);
+            if (ImGui::Begin(tr(StringId::PanelProbe), nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+                if (ImGui::CollapsingHeader(tr(StringId::PanelOverlays), ImGuiTreeNodeFlags_DefaultOpen))
+                    draw_overlay_panel(overlay_settings, debug_view);
+                if (ImGui::CollapsingHeader(tr(StringId::PanelProbe), ImGuiTreeNodeFlags_DefaultOpen))
+                    draw_probe_panel(probe.result, probe.gpu_pixel, probe.background);
+            }
+            ImGui::End();
             if (rq.save) save();
             if (rq.load) load(st.load_path);
             if (rq.reload_shaders) reload_shaders();
@@ -438,12 +542,33 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         draw_messages(st, now, area.x / pixel_scale, float(win.height), area.width / pixel_scale);
         try {
             for (const std::string& w : renderer.sync(scene)) message_error(w);
+            geometry.update(scene);
         } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
             message_error(ex.what());
             scene = std::move(before);
             st.selected_object = std::min(st.selected_object, int(scene.objects.size()) - 1);
         }
-        if (st.layout != ViewLayout::Single) cells = layout_cells(st.layout, area, scene, st.pitfalls, gap);
+        cells = layout_cells(st.layout, area, scene, st.pitfalls, debug_view, gap);  // after the panel's edits
+        const Scene drawn = posed(scene, animation_seconds);  // spins and lights that follow objects
+
+        // --- Probe: the pixel under a click, in the view it fell in ---
+        if (probe_request.pending) {
+            probe_request.pending = false;
+            const int px = int(probe_request.x * pixel_scale), py_bottom = drawable.height - 1 - int(probe_request.y * pixel_scale);
+            for (int i = 0; i < int(cells.size()); ++i) {
+                const Viewport& vp = cells[i].viewport;
+                if (px < vp.x || px >= vp.x + vp.width || py_bottom < vp.y || py_bottom >= vp.y + vp.height) continue;
+                const int x = px - vp.x, y_top = vp.y + vp.height - 1 - py_bottom;
+                probe.result = probe_pixel(drawn, geometry.geometry(), cells[i].view, vp.width, vp.height, x, y_top);
+                probe.background = !probe.result;
+                probe.gpu_pixel.reset();
+                probe.cell = i;
+                probe.read_x = px;
+                probe.read_y = py_bottom;
+                probe.read_pending = probe.result.has_value();
+                break;
+            }
+        }
         ImGui::Render();
 
         // --- Draw: the views, their overlays, the UI ---
@@ -451,9 +576,14 @@ int run_window(const RunConfig& cfg, const WindowHooks& hooks) {
         glViewport(0, 0, drawable.width, drawable.height);
         glClearColor(kGapGrey, kGapGrey, kGapGrey, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        for (const ViewCell& c : cells) {
-            renderer.draw(scene, c.view, c.viewport);
-            if (hooks.draw_overlays) hooks.draw_overlays(scene, c.view, c.viewport);
+        for (int i = 0; i < int(cells.size()); ++i) {
+            const ViewCell& c = cells[i];
+            renderer.draw(drawn, c.view, c.viewport);
+            if (probe.read_pending && probe.cell == i) {  // the GPU's pixel, before any overlay covers it
+                probe.gpu_pixel = read_back_pixel(probe.read_x, probe.read_y);
+                probe.read_pending = false;
+            }
+            overlays.draw(drawn, geometry.geometry(), c.view, overlay_settings, c.viewport, probe.result);
         }
         glViewport(0, 0, drawable.width, drawable.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -21,4 +21,13 @@ Image read_back_buffer(int width, int height) {
     return img;
 }
 
+std::array<std::uint8_t, 3> read_back_pixel(int x, int y) {
+    std::array<std::uint8_t, 3> rgb{};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    return rgb;
+}
+
 }  // namespace lightlab

@@ -71,6 +71,7 @@ const char* to_string(SpecularModel s) {
     switch (s) {
         case SpecularModel::Phong: return "phong";
         case SpecularModel::Blinn: return "blinn";
+        case SpecularModel::BlinnNormalized: return "blinn_normalized";
     }
     return "?";
 }
@@ -79,6 +80,19 @@ const char* to_string(LightType t) {
     switch (t) {
         case LightType::Point: return "point";
         case LightType::Directional: return "directional";
+        case LightType::Spot: return "spot";
+    }
+    return "?";
+}
+
+const char* to_string(Gamma g) { return g == Gamma::Srgb ? "srgb" : "linear"; }
+
+const char* to_string(DebugView v) {
+    switch (v) {
+        case DebugView::Shaded: return "shaded";
+        case DebugView::Di: return "di";
+        case DebugView::Si: return "si";
+        case DebugView::Normal: return "normal";
     }
     return "?";
 }

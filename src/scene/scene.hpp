@@ -58,8 +58,15 @@ struct SceneMaterial {
     std::string texture;  // as written in the scene file; empty means white
 };
 
+// An object turning about its own origin (its translate point) over time.
+struct Spin {
+    glm::vec3 axis{0.0f, 1.0f, 0.0f};
+    float degrees_per_second = 0.0f;  // 0: still
+};
+
 struct Object {
-    std::string name;  // optional, shown in the UI
+    std::string name;  // optional, shown in the UI; lights can follow it by name
+    Spin spin;
     ShapeKind shape = ShapeKind::Sphere;
     ShapeParams params;
     Transform transform;
@@ -79,6 +86,11 @@ struct LightAnimation {
     bool operator==(const LightAnimation&) const = default;
 };
 
+// How colours reach the screen: the sheet's linear output (colour values
+// written as they are), or a correct sRGB pipeline (textures decoded from
+// sRGB, lighting in linear space, the result encoded to sRGB).
+enum class Gamma { Linear, Srgb };
+
 struct Scene {
     Camera camera;
     glm::vec3 background{0.125f, 0.25f, 0.5f};
@@ -91,6 +103,7 @@ struct Scene {
     ShadingMode shading = ShadingMode::Phong;
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
+    Gamma gamma = Gamma::Linear;
 
     // Folder relative paths (textures, meshes) are resolved against: the
     // scene file's own folder; empty means the current directory.
@@ -107,8 +120,12 @@ struct ViewSettings {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    DebugView debug_view = DebugView::Shaded;  // the false-colour views of di, si and n
+    Gamma gamma = Gamma::Linear;
 
-    static ViewSettings from_scene(const Scene& s) { return {s.shading, s.terms, s.specular_model, {}}; }
+    static ViewSettings from_scene(const Scene& s) {
+        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma};
+    }
 };
 
 // Advance the animated lights by `seconds`: a point light moves along its
@@ -120,6 +137,8 @@ const char* to_string(ShadingMode m);
 const char* to_string(TermSet t);
 const char* to_string(SpecularModel s);
 const char* to_string(LightType t);
+const char* to_string(Gamma g);
 const char* to_string(ShapeKind k);
+const char* to_string(DebugView v);  // "shaded", "di", "si", "normal"
 
 }  // namespace lightlab

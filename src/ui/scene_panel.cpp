@@ -4,9 +4,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "ui/strings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace lightlab {
 
@@ -28,6 +31,13 @@ bool radio_row(const char* const (&labels)[N], const E (&values)[N], E& value) {
         }
     }
     return changed;
+}
+
+// A translated label with a fixed ImGui id, so widget state survives a
+// change of language: "Mentés###save".
+std::string L(StringId id, const char* key) { return std::string(tr(id)) + "###" + key; }
+std::string L(StringId id, const char* suffix, const char* key) {
+    return std::string(tr(id)) + suffix + "###" + key;
 }
 
 void help_marker(const char* text) {
@@ -59,17 +69,17 @@ void object_name(const Object& o, int i, char* buf, std::size_t n) {
 
 void files_section(PanelState& st, PanelRequests& rq) {
     ImGui::TextWrapped("Scene: %s", st.scene_path.empty() ? "(default, not saved)" : st.scene_path.c_str());
-    if (ImGui::Button("Save (Ctrl+S)")) rq.save = true;
+    if (ImGui::Button(L(StringId::Save, " (Ctrl+S)", "save").c_str())) rq.save = true;
     ImGui::SameLine();
-    if (ImGui::Button("Reload shaders (Ctrl+R)")) rq.reload_shaders = true;
+    if (ImGui::Button(L(StringId::ReloadShaders, "reload").c_str())) rq.reload_shaders = true;
     if (st.focus_load_field) {
         ImGui::SetKeyboardFocusHere();
         st.focus_load_field = false;
     }
     if (ImGui::InputText("##load", &st.load_path, ImGuiInputTextFlags_EnterReturnsTrue)) rq.load = true;
     ImGui::SameLine();
-    if (ImGui::Button("Load (Ctrl+O)")) rq.load = true;
-    if (ImGui::Button("Screenshot (F12)")) rq.screenshot = true;
+    if (ImGui::Button(L(StringId::Open, " (Ctrl+O)", "open").c_str())) rq.load = true;
+    if (ImGui::Button(L(StringId::Screenshot, "shot").c_str())) rq.screenshot = true;
     if (!st.last_screenshot.empty()) {
         ImGui::SameLine();
         ImGui::TextWrapped("%s", st.last_screenshot.c_str());
@@ -77,31 +87,37 @@ void files_section(PanelState& st, PanelRequests& rq) {
 }
 
 void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
-    ImGui::Text("Shading (keys 1, 2, 3)");
-    static constexpr const char* shading_labels[] = {"Flat", "Gouraud", "Phong"};
+    ImGui::Text("%s (1, 2, 3)", tr(StringId::Shading));
+    const char* const shading_labels[] = {tr(ShadingMode::Flat), tr(ShadingMode::Gouraud), tr(ShadingMode::Phong)};
     static constexpr ShadingMode shadings[] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
     radio_row(shading_labels, shadings, scene.shading);
-    ImGui::Text("Terms (keys 4, 5, 6)");
+    ImGui::Text("%s (4, 5, 6)", tr(StringId::Terms));
     static constexpr const char* term_labels[] = {"a", "ad", "ads"};
     static constexpr TermSet terms[] = {TermSet::A, TermSet::AD, TermSet::ADS};
     radio_row(term_labels, terms, scene.terms);
-    ImGui::Text("Specular model");
-    static constexpr const char* model_labels[] = {"Phong (r)", "Blinn (h)"};
-    static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn};
+    ImGui::Text("%s", tr(StringId::SpecularModel));
+    const char* const model_labels[] = {"Phong (r)", "Blinn (h)", "Blinn, normalized"};
+    static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn,
+                                               SpecularModel::BlinnNormalized};
     radio_row(model_labels, models, scene.specular_model);
+    bool srgb = scene.gamma == Gamma::Srgb;
+    if (ImGui::Checkbox("sRGB output (gamma)", &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
+    help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
+                "result encoded to sRGB (docs/beyond-the-sheet.md).");
 
-    ImGui::Text("Layout");
-    static constexpr const char* layout_labels[] = {"Single", "Grid 3x3 (G)", "Row 1x3", "Pitfall split"};
+    ImGui::Text("%s", tr(StringId::View));
+    const char* const layout_labels[] = {tr(StringId::ViewSingle), tr(StringId::ViewGrid), tr(StringId::ViewRow),
+                                         "Pitfall split"};
     static constexpr ViewLayout layouts[] = {ViewLayout::Single, ViewLayout::Grid, ViewLayout::Row,
                                              ViewLayout::PitfallSplit};
     for (int i = 0; i < 4; ++i) {
-        if (i % 2) ImGui::SameLine();  // two per line: the labels are long
+        if (i == 1 || i == 3) ImGui::SameLine();  // two per line: the labels are long
         if (ImGui::RadioButton(layout_labels[i], st.layout == layouts[i])) st.layout = layouts[i];
     }
 
-    colour("Ambient light La", scene.ambient);
-    colour("Background", scene.background);
-    if (ImGui::Checkbox("Vsync", &st.vsync)) rq.vsync_changed = true;
+    colour(L(StringId::SceneAmbient, "ambient").c_str(), scene.ambient);
+    colour(L(StringId::Background, "background").c_str(), scene.background);
+    if (ImGui::Checkbox(L(StringId::Vsync, "vsync").c_str(), &st.vsync)) rq.vsync_changed = true;
     ImGui::SameLine();
     ImGui::Text("%.2f ms  %.0f fps", st.frame_ms, st.frame_ms > 0 ? 1000.0 / st.frame_ms : 0.0);
     ImGui::TextDisabled("%s, %zu triangles", st.gl_renderer.c_str(), st.triangles);
@@ -110,24 +126,23 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
 void pitfalls_section(PanelState& st) {
     ImGui::TextWrapped("The classic mistakes, switched on. With \"Pitfall split\" they show on the right, the "
                        "correct picture on the left.");
-    ImGui::Checkbox("Normals by world, not its inverse transpose", &st.pitfalls.normal_with_world);
+    ImGui::Checkbox(L(StringId::PitfallNormalWithWorld, "p1").c_str(), &st.pitfalls.normal_with_world);
     help_marker("Visible with a non-uniform scale: the normals lean the wrong way.");
-    ImGui::Checkbox("Normal's w left at 1", &st.pitfalls.normal_w1);
+    ImGui::Checkbox(L(StringId::PitfallNormalW1, "p2").c_str(), &st.pitfalls.normal_w1);
     help_marker("The translation is added to the normal.");
-    ImGui::Checkbox("Interpolated normals not re-normalized", &st.pitfalls.no_renormalize);
+    ImGui::Checkbox(L(StringId::PitfallNoRenormalize, "p3").c_str(), &st.pitfalls.no_renormalize);
     help_marker("Phong shading: the highlight dims between vertices of a coarse mesh.");
-    ImGui::Checkbox("Specular without the di > 0 gate", &st.pitfalls.specular_without_gate);
+    ImGui::Checkbox(L(StringId::PitfallSpecularWithoutGate, "p4").c_str(), &st.pitfalls.specular_without_gate);
     help_marker("A highlight appears on the side facing away from the light.");
 }
 
 void camera_section(PanelState& st, PanelRequests& rq) {
     bool fly = st.fly_mode;
-    if (ImGui::Checkbox("Fly camera (C)", &fly)) rq.toggle_camera_mode = true;
+    if (ImGui::Checkbox(L(StringId::CameraFly, " (C)", "fly").c_str(), &fly)) rq.toggle_camera_mode = true;
+    if (ImGui::Button(L(StringId::CameraFrame, "frame").c_str())) rq.frame_selection = true;
     ImGui::SameLine();
-    if (ImGui::Button("Frame (F)")) rq.frame_selection = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Reset (Home)")) rq.reset_camera = true;
-    ImGui::Checkbox("Auto-orbit", &st.auto_orbit);
+    if (ImGui::Button(L(StringId::CameraReset, "reset").c_str())) rq.reset_camera = true;
+    ImGui::Checkbox(L(StringId::CameraAutoOrbit, "auto").c_str(), &st.auto_orbit);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("deg/s", &st.auto_orbit_degrees_per_second, -90.0f, 90.0f, "%.0f");
@@ -138,25 +153,25 @@ void shape_section(Object& o) {
     ShapeParams& p = o.params;
     switch (o.shape) {
         case ShapeKind::Plane:
-            ImGui::DragFloat("Size", &p.size, 0.05f, 0.01f, 1000.0f);
-            ImGui::SliderInt("Subdivisions", &p.subdivisions, 1, 128);
+            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Subdivisions, "subdiv").c_str(), &p.subdivisions, 1, 128);
             break;
         case ShapeKind::Sphere:
-            ImGui::DragFloat("Radius", &p.radius, 0.01f, 0.01f, 1000.0f);
-            ImGui::SliderInt("Slices", &p.slices, 3, 256);
-            ImGui::SliderInt("Stacks", &p.stacks, 2, 256);
+            ImGui::DragFloat(L(StringId::Radius, "radius").c_str(), &p.radius, 0.01f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
+            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 2, 256);
             break;
         case ShapeKind::Torus:
-            ImGui::DragFloat("Major radius", &p.major_radius, 0.01f, 0.02f, 1000.0f);
-            ImGui::DragFloat("Minor radius", &p.minor_radius, 0.01f, 0.01f, 1000.0f);
+            ImGui::DragFloat(L(StringId::MajorRadius, "major").c_str(), &p.major_radius, 0.01f, 0.02f, 1000.0f);
+            ImGui::DragFloat(L(StringId::MinorRadius, "minor").c_str(), &p.minor_radius, 0.01f, 0.01f, 1000.0f);
             p.minor_radius = std::min(p.minor_radius, p.major_radius * 0.99f);  // the tube inside the ring
-            ImGui::SliderInt("Slices", &p.slices, 3, 256);
-            ImGui::SliderInt("Stacks", &p.stacks, 3, 256);
+            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
+            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 3, 256);
             break;
-        case ShapeKind::Cube: ImGui::DragFloat("Size", &p.size, 0.05f, 0.01f, 1000.0f); break;
+        case ShapeKind::Cube: ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f); break;
         case ShapeKind::Teapot:
-            ImGui::DragFloat("Size", &p.size, 0.05f, 0.01f, 1000.0f);
-            ImGui::SliderInt("Tessellation", &p.tessellation, 1, 64);
+            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Tessellation, "tess").c_str(), &p.tessellation, 1, 64);
             break;
         case ShapeKind::Mesh: ImGui::TextWrapped("Model: %s", p.mesh.c_str()); break;
     }
@@ -177,15 +192,21 @@ void material_section(Object& o, int index, PanelState& st) {
         if (!o.has_material) return;
     }
     Material& m = o.material.lighting;
-    colour("Ka (ambient)", m.ambient);
-    colour("Kd (diffuse)", m.diffuse);
-    colour("Ks (specular)", m.specular);
-    ImGui::SliderFloat("Shininess", &m.shininess, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    colour(L(StringId::MaterialAmbient, "ka").c_str(), m.ambient);
+    colour(L(StringId::MaterialDiffuse, "kd").c_str(), m.diffuse);
+    colour(L(StringId::MaterialSpecular, "ks").c_str(), m.specular);
+    colour("Emission###emission", m.emission);
+    ImGui::Checkbox("Unlit (emission only)###unlit", &m.unlit);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("Opacity###opacity", &m.opacity, 0.0f, 1.0f, "%.2f");
+    m.opacity = std::clamp(m.opacity, 0.0f, 1.0f);
+    ImGui::SliderFloat(L(StringId::Shininess, "shininess").c_str(), &m.shininess, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
     m.shininess = std::clamp(m.shininess, 0.0f, 10000.0f);
     o.has_material = true;
 
     bool textured = !o.material.texture.empty();
-    if (ImGui::Checkbox("Texture", &textured)) {
+    if (ImGui::Checkbox(L(StringId::Texture, "texture_on").c_str(), &textured)) {
         if (textured) {
             auto it = st.hidden_textures.find(index);
             o.material.texture = it != st.hidden_textures.end() ? it->second : "";
@@ -219,12 +240,12 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     ImGui::Combo("##kind", &st.add_shape_kind, kShapeNames, 5);
     st.add_shape_kind = std::clamp(st.add_shape_kind, 0, 4);
     ImGui::SameLine();
-    if (ImGui::Button("Add shape")) {
+    if (ImGui::Button(L(StringId::AddObject, "add").c_str())) {
         scene.objects.push_back(make_object(kShapes[st.add_shape_kind], int(scene.objects.size())));
         st.selected_object = int(scene.objects.size()) - 1;
     }
     ImGui::SameLine();
-    if (ImGui::Button("Remove") && st.selected_object >= 0 && st.selected_object < int(scene.objects.size())) {
+    if (ImGui::Button(L(StringId::RemoveObject, "remove").c_str()) && st.selected_object >= 0 && st.selected_object < int(scene.objects.size())) {
         scene.objects.erase(scene.objects.begin() + st.selected_object);
         // Remembered texture paths follow their objects' new indices.
         std::map<int, std::string> moved;
@@ -235,25 +256,30 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     }
     ImGui::InputText("##model", &st.new_model_path);
     ImGui::SameLine();
-    if (ImGui::Button("Add model")) rq.add_model = true;
+    if (ImGui::Button(L(StringId::ShapeMesh, " +", "add_model").c_str())) rq.add_model = true;
     help_marker("A model file assimp reads (OBJ, glTF, PLY, ...), relative to the current folder or absolute.");
 
     if (st.selected_object < 0 || st.selected_object >= int(scene.objects.size())) return;
     Object& o = scene.objects[st.selected_object];
     ImGui::PushID("object");
     ImGui::Separator();
-    ImGui::InputText("Name", &o.name);
-    ImGui::DragFloat3("Translate", &o.transform.translate.x, 0.02f);
-    ImGui::DragFloat3("Rotate axis", &o.transform.rotate_axis.x, 0.01f, -1.0f, 1.0f);
+    ImGui::InputText(L(StringId::ObjectName, "name").c_str(), &o.name);
+    ImGui::DragFloat3(L(StringId::Translate, "translate").c_str(), &o.transform.translate.x, 0.02f);
+    ImGui::DragFloat3(L(StringId::RotateAxis, "axis").c_str(), &o.transform.rotate_axis.x, 0.01f, -1.0f, 1.0f);
     if (glm::length(o.transform.rotate_axis) < 1e-6f) o.transform.rotate_axis = {0.0f, 1.0f, 0.0f};
-    ImGui::DragFloat("Rotate degrees", &o.transform.rotate_degrees, 0.5f, -360.0f, 360.0f);
-    ImGui::DragFloat3("Scale", &o.transform.scale.x, 0.01f, -100.0f, 100.0f);
+    ImGui::DragFloat(L(StringId::RotateDegrees, "degrees").c_str(), &o.transform.rotate_degrees, 0.5f, -360.0f, 360.0f);
+    ImGui::DragFloat3(L(StringId::Scale, "scale").c_str(), &o.transform.scale.x, 0.01f, -100.0f, 100.0f);
     keep_non_zero(o.transform.scale);
-    if (ImGui::TreeNodeEx("Shape", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::DragFloat("Spin (degrees/s)###spin", &o.spin.degrees_per_second, 0.5f, -720.0f, 720.0f);
+    if (o.spin.degrees_per_second != 0.0f) {
+        ImGui::DragFloat3("Spin axis###spin_axis", &o.spin.axis.x, 0.01f, -1.0f, 1.0f);
+        if (glm::length(o.spin.axis) < 1e-6f) o.spin.axis = {0.0f, 1.0f, 0.0f};
+    }
+    if (ImGui::TreeNodeEx(L(StringId::Tessellation, "shape").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         shape_section(o);
         ImGui::TreePop();
     }
-    if (ImGui::TreeNodeEx("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::TreeNodeEx(L(StringId::Material, "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         material_section(o, st.selected_object, st);
         ImGui::TreePop();
     }
@@ -282,11 +308,10 @@ void lights_section(Scene& scene, PanelState& st) {
         scene.light_animations.emplace_back();
         st.selected_light = int(scene.lights.size()) - 1;
     };
-    if (ImGui::Button("Add point")) add(LightType::Point);
+    if (ImGui::Button(L(StringId::AddPointLight, "add_point").c_str())) add(LightType::Point);
     ImGui::SameLine();
-    if (ImGui::Button("Add directional")) add(LightType::Directional);
-    ImGui::SameLine();
-    if (ImGui::Button("Remove##light") && st.selected_light >= 0 && st.selected_light < int(scene.lights.size())) {
+    if (ImGui::Button(L(StringId::AddDirectionalLight, "add_dir").c_str())) add(LightType::Directional);
+    if (ImGui::Button(L(StringId::RemoveLight, "remove_light").c_str()) && st.selected_light >= 0 && st.selected_light < int(scene.lights.size())) {
         scene.lights.erase(scene.lights.begin() + st.selected_light);
         scene.light_animations.erase(scene.light_animations.begin() + st.selected_light);
         st.selected_light = std::min(st.selected_light, int(scene.lights.size()) - 1);
@@ -297,33 +322,38 @@ void lights_section(Scene& scene, PanelState& st) {
     LightAnimation& a = scene.light_animations[st.selected_light];
     ImGui::PushID("light");
     ImGui::Separator();
-    ImGui::Checkbox("On", &l.enabled);
-    ImGui::SameLine();
-    static constexpr const char* type_labels[] = {"Point", "Directional"};
-    static constexpr LightType types[] = {LightType::Point, LightType::Directional};
+    ImGui::Checkbox(L(StringId::LightOn, "on").c_str(), &l.enabled);
+    const char* const type_labels[] = {tr(StringId::PointLight), tr(StringId::DirectionalLight), "Spot"};
+    static constexpr LightType types[] = {LightType::Point, LightType::Directional, LightType::Spot};
     radio_row(type_labels, types, l.type);
-    if (l.type == LightType::Point) {
-        ImGui::DragFloat3("Position", &l.position.x, 0.05f);
-    } else {
-        ImGui::DragFloat3("Direction", &l.direction.x, 0.01f, -1.0f, 1.0f);
+    if (!l.follow.empty()) ImGui::TextDisabled("Follows \"%s\" (position and direction in its space)", l.follow.c_str());
+    if (l.type != LightType::Directional) ImGui::DragFloat3(L(StringId::LightPosition, "position").c_str(), &l.position.x, 0.05f);
+    if (l.type != LightType::Point) {
+        ImGui::DragFloat3(L(StringId::LightDirection, "direction").c_str(), &l.direction.x, 0.01f, -1.0f, 1.0f);
         if (glm::length(l.direction) < 1e-6f) l.direction = {0.0f, -1.0f, 0.0f};
     }
-    colour("Ld (diffuse)", l.diffuse);
-    colour("Ls (specular)", l.specular);
-    if (l.type == LightType::Point) {
-        ImGui::DragFloat3("Attenuation c, l, q", &l.attenuation.x, 0.002f, 0.0f, 10.0f, "%.3f");
+    if (l.type == LightType::Spot) {
+        ImGui::DragFloat("Inner cone (degrees)###inner", &l.inner_cone_degrees, 0.2f, 0.0f, 89.0f);
+        ImGui::DragFloat("Outer cone (degrees)###outer", &l.outer_cone_degrees, 0.2f, 0.0f, 89.9f);
+        l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.1f, 89.9f);
+        l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees);
+    }
+    colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
+    colour(L(StringId::LightSpecular, "ls").c_str(), l.specular);
+    if (l.type != LightType::Directional) {
+        ImGui::DragFloat3(L(StringId::Attenuation, "attenuation").c_str(), &l.attenuation.x, 0.002f, 0.0f, 10.0f, "%.3f");
         l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
         if (l.attenuation == glm::vec3(0.0f)) l.attenuation.x = 1.0f;  // 1/0 is no light
         help_marker("1 / (c + l d + q d^2), d the distance to the light");
     }
-    ImGui::Checkbox("Animate on a circle", &a.enabled);
+    ImGui::Checkbox(L(StringId::LightAnimate, "animate").c_str(), &a.enabled);
     if (a.enabled) {
-        if (l.type == LightType::Point) {
-            ImGui::DragFloat3("Centre", &a.centre.x, 0.05f);
-            ImGui::DragFloat("Radius", &a.radius, 0.02f, 0.01f, 1000.0f);
+        if (l.type != LightType::Directional) {
+            ImGui::DragFloat3("Centre###centre", &a.centre.x, 0.05f);
+            ImGui::DragFloat(L(StringId::LightAnimateRadius, "anim_radius").c_str(), &a.radius, 0.02f, 0.01f, 1000.0f);
             a.radius = std::max(a.radius, 0.01f);
         }
-        ImGui::DragFloat("Degrees per second", &a.degrees_per_second, 0.5f, -720.0f, 720.0f);
+        ImGui::DragFloat(L(StringId::LightAnimateSpeed, " (deg/s)", "anim_speed").c_str(), &a.degrees_per_second, 0.5f, -720.0f, 720.0f);
     }
     ImGui::PopID();
 }
@@ -356,16 +386,16 @@ PanelRequests draw_scene_panel(Scene& scene, PanelState& st, float width, float 
     PanelRequests rq;
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(width, height));
-    ImGui::Begin("LightLab", nullptr,
+    ImGui::Begin(L(StringId::AppTitle, "panel").c_str(), nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoSavedSettings);
     ImGui::PushItemWidth(-150);
-    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) files_section(st, rq);
-    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(scene, st, rq);
-    if (ImGui::CollapsingHeader("Camera")) camera_section(st, rq);
-    if (ImGui::CollapsingHeader("Pitfalls")) pitfalls_section(st);
-    if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) objects_section(scene, st, rq);
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lights_section(scene, st);
+    if (ImGui::CollapsingHeader(L(StringId::PanelScene, "h_file").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) files_section(st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelView, "h_view").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) view_section(scene, st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelCamera, "h_camera").c_str())) camera_section(st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelPitfalls, "h_pitfalls").c_str())) pitfalls_section(st);
+    if (ImGui::CollapsingHeader(L(StringId::PanelObjects, "h_objects").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) objects_section(scene, st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelLights, "h_lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) lights_section(scene, st);
     ImGui::PopItemWidth();
     ImGui::End();
     return rq;
