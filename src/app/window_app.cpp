@@ -230,6 +230,7 @@ private:
 // the frame's scene and views are known.
 struct ProbeRequest {
     bool pending = false;
+    bool report = false;       // print the result once this frame has the GPU's pixel
     float x = 0.0f, y = 0.0f;  // window coordinates, y from the top
 };
 
@@ -419,7 +420,7 @@ int run_window(const RunConfig& cfg) {
             if (e.type == SDL_MOUSEBUTTONUP && e.button.button == SDL_BUTTON_LEFT && click_down) {
                 click_down = false;
                 if (std::abs(e.button.x - click_x) <= 2 && std::abs(e.button.y - click_y) <= 2)
-                    probe_request = {true, float(e.button.x), float(e.button.y)};
+                    probe_request = {true, false, float(e.button.x), float(e.button.y)};
             }
             if (camera.handle_event(e, ui_mouse, float(area.height) / std::max(pixel_scale, 1e-3f))) continue;
             if (e.type != SDL_KEYDOWN || ui_keys) continue;
@@ -441,7 +442,7 @@ int run_window(const RunConfig& cfg) {
                 case SDLK_p: {
                     int mx = 0, my = 0;
                     SDL_GetMouseState(&mx, &my);
-                    probe_request = {true, float(mx), float(my)};
+                    probe_request = {true, false, float(mx), float(my)};
                     break;
                 }
                 case SDLK_F12: screenshot_now = true; break;
@@ -554,6 +555,7 @@ int run_window(const RunConfig& cfg) {
         // --- Probe: the pixel under a click, in the view it fell in ---
         if (probe_request.pending) {
             probe_request.pending = false;
+            probe_request.report = true;
             const int px = int(probe_request.x * pixel_scale), py_bottom = drawable.height - 1 - int(probe_request.y * pixel_scale);
             for (int i = 0; i < int(cells.size()); ++i) {
                 const Viewport& vp = cells[i].viewport;
@@ -585,6 +587,15 @@ int run_window(const RunConfig& cfg) {
             }
             overlays.draw(drawn, geometry.geometry(), c.view, overlay_settings, c.viewport, probe.result);
         }
+        if (probe_request.report && probe.result && probe.gpu_pixel) {  // on stderr too, for scripts
+            const ProbeResult& r = *probe.result;
+            std::fprintf(stderr, "probe: view %d pixel (%d, %d) object %zu triangle %d: CPU (%d, %d, %d) GPU (%d, %d, %d)\n",
+                         probe.cell, r.x, r.y, r.object, r.triangle, r.color8[0], r.color8[1], r.color8[2],
+                         (*probe.gpu_pixel)[0], (*probe.gpu_pixel)[1], (*probe.gpu_pixel)[2]);
+        } else if (probe_request.report && probe.background) {
+            std::fprintf(stderr, "probe: view %d: background\n", probe.cell);
+        }
+        probe_request.report = false;
         glViewport(0, 0, drawable.width, drawable.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 

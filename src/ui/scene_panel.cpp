@@ -335,8 +335,9 @@ void lights_section(Scene& scene, PanelState& st) {
     if (l.type == LightType::Spot) {
         ImGui::DragFloat("Inner cone (degrees)###inner", &l.inner_cone_degrees, 0.2f, 0.0f, 89.0f);
         ImGui::DragFloat("Outer cone (degrees)###outer", &l.outer_cone_degrees, 0.2f, 0.0f, 89.9f);
-        l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.1f, 89.9f);
-        l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees);
+        // The scene file wants 0 <= inner < outer <= 90.
+        l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.2f, 90.0f);
+        l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees - 0.1f);
     }
     colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
     colour(L(StringId::LightSpecular, "ls").c_str(), l.specular);
