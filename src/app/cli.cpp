@@ -136,6 +136,10 @@ int run_cli(int argc, char** argv) {
                    "Advance animations (auto-orbit, lights, fly moves) by MS per frame instead of the clock, "
                    "for reproducible scripts")
         ->check(CLI::Range(0.001, 1000.0));
+    app.add_option_function<std::string>(
+           "--language", [&cfg](const std::string& v) { cfg.window.hungarian = v == "hu"; },
+           "The UI's language: en (English, the default) or hu (magyar)")
+        ->check(CLI::IsMember({"en", "hu"}));
     app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");
     app.add_flag_callback("--no-panel", [&cfg] { cfg.window.panel = false; }, "Start with the panel hidden (Tab shows it)");
     app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");

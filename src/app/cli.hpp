@@ -21,6 +21,7 @@ struct WindowOptions {
     bool vsync = true;               // --no-vsync
     Pitfalls pitfalls;               // --pitfall NAME (repeatable): switched on at start
     double frame_time_ms = 0.0;      // --frame-time MS: animations step this much per frame; 0 = the clock
+    bool hungarian = false;          // --language hu: the UI in Hungarian (the course's language)
 };
 
 // One configuration for interactive and headless runs.

@@ -284,6 +284,8 @@ int run_window(const RunConfig& cfg) {
     st.gl_renderer = window.renderer();
 
     float pixel_scale = float(window.drawable_size().width) / float(std::max(1, window.window_size().width));
+    set_language(cfg.window.hungarian ? Language::Hungarian : Language::English);
+
     // --- ImGui, with DejaVu Sans (ő and ű) at the display's pixel density ---
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

@@ -23,8 +23,12 @@ constexpr ShapeKind kShapes[] = {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind:
 template <typename E, std::size_t N>
 bool radio_row(const char* const (&labels)[N], const E (&values)[N], E& value) {
     bool changed = false;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     for (std::size_t i = 0; i < N; ++i) {
-        if (i) ImGui::SameLine();
+        // On one line while they fit (Hungarian labels are longer).
+        const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
+        if (i && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
         if (ImGui::RadioButton(labels[i], value == values[i])) {
             value = values[i];
             changed = true;

@@ -12,6 +12,8 @@ expect_exit 2 'size' "$BIN" --window-size 0x10
 expect_exit 2 'frames' "$BIN" --frames 0
 expect_exit 2 'view' "$BIN" --view mosaic
 expect_exit 2 'pitfall' "$BIN" --pitfall wrong_normals
+expect_exit 2 'language' "$BIN" --language de
+expect_exit 2 'frame-time' "$BIN" --frame-time 0
 # No display at all: one line, not a crash.
 expect_exit 1 'SDL' env -u DISPLAY SDL_VIDEODRIVER=x11 "$BIN" --frames 1
 # --screenshot into a folder that does not exist: exit 2, one line.
