@@ -317,6 +317,7 @@ int run_window(const RunConfig& cfg) {
     std::vector<SDL_Event> deferred_key_ups;  // see "Events" below
     bool click_down = false;                   // a left press that may become a probe click
     int click_x = 0, click_y = 0;
+    bool probe_opens_window = false;           // a probe unfolds the probe window
     double animation_seconds = 0.0;            // the scene's clock for spins (scene/animation.hpp)
     float panel_points = kPanelWidth;  // the panel strip's width last frame, in window coordinates
     int exit_code = 0;
@@ -507,6 +508,10 @@ int run_window(const RunConfig& cfg) {
             const float probe_width = 380.0f;
             ImGui::SetNextWindowPos(ImVec2(float(win.width) - probe_width - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
             ImGui::SetNextWindowSize(ImVec2(probe_width, float(win.height) * 0.6f), ImGuiCond_FirstUseEver);
+            // Folded until the first probe (its title bar is all that covers the scene), then opened.
+            ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+            if (probe_opens_window) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
+            probe_opens_window = false;
             if (ImGui::Begin(tr(StringId::PanelProbe), nullptr, ImGuiWindowFlags_NoSavedSettings)) {
                 if (ImGui::CollapsingHeader(tr(StringId::PanelOverlays), ImGuiTreeNodeFlags_DefaultOpen))
                     draw_overlay_panel(overlay_settings, debug_view);
@@ -570,6 +575,7 @@ int run_window(const RunConfig& cfg) {
                 probe.read_x = px;
                 probe.read_y = py_bottom;
                 probe.read_pending = probe.result.has_value();
+                probe_opens_window = true;
                 break;
             }
         }

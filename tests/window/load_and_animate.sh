@@ -7,7 +7,7 @@ printf '{"objects": [{"shape": "cube", "scale": [1, 0, 1]}]}' > "$OUT/bad.json"
 cat > "$OUT/other.json" <<'JSON'
 {"background": [0.5, 0.1, 0.1], "objects": [{"shape": "torus"}]}
 JSON
-scene_part() { convert "$1" -crop $((W - PANEL))x200+$PANEL+0 +repage "$2"; }  # above the message box
+scene_part() { convert "$1" -crop $((W - PANEL))x170+$PANEL+40 +repage "$2"; }  # between the probe window's title and the messages
 
 start_window "$OUT/load.log" --no-vsync --window-size ${W}x$H --screenshot "$OUT/after-bad.png" || finish
 keys ctrl+o; sleep 1

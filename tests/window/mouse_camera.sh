@@ -17,7 +17,7 @@ drag_shot() {
   xdotool mousemove --window "$WID" $((W - 5)) $((H - 5)); wait_frames 2  # no hover highlights left behind
   quit_window
 }
-scene_part() { convert "$1" -crop $((W - PANEL))x$H+$PANEL+0 +repage "$2"; }
+scene_part() { convert "$1" -crop $((W - PANEL))x$((H - 40))+$PANEL+40 +repage "$2"; }  # below the probe window's title
 
 drag_shot still -1 0
 drag_shot over-scene 600 250

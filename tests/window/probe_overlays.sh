@@ -15,13 +15,7 @@ JSON
 "$BIN" "${args[@]}" --scene "$OUT/sphere.json" --frames 3 --screenshot "$OUT/plain.png" 2>/dev/null || fail "plain run"
 
 # --- click on the sphere: probe line, CPU and GPU within 2 levels ---
-start_window "$OUT/probe.log" "${args[@]}" --scene "$OUT/sphere.json" --screenshot "$OUT/probed.png" || 
-# --- the language: --language hu changes the panel's labels, not the scene ---
-"$BIN" --no-vsync --window-size 900x500 --frames 3 --screenshot "$OUT/en.png" 2>/dev/null || fail "--language en"
-"$BIN" --no-vsync --window-size 900x500 --frames 3 --language hu --screenshot "$OUT/hu.png" 2>/dev/null || fail "--language hu"
-convert "$OUT/en.png" -crop 400x500+0+0 +repage "$OUT/en-panel.png"; convert "$OUT/hu.png" -crop 400x500+0+0 +repage "$OUT/hu-panel.png"
-(( $(differing "$OUT/en-panel.png" "$OUT/hu-panel.png") > 2000 )) || fail "--language hu did not change the panel"
-finish
+start_window "$OUT/probe.log" "${args[@]}" --scene "$OUT/sphere.json" --screenshot "$OUT/probed.png" || finish
 xdotool mousemove --window "$WID" 350 210; wait_frames 2
 xdotool click 1; wait_frames 4
 wait_for_line "$OUT/probe.log" "^probe: " 10 || fail "a click on the sphere printed no probe line: $(cat "$OUT/probe.log")"
@@ -42,13 +36,7 @@ n=$(differing "$OUT/plain.png" "$OUT/probed.png")
 (( n > 30 )) || fail "the probe's arrows are not drawn ($n pixels changed)"
 
 # --- background click ---
-start_window "$OUT/bg.log" "${args[@]}" --scene "$OUT/sphere.json" || 
-# --- the language: --language hu changes the panel's labels, not the scene ---
-"$BIN" --no-vsync --window-size 900x500 --frames 3 --screenshot "$OUT/en.png" 2>/dev/null || fail "--language en"
-"$BIN" --no-vsync --window-size 900x500 --frames 3 --language hu --screenshot "$OUT/hu.png" 2>/dev/null || fail "--language hu"
-convert "$OUT/en.png" -crop 400x500+0+0 +repage "$OUT/en-panel.png"; convert "$OUT/hu.png" -crop 400x500+0+0 +repage "$OUT/hu-panel.png"
-(( $(differing "$OUT/en-panel.png" "$OUT/hu-panel.png") > 2000 )) || fail "--language hu did not change the panel"
-finish
+start_window "$OUT/bg.log" "${args[@]}" --scene "$OUT/sphere.json" || finish
 xdotool mousemove --window "$WID" 20 20 click 1; wait_frames 4
 wait_for_line "$OUT/bg.log" "^probe: view 0: background" 10 || fail "a background click is not reported as such"
 quit_window
@@ -58,8 +46,7 @@ start_window "$OUT/f1.log" "${args[@]}" --scene "$OUT/sphere.json" --screenshot 
 start_window "$OUT/f1b.log" "${args[@]}" --scene "$OUT/sphere.json" --screenshot "$OUT/wire2.png" && { keys F1 F1; quit_window; }
 (( $(differing "$OUT/plain.png" "$OUT/wire.png") > 500 )) || fail "F1 did not draw the wireframe"
 (( $(differing "$OUT/plain.png" "$OUT/wire2.png") == 0 )) || fail "F1 twice did not remove the wireframe"
-
-# --- the language: --language hu changes the panel's labels, not the scene ---
+# --- the language: --language hu changes the panel's labels ---
 "$BIN" --no-vsync --window-size 900x500 --frames 3 --screenshot "$OUT/en.png" 2>/dev/null || fail "--language en"
 "$BIN" --no-vsync --window-size 900x500 --frames 3 --language hu --screenshot "$OUT/hu.png" 2>/dev/null || fail "--language hu"
 convert "$OUT/en.png" -crop 400x500+0+0 +repage "$OUT/en-panel.png"; convert "$OUT/hu.png" -crop 400x500+0+0 +repage "$OUT/hu-panel.png"

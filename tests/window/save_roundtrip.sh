@@ -13,7 +13,7 @@ keys 1 4 ctrl+s
 wait_for_line "$OUT/save.log" "saved .*default\.json" 5 || fail "Ctrl+S reported no save: $(cat "$OUT/save.log")"
 quit_window
 [[ $QUIT_RC -eq 0 ]] || fail "exit $QUIT_RC"
-ls "$OUT/copy/scenes" | grep -v '^default\.json$' | grep -q . && fail "a temporary file was left beside the scene"
+[[ $(ls "$OUT/copy/scenes") == "$(ls "$ROOT/scenes")" ]] || fail "a temporary file was left beside the scene: $(ls "$OUT/copy/scenes")"
 
 grep -q '"shading": *"flat"' "$scene" || fail "the saved scene is not flat-shaded"
 grep -q '"terms": *"a"' "$scene" || fail "the saved scene's terms are not a"

@@ -71,5 +71,6 @@ wait_for_line() {
 # differing A B [FUZZ]: the number of pixels that differ by more than FUZZ.
 differing() {
   local n; n=$(compare -metric AE -fuzz "${3:-0%}" "$1" "$2" null: 2>&1)
-  echo "${n%% *}"
+  n=${n%% *}
+  if [[ $n =~ ^[0-9]+$ ]]; then echo "$n"; else echo "FAIL: cannot compare $1 and $2" >&2; echo 999999999; fi
 }
