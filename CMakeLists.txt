@@ -44,10 +44,12 @@ add_library(lightlab_core STATIC
   src/scene/geometry.cpp
   src/scene/draw_order.cpp
   src/scene/animation.cpp
+  src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
   src/scene/orbit_camera.cpp
   src/reference/rasterizer.cpp
+  src/reference/shadow_rays.cpp
   src/ui/probe.cpp
   src/ui/strings.cpp
   src/ui/overlay.cpp
@@ -67,6 +69,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/screen_capture.cpp
   src/platform/sdl_window.cpp
   src/gpu/overlay_renderer.cpp
+  src/gpu/pixel_readback.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2)
 

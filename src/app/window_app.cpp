@@ -5,6 +5,7 @@
 #include "app/data_dir.hpp"
 #include "app/render_job.hpp"
 #include "gpu/overlay_renderer.hpp"
+#include "gpu/pixel_readback.hpp"
 #include "gpu/screen_capture.hpp"
 #include "platform/sdl_window.hpp"
 #include "scene/animation.hpp"
@@ -240,7 +241,6 @@ struct ProbeState {
     bool background = false;
     std::optional<Rgb8> gpu_pixel;
     int cell = -1;             // the view it was taken in
-    int read_x = 0, read_y = 0;  // the drawable pixel (GL y from the bottom) to read back
     bool read_pending = false;
 };
 
@@ -276,6 +276,7 @@ int run_window(const RunConfig& cfg) {
     DebugView debug_view = DebugView::Shaded;
     ProbeRequest probe_request;
     ProbeState probe;
+    TextureCache probe_textures;  // decoded once across probes (keyed by path)
     for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
@@ -360,6 +361,7 @@ int run_window(const RunConfig& cfg) {
             geometry.update(r.scene);
             scene = std::move(r.scene);
             probe = ProbeState{};
+            probe_textures.clear();
             st.scene_path = path;
             st.selected_object = st.selected_light = -1;
             st.hidden_textures.clear();
@@ -568,12 +570,11 @@ int run_window(const RunConfig& cfg) {
                 const Viewport& vp = cells[i].viewport;
                 if (px < vp.x || px >= vp.x + vp.width || py_bottom < vp.y || py_bottom >= vp.y + vp.height) continue;
                 const int x = px - vp.x, y_top = vp.y + vp.height - 1 - py_bottom;
-                probe.result = probe_pixel(drawn, geometry.geometry(), cells[i].view, vp.width, vp.height, x, y_top);
+                probe.result = probe_pixel(drawn, geometry.geometry(), cells[i].view, vp.width, vp.height, x, y_top,
+                                           &probe_textures);
                 probe.background = !probe.result;
                 probe.gpu_pixel.reset();
                 probe.cell = i;
-                probe.read_x = px;
-                probe.read_y = py_bottom;
                 probe.read_pending = probe.result.has_value();
                 probe_opens_window = true;
                 break;
@@ -590,7 +591,9 @@ int run_window(const RunConfig& cfg) {
             const ViewCell& c = cells[i];
             renderer.draw(drawn, c.view, c.viewport);
             if (probe.read_pending && probe.cell == i) {  // the GPU's pixel, before any overlay covers it
-                probe.gpu_pixel = read_back_pixel(probe.read_x, probe.read_y);
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+                glReadBuffer(GL_BACK);
+                probe.gpu_pixel = read_pixel(c.viewport, probe.result->x, probe.result->y);
                 probe.read_pending = false;
             }
             overlays.draw(drawn, geometry.geometry(), c.view, overlay_settings, c.viewport, probe.result);

@@ -104,6 +104,8 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn,
                                                SpecularModel::BlinnNormalized};
     radio_row(model_labels, models, scene.specular_model);
+    ImGui::Checkbox("Shadows###shadows", &scene.shadows);
+    ImGui::SameLine();
     bool srgb = scene.gamma == Gamma::Srgb;
     if (ImGui::Checkbox("sRGB output (gamma)", &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
     help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
@@ -342,6 +344,10 @@ void lights_section(Scene& scene, PanelState& st) {
         // The scene file wants 0 <= inner < outer <= 90.
         l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.2f, 90.0f);
         l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees - 0.1f);
+    }
+    if (l.type != LightType::Point) {
+        ImGui::Checkbox("Casts shadows###cast_shadows", &l.cast_shadows);
+        help_marker("Shadow mapping, one light per view (docs/beyond-the-sheet.md); View > Shadows switches all off.");
     }
     colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
     colour(L(StringId::LightSpecular, "ls").c_str(), l.specular);
