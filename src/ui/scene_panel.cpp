@@ -450,7 +450,7 @@ void draw_messages(PanelState& st, double now, float left, float bottom, float w
 }
 
 void draw_view_label(float x, float y, const char* text) {
-    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();  // above the scene, below the ImGui windows
     ImVec2 size = ImGui::CalcTextSize(text);
     dl->AddRectFilled(ImVec2(x + 4, y + 4), ImVec2(x + 12 + size.x, y + 8 + size.y), IM_COL32(0, 0, 0, 160), 3.0f);
     dl->AddText(ImVec2(x + 8, y + 6), IM_COL32(240, 240, 240, 255), text);
