@@ -47,6 +47,7 @@ add_library(lightlab_core STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/image.cpp
+  src/scene/orbit_camera.cpp
   src/reference/rasterizer.cpp
   src/reference/shadow_rays.cpp
   src/ui/probe.cpp
@@ -65,10 +66,12 @@ add_library(lightlab_gpu STATIC
   src/gpu/texture.cpp
   src/gpu/framebuffer.cpp
   src/gpu/renderer.cpp
+  src/gpu/screen_capture.cpp
+  src/platform/sdl_window.cpp
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY)
+target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2)
 
 # --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
 add_library(lightlab_ui STATIC
@@ -84,6 +87,9 @@ add_library(lightlab_app STATIC
   src/app/render_job.cpp
   src/app/label_text.cpp
   src/app/cli.cpp
+  src/app/camera_input.cpp
+  src/app/window_app.cpp
+  src/ui/scene_panel.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

@@ -1,0 +1,459 @@
+// The scene panel (see scene_panel.hpp). ImGui only: no GL, no files.
+#include "ui/scene_panel.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "ui/strings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+constexpr const char* kShapeNames[] = {"plane", "sphere", "torus", "cube", "teapot"};
+constexpr ShapeKind kShapes[] = {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::Cube,
+                                 ShapeKind::Teapot};
+
+// Radio buttons over an enum, returning whether it changed.
+template <typename E, std::size_t N>
+bool radio_row(const char* const (&labels)[N], const E (&values)[N], E& value) {
+    bool changed = false;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    for (std::size_t i = 0; i < N; ++i) {
+        // On one line while they fit (Hungarian labels are longer).
+        const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
+        if (i && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+        if (ImGui::RadioButton(labels[i], value == values[i])) {
+            value = values[i];
+            changed = true;
+        }
+    }
+    return changed;
+}
+
+// A translated label with a fixed ImGui id, so widget state survives a
+// change of language: "Mentés###save".
+std::string L(StringId id, const char* key) { return std::string(tr(id)) + "###" + key; }
+std::string L(StringId id, const char* suffix, const char* key) {
+    return std::string(tr(id)) + suffix + "###" + key;
+}
+
+void help_marker(const char* text) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+// A colour in [0, 1] per channel (the scene file's colours are >= 0; the
+// picker keeps them in the displayable range).
+bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, &c.x, ImGuiColorEditFlags_Float); }
+
+// Scale components may be negative (mirroring) but never zero (the matrix
+// would have no inverse transpose).
+void keep_non_zero(glm::vec3& s) {
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(s[i]) < 1e-3f) s[i] = s[i] < 0.0f ? -1e-3f : 1e-3f;
+}
+
+void object_name(const Object& o, int i, char* buf, std::size_t n) {
+    const char* kind = o.shape == ShapeKind::Mesh ? "model" : to_string(o.shape);
+    if (o.name.empty()) std::snprintf(buf, n, "%d: %s", i, kind);
+    else std::snprintf(buf, n, "%d: %s (%s)", i, o.name.c_str(), kind);
+}
+
+// ---------------------------------------------------------------------------
+// Sections
+// ---------------------------------------------------------------------------
+
+void files_section(PanelState& st, PanelRequests& rq) {
+    ImGui::TextWrapped("Scene: %s", st.scene_path.empty() ? "(default, not saved)" : st.scene_path.c_str());
+    if (ImGui::Button(L(StringId::Save, " (Ctrl+S)", "save").c_str())) rq.save = true;
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::ReloadShaders, "reload").c_str())) rq.reload_shaders = true;
+    if (st.focus_load_field) {
+        ImGui::SetKeyboardFocusHere();
+        st.focus_load_field = false;
+    }
+    if (ImGui::InputText("##load", &st.load_path, ImGuiInputTextFlags_EnterReturnsTrue)) rq.load = true;
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::Open, " (Ctrl+O)", "open").c_str())) rq.load = true;
+    if (ImGui::Button(L(StringId::Screenshot, "shot").c_str())) rq.screenshot = true;
+    if (!st.last_screenshot.empty()) {
+        ImGui::SameLine();
+        ImGui::TextWrapped("%s", st.last_screenshot.c_str());
+    }
+}
+
+void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
+    ImGui::Text("%s (1, 2, 3)", tr(StringId::Shading));
+    const char* const shading_labels[] = {tr(ShadingMode::Flat), tr(ShadingMode::Gouraud), tr(ShadingMode::Phong)};
+    static constexpr ShadingMode shadings[] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
+    radio_row(shading_labels, shadings, scene.shading);
+    ImGui::Text("%s (4, 5, 6)", tr(StringId::Terms));
+    static constexpr const char* term_labels[] = {"a", "ad", "ads"};
+    static constexpr TermSet terms[] = {TermSet::A, TermSet::AD, TermSet::ADS};
+    radio_row(term_labels, terms, scene.terms);
+    ImGui::Text("%s", tr(StringId::SpecularModel));
+    const char* const model_labels[] = {"Phong (r)", "Blinn (h)", "Blinn, normalized"};
+    static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn,
+                                               SpecularModel::BlinnNormalized};
+    radio_row(model_labels, models, scene.specular_model);
+    ImGui::Checkbox("Shadows###shadows", &scene.shadows);
+    ImGui::SameLine();
+    bool srgb = scene.gamma == Gamma::Srgb;
+    if (ImGui::Checkbox("sRGB output (gamma)", &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
+    help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
+                "result encoded to sRGB (docs/beyond-the-sheet.md).");
+
+    ImGui::Text("%s", tr(StringId::View));
+    const char* const layout_labels[] = {tr(StringId::ViewSingle), tr(StringId::ViewGrid), tr(StringId::ViewRow),
+                                         "Pitfall split"};
+    static constexpr ViewLayout layouts[] = {ViewLayout::Single, ViewLayout::Grid, ViewLayout::Row,
+                                             ViewLayout::PitfallSplit};
+    for (int i = 0; i < 4; ++i) {
+        if (i == 1 || i == 3) ImGui::SameLine();  // two per line: the labels are long
+        if (ImGui::RadioButton(layout_labels[i], st.layout == layouts[i])) st.layout = layouts[i];
+    }
+
+    colour(L(StringId::SceneAmbient, "ambient").c_str(), scene.ambient);
+    colour(L(StringId::Background, "background").c_str(), scene.background);
+    if (ImGui::Checkbox(L(StringId::Vsync, "vsync").c_str(), &st.vsync)) rq.vsync_changed = true;
+    ImGui::SameLine();
+    ImGui::Text("%.2f ms  %.0f fps", st.frame_ms, st.frame_ms > 0 ? 1000.0 / st.frame_ms : 0.0);
+    ImGui::TextDisabled("%s, %zu triangles", st.gl_renderer.c_str(), st.triangles);
+}
+
+void pitfalls_section(PanelState& st) {
+    ImGui::TextWrapped("The classic mistakes, switched on. With \"Pitfall split\" they show on the right, the "
+                       "correct picture on the left.");
+    ImGui::Checkbox(L(StringId::PitfallNormalWithWorld, "p1").c_str(), &st.pitfalls.normal_with_world);
+    help_marker("Visible with a non-uniform scale: the normals lean the wrong way.");
+    ImGui::Checkbox(L(StringId::PitfallNormalW1, "p2").c_str(), &st.pitfalls.normal_w1);
+    help_marker("The translation is added to the normal.");
+    ImGui::Checkbox(L(StringId::PitfallNoRenormalize, "p3").c_str(), &st.pitfalls.no_renormalize);
+    help_marker("Phong shading: the highlight dims between vertices of a coarse mesh.");
+    ImGui::Checkbox(L(StringId::PitfallSpecularWithoutGate, "p4").c_str(), &st.pitfalls.specular_without_gate);
+    help_marker("A highlight appears on the side facing away from the light.");
+}
+
+void camera_section(PanelState& st, PanelRequests& rq) {
+    bool fly = st.fly_mode;
+    if (ImGui::Checkbox(L(StringId::CameraFly, " (C)", "fly").c_str(), &fly)) rq.toggle_camera_mode = true;
+    if (ImGui::Button(L(StringId::CameraFrame, "frame").c_str())) rq.frame_selection = true;
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::CameraReset, "reset").c_str())) rq.reset_camera = true;
+    ImGui::Checkbox(L(StringId::CameraAutoOrbit, "auto").c_str(), &st.auto_orbit);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("deg/s", &st.auto_orbit_degrees_per_second, -90.0f, 90.0f, "%.0f");
+    ImGui::SliderFloat("Fly speed", &st.fly_speed, 0.1f, 20.0f, "%.1f /s", ImGuiSliderFlags_Logarithmic);
+}
+
+void shape_section(Object& o) {
+    ShapeParams& p = o.params;
+    switch (o.shape) {
+        case ShapeKind::Plane:
+            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Subdivisions, "subdiv").c_str(), &p.subdivisions, 1, 128);
+            break;
+        case ShapeKind::Sphere:
+            ImGui::DragFloat(L(StringId::Radius, "radius").c_str(), &p.radius, 0.01f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
+            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 2, 256);
+            break;
+        case ShapeKind::Torus:
+            ImGui::DragFloat(L(StringId::MajorRadius, "major").c_str(), &p.major_radius, 0.01f, 0.02f, 1000.0f);
+            ImGui::DragFloat(L(StringId::MinorRadius, "minor").c_str(), &p.minor_radius, 0.01f, 0.01f, 1000.0f);
+            p.minor_radius = std::min(p.minor_radius, p.major_radius * 0.99f);  // the tube inside the ring
+            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
+            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 3, 256);
+            break;
+        case ShapeKind::Cube: ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f); break;
+        case ShapeKind::Teapot:
+            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
+            ImGui::SliderInt(L(StringId::Tessellation, "tess").c_str(), &p.tessellation, 1, 64);
+            break;
+        case ShapeKind::Mesh: ImGui::TextWrapped("Model: %s", p.mesh.c_str()); break;
+    }
+    // Typed values (Ctrl+click) bypass the drag limits.
+    p.size = std::max(p.size, 0.01f);
+    p.radius = std::max(p.radius, 0.01f);
+    p.minor_radius = std::max(p.minor_radius, 0.001f);
+    p.major_radius = std::max(p.major_radius, 0.002f);
+    p.subdivisions = std::clamp(p.subdivisions, 1, 2048);
+    p.slices = std::clamp(p.slices, 3, 2048);
+    p.stacks = std::clamp(p.stacks, o.shape == ShapeKind::Torus ? 3 : 2, 2048);
+    p.tessellation = std::clamp(p.tessellation, 1, 256);
+}
+
+void material_section(Object& o, int index, PanelState& st) {
+    if (o.shape == ShapeKind::Mesh) {
+        ImGui::Checkbox("Override the model's materials", &o.has_material);
+        if (!o.has_material) return;
+    }
+    Material& m = o.material.lighting;
+    colour(L(StringId::MaterialAmbient, "ka").c_str(), m.ambient);
+    colour(L(StringId::MaterialDiffuse, "kd").c_str(), m.diffuse);
+    colour(L(StringId::MaterialSpecular, "ks").c_str(), m.specular);
+    colour("Emission###emission", m.emission);
+    ImGui::Checkbox("Unlit (emission only)###unlit", &m.unlit);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("Opacity###opacity", &m.opacity, 0.0f, 1.0f, "%.2f");
+    m.opacity = std::clamp(m.opacity, 0.0f, 1.0f);
+    ImGui::SliderFloat(L(StringId::Shininess, "shininess").c_str(), &m.shininess, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    m.shininess = std::clamp(m.shininess, 0.0f, 10000.0f);
+    o.has_material = true;
+
+    bool textured = !o.material.texture.empty();
+    if (ImGui::Checkbox(L(StringId::Texture, "texture_on").c_str(), &textured)) {
+        if (textured) {
+            auto it = st.hidden_textures.find(index);
+            o.material.texture = it != st.hidden_textures.end() ? it->second : "";
+        } else {
+            st.hidden_textures[index] = o.material.texture;
+            o.material.texture.clear();
+        }
+    }
+    std::string path = textured ? o.material.texture : st.hidden_textures[index];
+    ImGui::SameLine();
+    if (ImGui::InputText("##texture", &path, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        o.material.texture = path;  // Enter applies (a half-typed path would be a missing file)
+        st.hidden_textures.erase(index);
+    }
+    help_marker("A path relative to the scene file's folder; Enter applies. A file that cannot be read shows as a "
+                "magenta checker.");
+}
+
+void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
+    char name[160];
+    if (ImGui::BeginListBox("##objects", ImVec2(-1, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
+        for (int i = 0; i < int(scene.objects.size()); ++i) {
+            object_name(scene.objects[i], i, name, sizeof name);
+            ImGui::PushID(i);
+            if (ImGui::Selectable(name, st.selected_object == i)) st.selected_object = i;
+            ImGui::PopID();
+        }
+        ImGui::EndListBox();
+    }
+    ImGui::SetNextItemWidth(100);
+    ImGui::Combo("##kind", &st.add_shape_kind, kShapeNames, 5);
+    st.add_shape_kind = std::clamp(st.add_shape_kind, 0, 4);
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::AddObject, "add").c_str())) {
+        scene.objects.push_back(make_object(kShapes[st.add_shape_kind], int(scene.objects.size())));
+        st.selected_object = int(scene.objects.size()) - 1;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::RemoveObject, "remove").c_str()) && st.selected_object >= 0 && st.selected_object < int(scene.objects.size())) {
+        scene.objects.erase(scene.objects.begin() + st.selected_object);
+        // Remembered texture paths follow their objects' new indices.
+        std::map<int, std::string> moved;
+        for (auto& [i, p] : st.hidden_textures)
+            if (i != st.selected_object) moved[i > st.selected_object ? i - 1 : i] = p;
+        st.hidden_textures = std::move(moved);
+        st.selected_object = std::min(st.selected_object, int(scene.objects.size()) - 1);
+    }
+    ImGui::InputText("##model", &st.new_model_path);
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::ShapeMesh, " +", "add_model").c_str())) rq.add_model = true;
+    help_marker("A model file assimp reads (OBJ, glTF, PLY, ...), relative to the current folder or absolute.");
+
+    if (st.selected_object < 0 || st.selected_object >= int(scene.objects.size())) return;
+    Object& o = scene.objects[st.selected_object];
+    ImGui::PushID("object");
+    ImGui::Separator();
+    ImGui::InputText(L(StringId::ObjectName, "name").c_str(), &o.name);
+    ImGui::DragFloat3(L(StringId::Translate, "translate").c_str(), &o.transform.translate.x, 0.02f);
+    ImGui::DragFloat3(L(StringId::RotateAxis, "axis").c_str(), &o.transform.rotate_axis.x, 0.01f, -1.0f, 1.0f);
+    if (glm::length(o.transform.rotate_axis) < 1e-6f) o.transform.rotate_axis = {0.0f, 1.0f, 0.0f};
+    ImGui::DragFloat(L(StringId::RotateDegrees, "degrees").c_str(), &o.transform.rotate_degrees, 0.5f, -360.0f, 360.0f);
+    ImGui::DragFloat3(L(StringId::Scale, "scale").c_str(), &o.transform.scale.x, 0.01f, -100.0f, 100.0f);
+    keep_non_zero(o.transform.scale);
+    ImGui::DragFloat("Spin (degrees/s)###spin", &o.spin.degrees_per_second, 0.5f, -720.0f, 720.0f);
+    if (o.spin.degrees_per_second != 0.0f) {
+        ImGui::DragFloat3("Spin axis###spin_axis", &o.spin.axis.x, 0.01f, -1.0f, 1.0f);
+        if (glm::length(o.spin.axis) < 1e-6f) o.spin.axis = {0.0f, 1.0f, 0.0f};
+    }
+    if (ImGui::TreeNodeEx(L(StringId::Tessellation, "shape").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        shape_section(o);
+        ImGui::TreePop();
+    }
+    if (ImGui::TreeNodeEx(L(StringId::Material, "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        material_section(o, st.selected_object, st);
+        ImGui::TreePop();
+    }
+    ImGui::PopID();
+}
+
+void lights_section(Scene& scene, PanelState& st) {
+    scene.light_animations.resize(scene.lights.size());  // one per light, always
+    if (ImGui::BeginListBox("##lights", ImVec2(-1, 4 * ImGui::GetTextLineHeightWithSpacing()))) {
+        for (int i = 0; i < int(scene.lights.size()); ++i) {
+            char name[64];
+            std::snprintf(name, sizeof name, "%d: %s%s", i, to_string(scene.lights[i].type),
+                          scene.lights[i].enabled ? "" : " (off)");
+            ImGui::PushID(i);
+            if (ImGui::Selectable(name, st.selected_light == i)) st.selected_light = i;
+            ImGui::PopID();
+        }
+        ImGui::EndListBox();
+    }
+    auto add = [&](LightType type) {
+        Light l;
+        l.type = type;
+        if (type == LightType::Point) l.position = {2.0f, 4.0f, 2.0f};
+        else l.direction = {-1.0f, -1.0f, -0.5f};
+        scene.lights.push_back(l);
+        scene.light_animations.emplace_back();
+        st.selected_light = int(scene.lights.size()) - 1;
+    };
+    if (ImGui::Button(L(StringId::AddPointLight, "add_point").c_str())) add(LightType::Point);
+    ImGui::SameLine();
+    if (ImGui::Button(L(StringId::AddDirectionalLight, "add_dir").c_str())) add(LightType::Directional);
+    if (ImGui::Button(L(StringId::RemoveLight, "remove_light").c_str()) && st.selected_light >= 0 && st.selected_light < int(scene.lights.size())) {
+        scene.lights.erase(scene.lights.begin() + st.selected_light);
+        scene.light_animations.erase(scene.light_animations.begin() + st.selected_light);
+        st.selected_light = std::min(st.selected_light, int(scene.lights.size()) - 1);
+    }
+
+    if (st.selected_light < 0 || st.selected_light >= int(scene.lights.size())) return;
+    Light& l = scene.lights[st.selected_light];
+    LightAnimation& a = scene.light_animations[st.selected_light];
+    ImGui::PushID("light");
+    ImGui::Separator();
+    ImGui::Checkbox(L(StringId::LightOn, "on").c_str(), &l.enabled);
+    const char* const type_labels[] = {tr(StringId::PointLight), tr(StringId::DirectionalLight), "Spot"};
+    static constexpr LightType types[] = {LightType::Point, LightType::Directional, LightType::Spot};
+    radio_row(type_labels, types, l.type);
+    if (!l.follow.empty()) ImGui::TextDisabled("Follows \"%s\" (position and direction in its space)", l.follow.c_str());
+    if (l.type != LightType::Directional) ImGui::DragFloat3(L(StringId::LightPosition, "position").c_str(), &l.position.x, 0.05f);
+    if (l.type != LightType::Point) {
+        ImGui::DragFloat3(L(StringId::LightDirection, "direction").c_str(), &l.direction.x, 0.01f, -1.0f, 1.0f);
+        if (glm::length(l.direction) < 1e-6f) l.direction = {0.0f, -1.0f, 0.0f};
+    }
+    if (l.type == LightType::Spot) {
+        ImGui::DragFloat("Inner cone (degrees)###inner", &l.inner_cone_degrees, 0.2f, 0.0f, 89.0f);
+        ImGui::DragFloat("Outer cone (degrees)###outer", &l.outer_cone_degrees, 0.2f, 0.0f, 89.9f);
+        // The scene file wants 0 <= inner < outer <= 90.
+        l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.2f, 90.0f);
+        l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees - 0.1f);
+    }
+    if (l.type != LightType::Point) {
+        ImGui::Checkbox("Casts shadows###cast_shadows", &l.cast_shadows);
+        help_marker("Shadow mapping, one light per view (docs/beyond-the-sheet.md); View > Shadows switches all off.");
+    }
+    colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
+    colour(L(StringId::LightSpecular, "ls").c_str(), l.specular);
+    if (l.type != LightType::Directional) {
+        ImGui::DragFloat3(L(StringId::Attenuation, "attenuation").c_str(), &l.attenuation.x, 0.002f, 0.0f, 10.0f, "%.3f");
+        l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
+        if (l.attenuation == glm::vec3(0.0f)) l.attenuation.x = 1.0f;  // 1/0 is no light
+        help_marker("1 / (c + l d + q d^2), d the distance to the light");
+    }
+    ImGui::Checkbox(L(StringId::LightAnimate, "animate").c_str(), &a.enabled);
+    if (a.enabled) {
+        if (l.type != LightType::Directional) {
+            ImGui::DragFloat3("Centre###centre", &a.centre.x, 0.05f);
+            ImGui::DragFloat(L(StringId::LightAnimateRadius, "anim_radius").c_str(), &a.radius, 0.02f, 0.01f, 1000.0f);
+            a.radius = std::max(a.radius, 0.01f);
+        }
+        ImGui::DragFloat(L(StringId::LightAnimateSpeed, " (deg/s)", "anim_speed").c_str(), &a.degrees_per_second, 0.5f, -720.0f, 720.0f);
+    }
+    ImGui::PopID();
+}
+
+}  // namespace
+
+const char* to_string(ViewLayout l) {
+    switch (l) {
+        case ViewLayout::Single: return "single";
+        case ViewLayout::Grid: return "grid";
+        case ViewLayout::Row: return "row";
+        case ViewLayout::PitfallSplit: return "pitfall-split";
+    }
+    return "?";
+}
+
+Object make_object(ShapeKind kind, int serial) {
+    Object o;
+    o.shape = kind;
+    o.name = std::string(to_string(kind)) + " " + std::to_string(serial);
+    o.has_material = true;
+    o.material.lighting = {{0.4f, 0.3f, 0.2f}, {0.7f, 0.45f, 0.25f}, {0.3f, 0.8f, 0.3f}, 20.0f};
+    if (kind != ShapeKind::Plane) o.transform.translate.y = 1.0f;  // standing on the usual ground
+    if (kind == ShapeKind::Teapot) o.transform.translate.y = 0.0f;  // stands on y = 0 already
+    if (kind == ShapeKind::Plane) o.params.size = 4.0f;
+    return o;
+}
+
+PanelRequests draw_scene_panel(Scene& scene, PanelState& st, float width, float height) {
+    PanelRequests rq;
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
+    ImGui::Begin(L(StringId::AppTitle, "panel").c_str(), nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+    ImGui::PushItemWidth(-150);
+    if (ImGui::CollapsingHeader(L(StringId::PanelScene, "h_file").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) files_section(st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelView, "h_view").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) view_section(scene, st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelCamera, "h_camera").c_str())) camera_section(st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelPitfalls, "h_pitfalls").c_str())) pitfalls_section(st);
+    if (ImGui::CollapsingHeader(L(StringId::PanelObjects, "h_objects").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) objects_section(scene, st, rq);
+    if (ImGui::CollapsingHeader(L(StringId::PanelLights, "h_lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) lights_section(scene, st);
+    ImGui::PopItemWidth();
+    ImGui::End();
+    return rq;
+}
+
+void draw_messages(PanelState& st, double now, float left, float bottom, float width) {
+    constexpr double kInfoSeconds = 6.0;
+    st.messages.erase(std::remove_if(st.messages.begin(), st.messages.end(),
+                                     [&](const PanelMessage& m) { return !m.error && now - m.shown_at > kInfoSeconds; }),
+                      st.messages.end());
+    if (st.messages.size() > 8) st.messages.erase(st.messages.begin(), st.messages.end() - 8);
+    if (st.messages.empty() && st.shader_error.empty()) return;
+    ImGui::SetNextWindowPos(ImVec2(left + 8, bottom - 8), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::max(100.0f, width - 16), 0), ImVec2(std::max(100.0f, width - 16), 400));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("Messages", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+    if (!st.shader_error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "Shader error: keeping the last good shaders");
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(st.shader_error.c_str());
+        ImGui::PopTextWrapPos();
+    }
+    int dismiss = -1;
+    for (int i = 0; i < int(st.messages.size()); ++i) {
+        const PanelMessage& m = st.messages[i];
+        ImGui::PushID(i);
+        if (m.error) {
+            if (ImGui::SmallButton("x")) dismiss = i;
+            ImGui::SameLine();
+        }
+        ImGui::PushTextWrapPos(0.0f);
+        if (m.error) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", m.text.c_str());
+        else ImGui::TextUnformatted(m.text.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::PopID();
+    }
+    if (dismiss >= 0) st.messages.erase(st.messages.begin() + dismiss);
+    ImGui::End();
+}
+
+void draw_view_label(float x, float y, const char* text) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();  // above the scene, below the ImGui windows
+    ImVec2 size = ImGui::CalcTextSize(text);
+    dl->AddRectFilled(ImVec2(x + 4, y + 4), ImVec2(x + 12 + size.x, y + 8 + size.y), IM_COL32(0, 0, 0, 160), 3.0f);
+    dl->AddText(ImVec2(x + 8, y + 6), IM_COL32(240, 240, 240, 255), text);
+}
+
+}  // namespace lightlab
