@@ -43,8 +43,10 @@ add_library(lightlab_core STATIC
   src/scene/scene_file.cpp
   src/scene/geometry.cpp
   src/scene/model_loader.cpp
+  src/scene/mesh_cache.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp
+  src/gpu/light_culling.cpp   # pure maths (no GL) beside the renderer that uploads it; tests/cpu checks it
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
@@ -67,6 +69,8 @@ add_library(lightlab_app STATIC
   src/app/render_job.cpp
   src/app/label_text.cpp
   src/app/cli.cpp
+  src/app/bench_command.cpp
+  src/app/alloc_counter.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

@@ -4,7 +4,7 @@
 
 #define LIGHT_POINT 0
 #define LIGHT_DIRECTIONAL 1
-#define MAX_LIGHTS 128
+#define MAX_LIGHTS 1024  // = Renderer::kMaxLights
 
 #define TERMS_A 0
 #define TERMS_AD 1
@@ -13,19 +13,24 @@
 #define SPECULAR_PHONG 0
 #define SPECULAR_BLINN 1
 
-// std140: five vec4 per light (the renderer packs them, src/gpu/renderer.cpp).
+// Five RGBA32F texels per light in a texture buffer, so a thousand lights
+// fit (a uniform block holds 64 KiB: 128 lights); packed by src/gpu/renderer.cpp.
 struct Light {
     vec4 position_type;      // xyz position (point), w type
     vec4 direction_enabled;  // xyz direction the light travels (directional), w 1 = on
     vec4 diffuse;            // Ld
     vec4 specular;           // Ls
-    vec4 attenuation;        // c, l, q
+    vec4 attenuation;        // c, l, q; w the range (0 = unlimited)
 };
 
-layout(std140) uniform Lights {
-    Light lights[MAX_LIGHTS];
-};
+uniform samplerBuffer light_data;
 uniform int light_count;
+
+Light light_at(int i) {
+    int t = 5 * i;
+    return Light(texelFetch(light_data, t), texelFetch(light_data, t + 1), texelFetch(light_data, t + 2),
+                 texelFetch(light_data, t + 3), texelFetch(light_data, t + 4));
+}
 
 uniform vec3 ambient_light;  // La, the scene's
 uniform int terms;
@@ -41,6 +46,16 @@ vec3 ambient_term() {
     return ambient_light * material_ambient;  // component-wise, La * Ka
 }
 
+// A finite range as a smooth cut-off: exactly 0 at d >= range, 1 without
+// a range. Keep in sync with range_window() in src/lighting/lighting.cpp.
+float range_window(float distance, float range) {
+    if (!(range > 0.0)) return 1.0;  // unlimited
+    float x = distance / range;
+    float x2 = x * x;
+    float w = clamp(1.0 - x2 * x2, 0.0, 1.0);
+    return w * w;
+}
+
 // One light's diffuse + specular at a surface point; n and to_eye unit.
 vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
     vec3 to_light;
@@ -53,7 +68,7 @@ vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
         float distance = length(d);
         to_light = d / distance;
         vec3 k = light.attenuation.xyz;
-        attenuation = 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+        attenuation = range_window(distance, light.attenuation.w) / (k.x + k.y * distance + k.z * distance * distance);
     }
     if (terms == TERMS_A) return vec3(0.0);
 
@@ -84,8 +99,9 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     vec3 color = ambient_term();
     if (terms == TERMS_A) return color;
     for (int i = 0; i < light_count; ++i) {
-        if (lights[i].direction_enabled.w < 0.5) continue;
-        color += light_contribution(lights[i], position_world, n, to_eye);
+        Light light = light_at(i);
+        if (light.direction_enabled.w < 0.5) continue;
+        color += light_contribution(light, position_world, n, to_eye);
     }
     return color;
 }

@@ -1,6 +1,7 @@
 // Command-line parsing (CLI11) and the headless commands.
 #include "app/cli.hpp"
 
+#include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
 #include "app/render_job.hpp"
 #include "gpu/renderer.hpp"
@@ -122,6 +123,8 @@ int run_cli(int argc, char** argv) {
     grid->add_option("--cell", cell_text, "Size of each cell WxH (default 320x240)")->check(size_validator());
     add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
     grid->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 4)")->check(CLI::Range(0, 16));
+    BenchConfig bench_cfg;
+    CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     app.require_subcommand(0, 1);
 
     try {
@@ -142,6 +145,7 @@ int run_cli(int argc, char** argv) {
     cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
 
     try {
+        if (bench->parsed()) return run_bench(bench_cfg);
         if (cfg.command == Command::Window) {
             std::fprintf(stderr, "lightlab: the interactive window is not available in this build; "
                                  "use `lightlab render` or `lightlab grid` (see --help)\n");

@@ -10,15 +10,48 @@ namespace lightlab {
 
 namespace {
 
-constexpr GLuint kLightsBinding = 0;
+// Texture units: 0 the surface's texture, then the light data and the
+// cluster lists (texture buffers).
+constexpr GLint kUnitLights = 1, kUnitClusterLists = 2, kUnitClusterLights = 3;
 
 ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources) {
     ShaderProgram p(dir, sources);
-    p.bind_uniform_block("Lights", kLightsBinding);
     p.use();
     p.set("texImage", 0);
+    p.set("light_data", kUnitLights);
+    p.set("cluster_lists", kUnitClusterLists);
+    p.set("cluster_lights", kUnitClusterLights);
     return p;
 }
+
+// A buffer and the buffer texture that reads it as `format`.
+void make_texture_buffer(GLuint& buffer, GLuint& texture, GLenum format, std::size_t bytes) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_DRAW);
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+// The cluster index list is capped by the texture buffer size the driver
+// allows (GL guarantees 65536 texels; llvmpipe has far more) and by 16 MiB.
+std::size_t max_cluster_indices() {
+    GLint texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    return std::min<std::size_t>(std::size_t(std::max(texels, 65536)), std::size_t(1) << 22);
+}
+
+void bind_texture_buffer(GLint unit, GLuint texture) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void uniform3(GLint location, const glm::vec3& v) { glUniform3f(location, v.x, v.y, v.z); }
+void uniform_matrix(GLint location, const glm::mat4& m) { glUniformMatrix4fv(location, 1, GL_FALSE, &m[0][0]); }
 
 void copy3(float* dst, const glm::vec3& v, float w) {
     dst[0] = v.x;
@@ -29,19 +62,52 @@ void copy3(float* dst, const glm::vec3& v, float w) {
 
 }  // namespace
 
-Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {
+Renderer::Renderer(std::string shader_dir)
+    : shader_dir_(std::move(shader_dir)), clusters_(kMaxLights, max_cluster_indices()) {
     programs_ = std::make_unique<Programs>(build_programs());
-    glGenBuffers(1, &lights_ubo_);
-    glBindBuffer(GL_UNIFORM_BUFFER, lights_ubo_);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof(packed_), nullptr, GL_DYNAMIC_DRAW);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
+    make_texture_buffer(lights_buffer_, lights_texture_, GL_RGBA32F, sizeof(packed_));
+    make_texture_buffer(cluster_lists_buffer_, cluster_lists_texture_, GL_RG32UI,
+                        clusters_.lists().size() * sizeof(std::uint32_t));
+    cluster_lights_capacity_ = 1 << 16;
+    make_texture_buffer(cluster_lights_buffer_, cluster_lights_texture_, GL_R32UI,
+                        cluster_lights_capacity_ * sizeof(std::uint32_t));
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
     textures_.emplace("", Texture(white));
 }
 
 Renderer::~Renderer() {
-    if (lights_ubo_) glDeleteBuffers(1, &lights_ubo_);
+    const GLuint textures[] = {lights_texture_, cluster_lists_texture_, cluster_lights_texture_};
+    const GLuint buffers[] = {lights_buffer_, cluster_lists_buffer_, cluster_lights_buffer_};
+    glDeleteTextures(3, textures);
+    glDeleteBuffers(3, buffers);
+}
+
+Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
+    auto at = [program](const char* name) { return glGetUniformLocation(program, name); };
+    Uniforms u;
+    u.MVP = at("MVP");
+    u.world = at("world");
+    u.worldIT = at("worldIT");
+    u.eye_world = at("eye_world");
+    u.light_count = at("light_count");
+    u.ambient_light = at("ambient_light");
+    u.terms = at("terms");
+    u.specular_model = at("specular_model");
+    u.pitfall_specular_without_gate = at("pitfall_specular_without_gate");
+    u.pitfall_normal_with_world = at("pitfall_normal_with_world");
+    u.pitfall_normal_w1 = at("pitfall_normal_w1");
+    u.pitfall_no_renormalize = at("pitfall_no_renormalize");
+    u.material_ambient = at("material_ambient");
+    u.material_diffuse = at("material_diffuse");
+    u.material_specular = at("material_specular");
+    u.material_shininess = at("material_shininess");
+    u.use_light_clusters = at("use_light_clusters");
+    u.cluster_viewport_origin = at("cluster_viewport_origin");
+    u.cluster_tile_size = at("cluster_tile_size");
+    u.cluster_view_z = at("cluster_view_z");
+    u.cluster_depth = at("cluster_depth");
+    return u;
 }
 
 Renderer::Programs Renderer::build_programs() const {
@@ -51,6 +117,9 @@ Renderer::Programs Renderer::build_programs() const {
                                  {GL_FRAGMENT_SHADER, "flat.frag"}});
     p.gouraud = build(shader_dir_, {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}});
     p.phong = build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}});
+    p.flat_u = Uniforms::of(p.flat.id());
+    p.gouraud_u = Uniforms::of(p.gouraud.id());
+    p.phong_u = Uniforms::of(p.phong.id());
     return p;
 }
 
@@ -127,6 +196,35 @@ std::size_t Renderer::triangle_count() const {
     return n;
 }
 
+bool Renderer::upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection,
+                               const Viewport& vp) {
+    ClusterView cv;
+    cv.view = scene.camera.view();
+    cv.projection = projection;
+    cv.near_plane = scene.camera.near_plane;
+    cv.far_plane = scene.camera.far_plane;
+    cv.width = vp.width;
+    cv.height = vp.height;
+    if (!clusters_.build(std::span<const Light>(scene.lights.data(), std::size_t(light_count)), cv)) return false;
+
+    glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.lists().size() * sizeof(std::uint32_t)),
+                    clusters_.lists().data());
+    glBindBuffer(GL_TEXTURE_BUFFER, cluster_lights_buffer_);
+    if (clusters_.index_count() > cluster_lights_capacity_) {  // grows only: no reallocation in the steady state
+        cluster_lights_capacity_ = std::max(clusters_.index_count(), 2 * cluster_lights_capacity_);
+        glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(cluster_lights_capacity_ * sizeof(std::uint32_t)), nullptr,
+                     GL_DYNAMIC_DRAW);
+    }
+    if (clusters_.index_count() > 0)
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.index_count() * sizeof(std::uint32_t)),
+                        clusters_.indices().data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
+    bind_texture_buffer(kUnitClusterLights, cluster_lights_texture_);
+    return true;
+}
+
 void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport& vp) {
     // --- Clear this viewport only (the grid shares one framebuffer) ---
     glViewport(vp.x, vp.y, vp.width, vp.height);
@@ -139,48 +237,68 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // planes are seen from both sides, as in the lab
 
-    // --- Lights ---
+    // --- Lights: a texture buffer, five texels each ---
     int count = 0;
     for (const Light& l : scene.lights) {
         if (count == kMaxLights) break;
         PackedLight& p = packed_[count++];
-        copy3(p.position_type, l.position, float(l.type == LightType::Directional ? 1 : 0));
+        const bool point = l.type == LightType::Point;
+        copy3(p.position_type, l.position, float(point ? 0 : 1));
         copy3(p.direction_enabled, l.direction, l.enabled ? 1.0f : 0.0f);
         copy3(p.diffuse, l.diffuse, 1.0f);
         copy3(p.specular, l.specular, 1.0f);
-        copy3(p.attenuation, l.attenuation, 0.0f);
+        copy3(p.attenuation, l.attenuation, point ? l.range : 0.0f);
     }
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
-    if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(count * sizeof(PackedLight)), packed_.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
+    if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(count * sizeof(PackedLight)), packed_.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    bind_texture_buffer(kUnitLights, lights_texture_);
 
     // --- Program and per-view uniforms ---
-    ShaderProgram& prog = view.shading == ShadingMode::Flat      ? programs_->flat
-                          : view.shading == ShadingMode::Gouraud ? programs_->gouraud
-                                                                 : programs_->phong;
+    const bool phong = view.shading == ShadingMode::Phong;
+    ShaderProgram& prog = view.shading == ShadingMode::Flat ? programs_->flat
+                          : phong                          ? programs_->phong
+                                                           : programs_->gouraud;
+    const Uniforms& u = view.shading == ShadingMode::Flat ? programs_->flat_u
+                        : phong                          ? programs_->phong_u
+                                                         : programs_->gouraud_u;
+    const glm::mat4 projection = scene.camera.projection(float(vp.width) / float(vp.height));
+    const glm::mat4 view_proj = projection * scene.camera.view();
+    const bool cull = phong && view.terms != TermSet::A &&
+                      (culling_ == LightCulling::On ||
+                       (culling_ == LightCulling::Auto && count >= kCullingMinLights));
+    last_draw_culled_ = cull && upload_clusters(scene, count, projection, vp);
+
     prog.use();
-    prog.set("light_count", count);
-    prog.set("ambient_light", scene.ambient);
-    prog.set("terms", int(view.terms));
-    prog.set("specular_model", int(view.specular_model));
-    prog.set("eye_world", scene.camera.eye);
-    prog.set("pitfall_specular_without_gate", view.pitfalls.specular_without_gate);
-    prog.set("pitfall_normal_with_world", view.pitfalls.normal_with_world);
-    prog.set("pitfall_normal_w1", view.pitfalls.normal_w1);
-    prog.set("pitfall_no_renormalize", view.pitfalls.no_renormalize);
-    const glm::mat4 view_proj =
-        scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view();
+    glUniform1i(u.light_count, count);
+    uniform3(u.ambient_light, scene.ambient);
+    glUniform1i(u.terms, int(view.terms));
+    glUniform1i(u.specular_model, int(view.specular_model));
+    uniform3(u.eye_world, scene.camera.eye);
+    glUniform1i(u.pitfall_specular_without_gate, view.pitfalls.specular_without_gate);
+    glUniform1i(u.pitfall_normal_with_world, view.pitfalls.normal_with_world);
+    glUniform1i(u.pitfall_normal_w1, view.pitfalls.normal_w1);
+    glUniform1i(u.pitfall_no_renormalize, view.pitfalls.no_renormalize);
+    glUniform1i(u.use_light_clusters, last_draw_culled_);
+    if (last_draw_culled_) {
+        const glm::mat4 v = scene.camera.view();
+        glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));
+        glUniform2f(u.cluster_tile_size, clusters_.tile_size().x, clusters_.tile_size().y);
+        glUniform4f(u.cluster_view_z, v[0][2], v[1][2], v[2][2], v[3][2]);  // row 2 (GLM is column-major)
+        glUniform2f(u.cluster_depth, clusters_.near_plane(), clusters_.depth_scale());
+    }
 
     // --- Objects ---
     for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
         const glm::mat4 world = scene.objects[i].transform.world();
-        prog.set("MVP", view_proj * world);
-        prog.set("world", world);
-        prog.set("worldIT", normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
+        uniform_matrix(u.MVP, view_proj * world);
+        uniform_matrix(u.world, world);
+        uniform_matrix(u.worldIT, normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
         for (const GpuPart& part : objects_[i].parts) {
-            prog.set("material_ambient", part.material.ambient);
-            prog.set("material_diffuse", part.material.diffuse);
-            prog.set("material_specular", part.material.specular);
-            prog.set("material_shininess", part.material.shininess);
+            uniform3(u.material_ambient, part.material.ambient);
+            uniform3(u.material_diffuse, part.material.diffuse);
+            uniform3(u.material_specular, part.material.specular);
+            glUniform1f(u.material_shininess, part.material.shininess);
             part.texture->bind(0);
             part.mesh.draw();
         }

@@ -3,6 +3,7 @@
 // only when an object's geometry changes (scene/geometry.hpp's key).
 #pragma once
 
+#include "gpu/light_culling.hpp"
 #include "gpu/mesh_buffer.hpp"
 #include "gpu/shader_program.hpp"
 #include "gpu/texture.hpp"
@@ -21,9 +22,14 @@ struct Viewport {
     int x = 0, y = 0, width = 1, height = 1;  // GL convention: y from the bottom
 };
 
+// When the Phong pass culls lights by cluster (gpu/light_culling.hpp).
+// Auto: from kCullingMinLights lights on; with fewer the plain loop is cheaper.
+enum class LightCulling { Auto, Off, On };
+
 class Renderer {
 public:
-    static constexpr int kMaxLights = 128;  // = MAX_LIGHTS in shaders/lighting.glsl
+    static constexpr int kMaxLights = 1024;  // = MAX_LIGHTS in shaders/lighting.glsl (a texture buffer)
+    static constexpr int kCullingMinLights = 8;
 
     // Compiles every shading mode's program from `shader_dir`; throws ShaderError.
     explicit Renderer(std::string shader_dir);
@@ -49,6 +55,10 @@ public:
 
     std::size_t triangle_count() const;
 
+    void set_light_culling(LightCulling mode) { culling_ = mode; }
+    // Whether the last draw() looped over cluster lists (false: over all lights).
+    bool last_draw_culled() const { return last_draw_culled_; }
+
 private:
     struct GpuPart {
         MeshBuffer mesh;
@@ -59,24 +69,42 @@ private:
         std::string key;
         std::vector<GpuPart> parts;
     };
+    // Uniform locations resolved once per program, so a frame builds no
+    // string and looks nothing up (-1: not in this program; GL ignores it).
+    struct Uniforms {
+        GLint MVP, world, worldIT, eye_world;
+        GLint light_count, ambient_light, terms, specular_model;
+        GLint pitfall_specular_without_gate, pitfall_normal_with_world, pitfall_normal_w1, pitfall_no_renormalize;
+        GLint material_ambient, material_diffuse, material_specular, material_shininess;
+        GLint use_light_clusters, cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
+        static Uniforms of(GLuint program);
+    };
     struct Programs {
         ShaderProgram flat, gouraud, phong;
+        Uniforms flat_u{}, gouraud_u{}, phong_u{};
     };
 
     Programs build_programs() const;
+    bool upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection, const Viewport& vp);
     const Texture* texture_for(const std::string& path, std::vector<std::string>& warnings);
 
     std::string shader_dir_;
     std::unique_ptr<Programs> programs_;
     std::vector<GpuObject> objects_;
     std::map<std::string, Texture> textures_;  // by resolved path; "" is white
-    GLuint lights_ubo_ = 0;
+    GLuint lights_buffer_ = 0, lights_texture_ = 0;                    // texture buffer, 5 RGBA32F per light
+    GLuint cluster_lists_buffer_ = 0, cluster_lists_texture_ = 0;      // RG32UI per cluster
+    GLuint cluster_lights_buffer_ = 0, cluster_lights_texture_ = 0;    // R32UI light indices
+    std::size_t cluster_lights_capacity_ = 0;                          // entries the GPU buffer holds
+    LightClusters clusters_;
+    LightCulling culling_ = LightCulling::Auto;
+    bool last_draw_culled_ = false;
     struct PackedLight {
         float position_type[4];
         float direction_enabled[4];
         float diffuse[4];
         float specular[4];
-        float attenuation[4];
+        float attenuation[4];  // w: range, 0 = unlimited
     };
     std::array<PackedLight, kMaxLights> packed_{};  // reused: no allocation per frame
 };

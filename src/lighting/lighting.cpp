@@ -16,6 +16,14 @@ vec3 ambient_term(const vec3& ambient_light, const Material& material) {
     return ambient_light * material.ambient;  // component-wise, La * Ka
 }
 
+float range_window(float distance, float range) {
+    if (!(range > 0.0f)) return 1.0f;  // unlimited
+    float x = distance / range;
+    float x2 = x * x;
+    float w = clamp(1.0f - x2 * x2, 0.0f, 1.0f);
+    return w * w;  // 0 at d >= range, with a zero slope there
+}
+
 LightContribution light_contribution(const Light& light, const Material& material,
                                      const vec3& position_world, const vec3& normal,
                                      const vec3& to_eye, TermSet terms,
@@ -30,7 +38,8 @@ LightContribution light_contribution(const Light& light, const Material& materia
         c.distance = glm::length(d);
         c.to_light = d / c.distance;
         const vec3& k = light.attenuation;
-        c.attenuation = 1.0f / (k.x + k.y * c.distance + k.z * c.distance * c.distance);
+        c.window = range_window(c.distance, light.range);
+        c.attenuation = c.window / (k.x + k.y * c.distance + k.z * c.distance * c.distance);
     }
     if (terms == TermSet::A) return c;
 

@@ -21,6 +21,7 @@ struct Light {
     glm::vec3 diffuse{1.0f};                 // Ld
     glm::vec3 specular{1.0f};                // Ls
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // 1 / (c + l*d + q*d*d); point lights only
+    float range = 0.0f;  // point lights: no light at or beyond this distance; 0 = unlimited (range_window)
     bool enabled = true;
 };
 
@@ -55,13 +56,23 @@ struct LightingInputs {
 struct LightContribution {
     glm::vec3 to_light{0.0f};    // unit, surface -> light
     float distance = 0.0f;       // to a point light; 0 for directional
-    float attenuation = 1.0f;    // the factor applied to diffuse and specular
+    float attenuation = 1.0f;    // the factor applied to diffuse and specular (window included)
+    float window = 1.0f;         // range_window(distance, range); 1 without a range
     float di = 0.0f;             // clamp(dot(to_light, n), 0, 1)
     glm::vec3 mirror{0.0f};      // r (Phong) or h (Blinn)
     float si = 0.0f;             // pow(clamp(dot(e, r) or dot(n, h), 0, 1), shininess)
     glm::vec3 diffuse{0.0f};     // Ld * Kd * di * attenuation
     glm::vec3 specular{0.0f};    // Ls * Ks * si * attenuation
 };
+
+// A point light's finite range R as a smooth cut-off multiplied into the
+// attenuation: (clamp(1 - (d/R)^4, 0, 1))^2. It is 1 at d = 0, falls off
+// gently (0.88 at d = 0.5 R, 0.35 at 0.8 R) and reaches exactly 0 at d = R
+// with a zero slope, so light culling (src/gpu/light_culling.hpp) can skip
+// a light beyond its range without changing a single pixel. R = 0 means
+// unlimited: the window is exactly 1. Keep in sync with range_window() in
+// shaders/lighting.glsl.
+float range_window(float distance, float range);
 
 // The ambient term La * Ka.
 glm::vec3 ambient_term(const glm::vec3& ambient_light, const Material& material);

@@ -1,7 +1,7 @@
 // Scene objects into meshes: built-in shapes or model files.
 #include "scene/geometry.hpp"
 
-#include "scene/model_loader.hpp"
+#include "scene/mesh_cache.hpp"
 #include "scene/shapes.hpp"
 
 #include <sstream>
@@ -12,7 +12,7 @@ ObjectGeometry build_geometry(const Scene& scene, const Object& object) {
     const ShapeParams& p = object.params;
     ObjectGeometry g;
     if (object.shape == ShapeKind::Mesh) {
-        g = load_model(scene.resolve(p.mesh));
+        g = load_model_cached(scene.resolve(p.mesh));  // load_model, cached by file (mesh_cache.hpp)
         if (object.has_material)
             for (Part& part : g.parts) {
                 part.material = object.material.lighting;

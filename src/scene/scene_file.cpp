@@ -480,7 +480,7 @@ Camera read_camera(const json& v, const std::string& path, Warnings& warnings) {
 Light read_light(const json& v, const std::string& path, Warnings& warnings) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
-                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "enabled"});
+                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "range", "enabled"});
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
@@ -497,6 +497,8 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings) {
         if (l.attenuation == glm::vec3(0.0f))
             fail(p, "expected an array of 3 numbers >= 0, not all zero, got " + got(*x));
     }
+    // A finite range lets the renderer cull the light (lighting.hpp's range_window).
+    if (auto* x = find(o, "range")) l.range = read_positive(*x, child(path, "range"));
     if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
     return l;
 }
@@ -673,6 +675,7 @@ ordered_json light_json(const Light& l) {
     j["diffuse"] = vec(l.diffuse);
     j["specular"] = vec(l.specular);
     j["attenuation"] = vec(l.attenuation);
+    if (l.range > 0.0f) j["range"] = number(l.range);  // absent: unlimited
     j["enabled"] = l.enabled;
     return j;
 }

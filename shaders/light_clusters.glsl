@@ -1,0 +1,43 @@
+// Clustered light culling, the lookup side: which lights can reach this
+// fragment. The CPU (src/gpu/light_culling.cpp) cuts the view into screen
+// tiles x depth slices and lists, per cluster, the lights whose range touches
+// it, in scene order; here a fragment finds its cluster and loops over that
+// list only. Lights beyond their range contribute exactly 0 (range_window in
+// lighting.glsl), so the result equals shade()'s loop over every light.
+// Include after lighting.glsl. Keep in sync with LightClusters::cluster_of().
+
+#define CLUSTER_TILES_X 32  // = LightClusters::kTilesX
+#define CLUSTER_TILES_Y 18  // = LightClusters::kTilesY
+#define CLUSTER_SLICES 32   // = LightClusters::kSlices
+
+uniform usamplerBuffer cluster_lists;   // per cluster: offset, count into cluster_lights
+uniform usamplerBuffer cluster_lights;  // light indices
+uniform vec2 cluster_viewport_origin;   // pixels: gl_FragCoord of the viewport's corner
+uniform vec2 cluster_tile_size;         // pixels per tile
+uniform vec4 cluster_view_z;            // row 2 of the view matrix: z_view = dot(row, vec4(p, 1))
+uniform vec2 cluster_depth;             // near, CLUSTER_SLICES / log(far / near)
+
+// (offset, count) of this fragment's list; slices are exponential in depth.
+ivec2 cluster_list(vec3 position_world) {
+    ivec2 tile = ivec2(floor((gl_FragCoord.xy - cluster_viewport_origin) / cluster_tile_size));
+    tile = clamp(tile, ivec2(0), ivec2(CLUSTER_TILES_X - 1, CLUSTER_TILES_Y - 1));
+    float depth = -dot(cluster_view_z, vec4(position_world, 1.0));
+    int slice = int(floor(log(max(depth, cluster_depth.x) / cluster_depth.x) * cluster_depth.y));
+    slice = clamp(slice, 0, CLUSTER_SLICES - 1);
+    int cluster = (slice * CLUSTER_TILES_Y + tile.y) * CLUSTER_TILES_X + tile.x;
+    return ivec2(texelFetch(cluster_lists, cluster).rg);
+}
+
+// shade() of lighting.glsl with the loop over this cluster's lights only.
+vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
+    vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
+    vec3 color = ambient_term();
+    if (terms == TERMS_A) return color;
+    ivec2 list = cluster_list(position_world);
+    for (int k = 0; k < list.y; ++k) {
+        Light light = light_at(int(texelFetch(cluster_lights, list.x + k).r));
+        if (light.direction_enabled.w < 0.5) continue;
+        color += light_contribution(light, position_world, n, to_eye);
+    }
+    return color;
+}

@@ -1,0 +1,209 @@
+// The bench command (see bench_command.hpp).
+#include "app/bench_command.hpp"
+
+#include "app/alloc_counter.hpp"
+#include "app/cli.hpp"
+#include "app/data_dir.hpp"
+#include "app/render_job.hpp"
+#include "gpu/framebuffer.hpp"
+#include "platform/egl_context.hpp"
+#include "scene/scene_file.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+namespace lightlab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Value at quantile q (0..1) of sorted values, nearest rank.
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    std::size_t i = std::size_t(std::ceil(q * double(v.size()))) - 1;
+    return v[std::min(i, v.size() - 1)];
+}
+
+glm::vec3 hue_colour(float h) {  // HSV with s = 0.6, v = 1
+    glm::vec3 k = glm::clamp(glm::abs(glm::fract(glm::vec3(h) + glm::vec3(1.0f, 2.0f / 3, 1.0f / 3)) * 6.0f - 3.0f) - 1.0f,
+                             0.0f, 1.0f);
+    return glm::mix(glm::vec3(1.0f), k, 0.6f);
+}
+
+}  // namespace
+
+std::vector<Light> grid_of_lights(const Scene& scene, int count) {
+    glm::vec3 centre = scene.camera.target;
+    float side = 10.0f, ground = 0.0f;
+    for (const Object& o : scene.objects)
+        if (o.shape == ShapeKind::Plane) {
+            centre = o.transform.translate;
+            side = o.params.size * o.transform.scale.x;
+            ground = o.transform.translate.y;
+            break;
+        }
+    const int n = std::max(1, int(std::ceil(std::sqrt(double(count)))));
+    const float spacing = side / float(n);
+    std::vector<Light> lights;
+    lights.reserve(std::size_t(count));
+    for (int i = 0; i < count; ++i) {
+        Light l;
+        l.type = LightType::Point;
+        l.position = {centre.x - side / 2 + (float(i % n) + 0.5f) * spacing, ground + 0.35f * spacing,
+                      centre.z - side / 2 + (float(i / n) + 0.5f) * spacing};
+        glm::vec3 c = hue_colour(float(i) * 0.618034f);
+        l.diffuse = 0.9f * c;
+        l.specular = 0.5f * c;
+        l.attenuation = {1.0f, 0.0f, 0.0f};
+        l.range = spacing;  // each pool of light reaches the neighbouring lights' feet
+        lights.push_back(l);
+    }
+    return lights;
+}
+
+CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg) {
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Render headless for N frames and print one JSON object of timings (docs/performance.md)");
+    bench->add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")
+        ->check(CLI::ExistingFile);
+    bench->add_option_function<std::string>(
+             "--size",
+             [&cfg](const std::string& v) { std::tie(cfg.width, cfg.height) = parse_size(v); },
+             "Frame size WxH (default 1280x720; the grid's whole table)")
+        ->check(CLI::Validator(
+            [](std::string& v) -> std::string {
+                try {
+                    parse_size(v);
+                    return "";
+                } catch (const std::invalid_argument& e) {
+                    return e.what();
+                }
+            },
+            "WxH"));
+    bench->add_option("--frames", cfg.frames, "Frames measured after 5 warm-up frames (default 100)")
+        ->check(CLI::Range(1, 100000));
+    bench->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 0)")->check(CLI::Range(0, 16));
+    const std::map<std::string, ShadingMode> shadings{
+        {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
+    bench->add_option_function<std::string>(
+             "--shading", [&cfg, shadings](const std::string& v) { cfg.shading = shadings.at(v); },
+             "Override the scene: flat, gouraud or phong")
+        ->check(CLI::IsMember(shadings));
+    bench->add_flag("--grid", cfg.grid, "Draw the 3x3 comparison table (nine views) in each frame");
+    bench->add_option_function<int>(
+             "--lights", [&cfg](int n) { cfg.lights = n; },
+             "Replace the scene's lights by N point lights of finite range over its ground")
+        ->check(CLI::Range(1, Renderer::kMaxLights));
+    const std::map<std::string, LightCulling> cullings{
+        {"auto", LightCulling::Auto}, {"on", LightCulling::On}, {"off", LightCulling::Off}};
+    bench->add_option_function<std::string>(
+             "--culling", [&cfg, cullings](const std::string& v) { cfg.culling = cullings.at(v); },
+             "Clustered light culling: auto (from 8 lights), on, off (default auto)")
+        ->check(CLI::IsMember(cullings));
+    return bench;
+}
+
+int run_bench(const BenchConfig& cfg) {
+    // --- Set-up: scene, context, renderer, target ---
+    const std::string path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
+    SceneLoadResult loaded = load_scene_file(path);
+    for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    Scene scene = std::move(loaded.scene);
+    if (cfg.shading) scene.shading = *cfg.shading;
+    if (cfg.lights) scene.lights = grid_of_lights(scene, *cfg.lights);
+
+    HeadlessContext context;
+    Renderer renderer(shader_dir());
+    renderer.set_light_culling(cfg.culling);
+    for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    Framebuffer target(cfg.width, cfg.height, cfg.msaa);
+    const ViewSettings base = ViewSettings::from_scene(scene);
+
+    // The views one frame draws: one, or the grid's nine (top row first).
+    struct View {
+        ViewSettings settings;
+        Viewport viewport;
+    };
+    std::vector<View> views;
+    if (cfg.grid) {
+        const int cw = cfg.width / 3, ch = cfg.height / 3;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+                ViewSettings v = base;
+                v.shading = kGridRows[std::size_t(r)];
+                v.terms = kGridColumns[std::size_t(c)];
+                views.push_back({v, {c * cw, (2 - r) * ch, cw, ch}});
+            }
+    } else {
+        views.push_back({base, {0, 0, cfg.width, cfg.height}});
+    }
+
+    const int total = kBenchWarmupFrames + cfg.frames;
+    std::vector<double> frame_ms, cpu_ms;
+    frame_ms.reserve(std::size_t(total));
+    cpu_ms.reserve(std::size_t(total));
+    bool culled = false;
+
+    // --- Frames: draw, then wait for the GPU (llvmpipe) to finish ---
+    std::uint64_t allocations_before = 0;
+    for (int f = 0; f < total; ++f) {
+        if (f == kBenchWarmupFrames) allocations_before = heap_allocations();
+        const Clock::time_point start = Clock::now();
+        target.bind();
+        for (const View& v : views) {
+            renderer.draw(scene, v.settings, v.viewport);
+            culled = culled || renderer.last_draw_culled();
+        }
+        const Clock::time_point submitted = Clock::now();
+        glFinish();
+        const Clock::time_point finished = Clock::now();
+        if (f >= kBenchWarmupFrames) {
+            frame_ms.push_back(ms_between(start, finished));
+            cpu_ms.push_back(ms_between(start, submitted));
+        }
+    }
+    const std::uint64_t allocations = heap_allocations() - allocations_before;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    // --- Report ---
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    int enabled_lights = 0;
+    for (const Light& l : scene.lights) enabled_lights += l.enabled ? 1 : 0;
+    const double median = quantile(frame_ms, 0.5);
+    nlohmann::ordered_json j;
+    j["scene"] = path;
+    j["size"] = std::to_string(cfg.width) + "x" + std::to_string(cfg.height);
+    j["grid"] = cfg.grid;
+    j["shading"] = to_string(scene.shading);
+    j["msaa"] = cfg.msaa;
+    j["frames"] = cfg.frames;
+    j["median_ms"] = median;
+    j["p95_ms"] = quantile(frame_ms, 0.95);
+    j["cpu_ms"] = quantile(cpu_ms, 0.5);
+    j["fps"] = 1000.0 / median;
+    j["triangles"] = renderer.triangle_count();
+    j["lights"] = enabled_lights;
+    j["light_culling"] = culled;
+    j["peak_rss_kb"] = usage.ru_maxrss;
+    j["allocations_per_frame"] = double(allocations) / double(cfg.frames);
+    j["gl_renderer"] = context.renderer();
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,95 @@
+// Clustered light culling on the CPU: the view's frustum cut into screen
+// tiles x depth slices, and for each cluster the (ascending) list of lights
+// whose range can reach a point inside it. The Phong fragment shader then
+// loops over its own cluster's lights only (shaders/light_clusters.glsl), so
+// the cost follows the lights that touch a pixel, not the number of lights.
+//
+// Pure maths, no GL: built into lightlab_core so tests/cpu can check it;
+// src/gpu/renderer.cpp uploads the lists as texture buffers.
+// Keep the grid constants and the cluster lookup in sync with
+// shaders/light_clusters.glsl.
+//
+// Exactness: a light beyond its range contributes exactly 0 (range_window in
+// lighting/lighting.hpp), lists are supersets of the lights that reach a
+// cluster and keep the lights in scene order, so the culled sum adds the same
+// non-zero terms in the same order as the loop over all lights. Lights of
+// unlimited range (directional, or point without a range) are in every
+// cluster.
+#pragma once
+
+#include "lighting/lighting.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lightlab {
+
+// Screen position (pixels from the viewport's bottom-left, as gl_FragCoord)
+// and depth (distance along the view axis, -z in view space) of a point.
+struct ClusterCoord {
+    int tile_x = 0, tile_y = 0, slice = 0;
+};
+
+struct ClusterView {
+    glm::mat4 view{1.0f};        // world -> view
+    glm::mat4 projection{1.0f};  // view -> clip (perspective)
+    float near_plane = 0.1f, far_plane = 100.0f;
+    int width = 1, height = 1;   // viewport, pixels
+};
+
+class LightClusters {
+public:
+    static constexpr int kTilesX = 32;  // = CLUSTER_TILES_X in shaders/light_clusters.glsl
+    static constexpr int kTilesY = 18;  // = CLUSTER_TILES_Y
+    static constexpr int kSlices = 32;  // = CLUSTER_SLICES; exponential in depth from near to far
+    static constexpr int kClusters = kTilesX * kTilesY * kSlices;
+
+    // `max_lights` bounds the lights looked at; `max_indices` bounds the
+    // index list (build() fails beyond it and the renderer loops over all
+    // lights for that view instead).
+    LightClusters(int max_lights, std::size_t max_indices);
+
+    // Assign the first min(lights.size(), max_lights) lights to clusters.
+    // Disabled lights are in no list (the shader skips them anyway).
+    // Returns false if the lists would exceed max_indices. Allocates only
+    // when the index list grows past its largest size so far.
+    bool build(std::span<const Light> lights, const ClusterView& view);
+
+    // The cluster of a point, as shaders/light_clusters.glsl computes it:
+    // `pixel` as gl_FragCoord.xy relative to the viewport, `depth` as -z_view.
+    ClusterCoord cluster_of(const glm::vec2& pixel, float depth) const;
+    static int cluster_index(const ClusterCoord& c) { return (c.slice * kTilesY + c.tile_y) * kTilesX + c.tile_x; }
+
+    // Per cluster two values, offset into indices() and count.
+    const std::vector<std::uint32_t>& lists() const { return lists_; }
+    // Light indices, `index_count()` valid entries (the vector's size may be larger).
+    const std::vector<std::uint32_t>& indices() const { return indices_; }
+    std::size_t index_count() const { return index_count_; }
+
+    // What the shader needs besides the lists.
+    glm::vec2 tile_size() const { return tile_size_; }                 // pixels per tile
+    float depth_scale() const { return depth_scale_; }                 // kSlices / log(far / near)
+    float near_plane() const { return near_; }
+
+private:
+    struct Box {
+        int x0, x1, y0, y1, z0, z1;  // inclusive; x0 > x1: in no cluster
+    };
+    Box box_of(const Light& light, const ClusterView& view) const;
+    float slice_of(float depth) const;  // fractional, unclamped
+
+    int max_lights_;
+    std::size_t max_indices_;
+    std::vector<Box> boxes_;              // per light, reused
+    std::vector<std::uint32_t> lists_;    // 2 * kClusters
+    std::vector<std::uint32_t> cursor_;   // kClusters, the fill position
+    std::vector<std::uint32_t> indices_;
+    std::size_t index_count_ = 0;
+    glm::vec2 tile_size_{1.0f};
+    float near_ = 0.1f, depth_scale_ = 1.0f;
+};
+
+}  // namespace lightlab

@@ -1,0 +1,155 @@
+// The processed-mesh cache (see mesh_cache.hpp).
+#include "scene/mesh_cache.hpp"
+
+#include "scene/model_loader.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <system_error>
+
+namespace lightlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '1'};  // bump with the layout
+constexpr std::uint32_t kMaxCount = 1u << 28;                          // sanity bound on any count
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// "absolute path|size|mtime in ns": changes when the file is edited or replaced.
+std::string key_of(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
+    std::error_code ec;
+    std::string abs = fs::absolute(path, ec).lexically_normal().string();
+    if (ec) return "";
+    return abs + "|" + std::to_string(st.st_size) + "|" +
+           std::to_string(std::int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec);
+}
+
+fs::path cache_file_for(const std::string& dir, const std::string& key) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%016zx.mesh", std::hash<std::string>{}(key.substr(0, key.find('|'))));
+    return fs::path(dir) / name;
+}
+
+bool write_bytes(std::FILE* f, const void* p, std::size_t n) { return n == 0 || std::fwrite(p, 1, n, f) == n; }
+bool write_u32(std::FILE* f, std::uint32_t v) { return write_bytes(f, &v, 4); }
+bool write_string(std::FILE* f, const std::string& s) {
+    return write_u32(f, std::uint32_t(s.size())) && write_bytes(f, s.data(), s.size());
+}
+bool write_material(std::FILE* f, const Material& m) {
+    const float v[10] = {m.ambient.x,  m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
+                         m.diffuse.z,  m.specular.x, m.specular.y, m.specular.z, m.shininess};
+    return write_bytes(f, v, sizeof v);
+}
+
+bool read_bytes(std::FILE* f, void* p, std::size_t n) { return n == 0 || std::fread(p, 1, n, f) == n; }
+bool read_u32(std::FILE* f, std::uint32_t& v) { return read_bytes(f, &v, 4) && v <= kMaxCount; }
+bool read_string(std::FILE* f, std::string& s) {
+    std::uint32_t n = 0;
+    if (!read_u32(f, n) || n > 65536) return false;
+    s.resize(n);
+    return read_bytes(f, s.data(), n);
+}
+bool read_material(std::FILE* f, Material& m) {
+    float v[10];
+    if (!read_bytes(f, v, sizeof v)) return false;
+    m.ambient = {v[0], v[1], v[2]};
+    m.diffuse = {v[3], v[4], v[5]};
+    m.specular = {v[6], v[7], v[8]};
+    m.shininess = v[9];
+    return true;
+}
+
+// The cached geometry if the file holds exactly this key; false otherwise.
+bool read_cache(const fs::path& file, const std::string& key, ObjectGeometry& out) {
+    File f(std::fopen(file.c_str(), "rb"));
+    if (!f) return false;
+    char magic[8];
+    std::string stored_key;
+    std::uint32_t parts = 0;
+    if (!read_bytes(f.get(), magic, 8) || std::memcmp(magic, kMagic, 8) != 0) return false;
+    if (!read_string(f.get(), stored_key) || stored_key != key || !read_u32(f.get(), parts)) return false;
+    ObjectGeometry g;
+    g.parts.resize(parts);
+    for (Part& p : g.parts) {
+        std::uint32_t nv = 0, ni = 0;
+        if (!read_material(f.get(), p.material) || !read_string(f.get(), p.texture) || !read_u32(f.get(), nv))
+            return false;
+        p.mesh.vertices.resize(nv);
+        if (!read_bytes(f.get(), p.mesh.vertices.data(), nv * sizeof(Vertex)) || !read_u32(f.get(), ni)) return false;
+        p.mesh.indices.resize(ni);
+        if (!read_bytes(f.get(), p.mesh.indices.data(), ni * sizeof(std::uint32_t))) return false;
+        for (std::uint32_t i : p.mesh.indices)
+            if (i >= nv) return false;  // a damaged file must not index out of bounds
+    }
+    if (std::fgetc(f.get()) != EOF) return false;  // trailing bytes: not ours
+    out = std::move(g);
+    return true;
+}
+
+void write_cache(const fs::path& file, const std::string& key, const ObjectGeometry& g) {
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+    bool ok;
+    {
+        File f(std::fopen(tmp.c_str(), "wb"));
+        if (!f) return;
+        ok = write_bytes(f.get(), kMagic, 8) && write_string(f.get(), key) &&
+             write_u32(f.get(), std::uint32_t(g.parts.size()));
+        for (const Part& p : g.parts) {
+            if (!ok) break;
+            ok = write_material(f.get(), p.material) && write_string(f.get(), p.texture) &&
+                 write_u32(f.get(), std::uint32_t(p.mesh.vertices.size())) &&
+                 write_bytes(f.get(), p.mesh.vertices.data(), p.mesh.vertices.size() * sizeof(Vertex)) &&
+                 write_u32(f.get(), std::uint32_t(p.mesh.indices.size())) &&
+                 write_bytes(f.get(), p.mesh.indices.data(), p.mesh.indices.size() * sizeof(std::uint32_t));
+        }
+        ok = ok && std::fflush(f.get()) == 0;
+    }
+    if (ok) fs::rename(tmp, file, ec);
+    if (!ok || ec) fs::remove(tmp, ec);
+}
+
+}  // namespace
+
+std::string mesh_cache_dir() {
+    const char* off = std::getenv("LIGHTLAB_MESH_CACHE");
+    if (off && std::strcmp(off, "off") == 0) return "";
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return (fs::path(xdg) / "lightlab").string();
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return (fs::path(home) / ".cache" / "lightlab").string();
+    return "";
+}
+
+ObjectGeometry load_model_cached(const std::string& path, bool* from_cache) {
+    if (from_cache) *from_cache = false;
+    const std::string dir = mesh_cache_dir();
+    const std::string key = dir.empty() ? "" : key_of(path);
+    if (key.empty()) return load_model(path);  // no cache, or not a regular file: load_model says why
+    const fs::path file = cache_file_for(dir, key);
+    ObjectGeometry g;
+    if (read_cache(file, key, g)) {
+        if (from_cache) *from_cache = true;
+        return g;
+    }
+    g = load_model(path);
+    write_cache(file, key, g);
+    return g;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,150 @@
+// Many lights on the GPU (EGL, llvmpipe): the clustered light culling of
+// the Phong pass (src/gpu/light_culling.hpp, shaders/light_clusters.glsl)
+// against the CPU reference, which loops over every light. Culling is exact
+// by construction (a light beyond its range adds exactly 0, lists keep scene
+// order), so the usual per-pixel tolerance of test_gl_images.cpp applies:
+// mean below 0.1 level, at most 2 anywhere, at most 1% of pixels above 1.
+#include "gl_test_support.hpp"
+
+#include "app/bench_command.hpp"
+#include "gpu/framebuffer.hpp"
+
+#include <cmath>
+
+using namespace lightlab;
+using namespace lightlab::test;
+
+namespace {
+
+void expect_matches_reference(const Rendered& r, const std::string& name) {
+    auto mask = comparable_mask(r.ref);
+    Image expected = r.ref.to_image();
+    DiffStats d = diff_images(r.gpu, expected, mask);
+    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
+    EXPECT_LT(d.mean, 0.1) << name;
+    EXPECT_LE(d.max, 2) << name;
+    EXPECT_LE(d.over_fraction(1), 0.01) << name;
+    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
+}
+
+// A floor of 10 x 10 with a sphere and a torus on it, seen from above at an
+// angle so the floor fills the frame, lit by `count` lights of finite range
+// (bench_command's grid) plus one directional and one unlimited point light.
+Scene many_lights_scene(int count) {
+    Scene s = plane_scene(16);
+    s.objects[0].params.size = 10.0f;
+    s.camera.eye = {0.0f, 6.0f, 5.5f};
+    s.camera.target = {0.0f, 0.0f, 0.3f};
+    s.ambient = glm::vec3(0.05f);
+    s.objects[0].material.lighting.ambient = glm::vec3(1.0f);
+    Object ball;
+    ball.shape = ShapeKind::Sphere;
+    ball.params.radius = 0.8f;
+    ball.transform.translate = {-1.0f, 0.8f, 0.0f};
+    s.objects.push_back(ball);
+    Object ring;
+    ring.shape = ShapeKind::Torus;
+    ring.transform.translate = {2.0f, 0.35f, 1.0f};
+    s.objects.push_back(ring);
+    s.lights = grid_of_lights(s, count);
+    for (Light& l : s.lights) l.diffuse *= 0.6f;  // keep sums below 1: clamping would hide errors
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = {-0.3f, -1.0f, -0.4f};
+    sun.diffuse = sun.specular = glm::vec3(0.15f);
+    s.lights.push_back(sun);
+    Light lamp;  // a point light of unlimited range: in every cluster
+    lamp.position = {0.0f, 3.0f, 0.0f};
+    lamp.diffuse = lamp.specular = glm::vec3(0.2f);
+    lamp.attenuation = {1.0f, 0.1f, 0.0f};
+    s.lights.push_back(lamp);
+    return s;
+}
+
+class GlManyLights : public GlTest {
+protected:
+    void TearDown() override {
+        renderer().set_light_culling(LightCulling::Auto);
+        GlTest::TearDown();
+    }
+};
+
+}  // namespace
+
+TEST_F(GlManyLights, CulledPhongMatchesTheReference) {
+    Scene scene = many_lights_scene(256);
+    renderer().set_light_culling(LightCulling::On);
+    for (SpecularModel m : {SpecularModel::Phong, SpecularModel::Blinn}) {
+        Rendered r = render_both(scene, {ShadingMode::Phong, TermSet::ADS, m, {}}, 192, 108);
+        EXPECT_TRUE(renderer().last_draw_culled());
+        expect_matches_reference(r, test_name() + "_" + to_string(m));
+    }
+}
+
+TEST_F(GlManyLights, CullingChangesNoPixel) {
+    Scene scene = many_lights_scene(100);
+    ViewSettings v = ViewSettings::from_scene(scene);
+    renderer().sync(scene);
+    renderer().set_light_culling(LightCulling::Off);
+    Image all = render_view(renderer(), scene, v, 160, 90, 0);
+    EXPECT_FALSE(renderer().last_draw_culled());
+    renderer().set_light_culling(LightCulling::On);
+    Image culled = render_view(renderer(), scene, v, 160, 90, 0);
+    EXPECT_TRUE(renderer().last_draw_culled());
+    DiffStats d = diff_images(culled, all, {});
+    EXPECT_LE(d.max, 1) << "the same lights in the same order";
+    EXPECT_LT(d.mean, 0.01);
+}
+
+TEST_F(GlManyLights, ThousandLightsReachTheLastOne) {
+    Scene scene = many_lights_scene(Renderer::kMaxLights - 2);  // + sun + lamp = kMaxLights
+    ASSERT_EQ(int(scene.lights.size()), Renderer::kMaxLights);
+    renderer().set_light_culling(LightCulling::On);
+    expect_matches_reference(render_both(scene, ViewSettings::from_scene(scene), 128, 72), test_name());
+    // Light kMaxLights - 1 (the lamp) matters: without it the image is darker.
+    Scene without = scene;
+    without.lights.back().enabled = false;
+    Rendered r = render_both(without, ViewSettings::from_scene(without), 128, 72);
+    Image with_lamp = render_both(scene, ViewSettings::from_scene(scene), 128, 72).gpu;
+    EXPECT_GT(diff_images(with_lamp, r.gpu, {}).mean, 5.0);
+}
+
+TEST_F(GlManyLights, GouraudAndFlatLoopOverAllLights) {
+    Scene scene = many_lights_scene(64);
+    for (ShadingMode m : {ShadingMode::Gouraud, ShadingMode::Flat})
+        expect_matches_reference(render_both(scene, {m, TermSet::ADS, SpecularModel::Phong, {}}, 160, 90),
+                                 test_name() + "_" + to_string(m));
+}
+
+TEST_F(GlManyLights, EyeInsideALightsRange) {
+    Scene scene = many_lights_scene(64);
+    Light near_eye;  // its sphere contains the eye: every tile
+    near_eye.position = scene.camera.eye + glm::vec3(0.0f, -1.0f, -0.5f);
+    near_eye.range = 5.0f;
+    near_eye.diffuse = glm::vec3(0.3f, 0.2f, 0.1f);
+    scene.lights.push_back(near_eye);
+    renderer().set_light_culling(LightCulling::On);
+    expect_matches_reference(render_both(scene, ViewSettings::from_scene(scene), 160, 90), test_name());
+}
+
+// The window draws several views into one framebuffer: the cluster lookup
+// must use the viewport's own corner.
+TEST_F(GlManyLights, OffsetViewportFindsItsClusters) {
+    Scene scene = many_lights_scene(144);
+    ViewSettings v = ViewSettings::from_scene(scene);
+    renderer().sync(scene);
+    renderer().set_light_culling(LightCulling::On);
+    const int w = 160, h = 90;
+    Image alone = render_view(renderer(), scene, v, w, h, 0);
+    Framebuffer target(2 * w, 2 * h, 0);
+    target.bind();
+    renderer().draw(scene, v, {w, h, w, h});  // the top right quarter
+    Image both = target.read_rgb();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    Image quarter(w, h, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) quarter.at(x, y)[c] = both.at(w + x, y)[c];
+    DiffStats d = diff_images(quarter, alone, {});
+    EXPECT_LE(d.max, 1);
+}
