@@ -107,3 +107,16 @@ foreach(t ${WINDOW_TESTS})
   add_test(NAME window.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/window)
   set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE)
 endforeach()
+
+# --- bench/: the baseline (the floor), model loading, the CPU benchmarks, the
+# plot. Built by `make bench` only (bench/run.sh; docs/performance.md). ---
+add_executable(lightlab_baseline EXCLUDE_FROM_ALL bench/baseline.cpp)
+target_link_libraries(lightlab_baseline PRIVATE lightlab_core PkgConfig::EPOXY)
+add_executable(load_bench EXCLUDE_FROM_ALL bench/load_bench.cpp)
+target_link_libraries(load_bench PRIVATE lightlab_core)
+add_executable(bench_plot EXCLUDE_FROM_ALL bench/plot.cpp)
+target_link_libraries(bench_plot PRIVATE lightlab_app)
+if(benchmark_FOUND)
+  add_executable(cpu_bench EXCLUDE_FROM_ALL bench/cpu_bench.cpp)
+  target_link_libraries(cpu_bench PRIVATE lightlab_core benchmark::benchmark)
+endif()

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build run test clean
+.PHONY: all deps configure build run test bench clean
 
 all: build
 
@@ -26,6 +26,13 @@ run: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# LightLab against its floor (bench/baseline.cpp) and the performance
+# targets; results in $(BUILD)/bench/, the plot in docs/performance.png
+# (docs/performance.md).
+bench: build
+	cmake --build $(BUILD) -j$(JOBS) --target lightlab_baseline load_bench bench_plot cpu_bench
+	@./bench/run.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

@@ -2,7 +2,6 @@
 // lit per fragment.
 #version 330 core
 #include "lighting.glsl"
-#include "light_clusters.glsl"
 
 in vec3 vs_out_pos;
 in vec3 vs_out_norm;
@@ -11,13 +10,12 @@ in vec2 vs_out_tex;
 uniform vec3 eye_world;
 uniform sampler2D texImage;
 uniform bool pitfall_no_renormalize;  // interpolated normals are shorter than 1
-uniform bool use_light_clusters;      // many lights: only this fragment's cluster's (light_clusters.glsl)
 
 out vec4 fs_out_col;
 
 void main() {
     vec3 n = pitfall_no_renormalize ? vs_out_norm : normalize(vs_out_norm);
-    vec3 color = use_light_clusters ? shade_clustered(vs_out_pos, n, eye_world) : shade(vs_out_pos, n, eye_world);
+    vec3 color = shade(vs_out_pos, n, eye_world);
     fs_out_col = vec4(color, 1.0) * texture(texImage, vs_out_tex);
     fs_out_col.a = 1.0;
 }

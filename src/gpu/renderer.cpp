@@ -102,7 +102,6 @@ Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
     u.material_diffuse = at("material_diffuse");
     u.material_specular = at("material_specular");
     u.material_shininess = at("material_shininess");
-    u.use_light_clusters = at("use_light_clusters");
     u.cluster_viewport_origin = at("cluster_viewport_origin");
     u.cluster_tile_size = at("cluster_tile_size");
     u.cluster_view_z = at("cluster_view_z");
@@ -119,7 +118,10 @@ Renderer::Programs Renderer::build_programs() const {
     p.phong = build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}});
     p.flat_u = Uniforms::of(p.flat.id());
     p.gouraud_u = Uniforms::of(p.gouraud.id());
+    p.phong_clustered =
+        build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}});
     p.phong_u = Uniforms::of(p.phong.id());
+    p.phong_clustered_u = Uniforms::of(p.phong_clustered.id());
     return p;
 }
 
@@ -136,7 +138,7 @@ bool Renderer::reload_shaders(std::string* error) {
 
 std::vector<std::string> Renderer::shader_files() const {
     std::vector<std::string> all;
-    for (const ShaderProgram* p : {&programs_->flat, &programs_->gouraud, &programs_->phong})
+    for (const ShaderProgram* p : {&programs_->flat, &programs_->gouraud, &programs_->phong, &programs_->phong_clustered})
         for (const std::string& f : p->files())
             if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
     return all;
@@ -255,19 +257,21 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     bind_texture_buffer(kUnitLights, lights_texture_);
 
     // --- Program and per-view uniforms ---
-    const bool phong = view.shading == ShadingMode::Phong;
-    ShaderProgram& prog = view.shading == ShadingMode::Flat ? programs_->flat
-                          : phong                          ? programs_->phong
-                                                           : programs_->gouraud;
-    const Uniforms& u = view.shading == ShadingMode::Flat ? programs_->flat_u
-                        : phong                          ? programs_->phong_u
-                                                         : programs_->gouraud_u;
     const glm::mat4 projection = scene.camera.projection(float(vp.width) / float(vp.height));
     const glm::mat4 view_proj = projection * scene.camera.view();
+    const bool phong = view.shading == ShadingMode::Phong;
     const bool cull = phong && view.terms != TermSet::A &&
                       (culling_ == LightCulling::On ||
                        (culling_ == LightCulling::Auto && count >= kCullingMinLights));
     last_draw_culled_ = cull && upload_clusters(scene, count, projection, vp);
+    ShaderProgram& prog = view.shading == ShadingMode::Flat ? programs_->flat
+                          : !phong                         ? programs_->gouraud
+                          : last_draw_culled_              ? programs_->phong_clustered
+                                                           : programs_->phong;
+    const Uniforms& u = view.shading == ShadingMode::Flat ? programs_->flat_u
+                        : !phong                         ? programs_->gouraud_u
+                        : last_draw_culled_              ? programs_->phong_clustered_u
+                                                         : programs_->phong_u;
 
     prog.use();
     glUniform1i(u.light_count, count);
@@ -279,7 +283,6 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glUniform1i(u.pitfall_normal_with_world, view.pitfalls.normal_with_world);
     glUniform1i(u.pitfall_normal_w1, view.pitfalls.normal_w1);
     glUniform1i(u.pitfall_no_renormalize, view.pitfalls.no_renormalize);
-    glUniform1i(u.use_light_clusters, last_draw_culled_);
     if (last_draw_culled_) {
         const glm::mat4 v = scene.camera.view();
         glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));

@@ -76,12 +76,12 @@ private:
         GLint light_count, ambient_light, terms, specular_model;
         GLint pitfall_specular_without_gate, pitfall_normal_with_world, pitfall_normal_w1, pitfall_no_renormalize;
         GLint material_ambient, material_diffuse, material_specular, material_shininess;
-        GLint use_light_clusters, cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
+        GLint cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
         static Uniforms of(GLuint program);
     };
     struct Programs {
-        ShaderProgram flat, gouraud, phong;
-        Uniforms flat_u{}, gouraud_u{}, phong_u{};
+        ShaderProgram flat, gouraud, phong, phong_clustered;  // phong_clustered: many lights, culled
+        Uniforms flat_u{}, gouraud_u{}, phong_u{}, phong_clustered_u{};
     };
 
     Programs build_programs() const;

@@ -56,9 +56,8 @@ TEST_F(GlShaders, LinesAfterAnIncludeKeepTheirNumbers) {
 }
 
 TEST_F(GlShaders, FailedReloadKeepsTheLastGoodPrograms) {
-    for (const char* f : {"lighting.glsl", "transform.glsl", "flat.vert", "flat.geom", "flat.frag", "gouraud.vert",
-                          "gouraud.frag", "phong.vert", "phong.frag"})
-        std::filesystem::copy_file(std::filesystem::path(shader_dir()) / f, dir_ / f);
+    for (const auto& f : std::filesystem::directory_iterator(shader_dir()))  // every shader, new ones too
+        std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
     Renderer r(dir_.string());
     Scene scene = sphere_scene(LightType::Point);
     r.sync(scene);

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# `make bench`: LightLab against its floor (bench/baseline.cpp) on the same
+# scenes, in one run, alternating, and the ratios the issue targets; then
+# the many-lights series, the triangle series, start-up, model loading, the
+# CPU benchmarks and the plot (docs/performance.png). docs/performance.md
+# explains every number. Timings only: nothing here passes or fails.
+#   bench/run.sh BUILD_DIR [ROUNDS]
+set -euo pipefail
+BUILD=${1:-build}
+ROUNDS=${2:-3}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OUT="$BUILD/bench"
+mkdir -p "$OUT"
+LL="$BUILD/lightlab"
+BASE="$BUILD/lightlab_baseline"
+SCENES="$ROOT/bench/scenes"
+FRAMES=${FRAMES:-30}
+export XDG_CACHE_HOME="$OUT/cache"  # the mesh cache of these runs, not the user's
+RESULTS="$OUT/results.txt"
+PLOT="$OUT/plot-data.txt"
+: >"$RESULTS"
+: >"$PLOT"
+
+say() { printf '%s\n' "$*" | tee -a "$RESULTS"; }
+median() { sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.3f", a / b}'; }
+fps_of() { jq -r .fps "$1"; }
+ms_of() { jq -r .median_ms "$1"; }
+
+say "LightLab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+say "GL: $("$LL" bench --frames 1 --size 16x16 | jq -r .gl_renderer)"
+
+# --- 1. Single view, 1 light: LightLab / baseline, alternating ---
+for scene in default-1light sphere-1m; do
+  : >"$OUT/$scene.ll"; : >"$OUT/$scene.base"
+  for ((r = 0; r < ROUNDS; ++r)); do
+    "$LL" bench --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+    fps_of "$OUT/j.json" >>"$OUT/$scene.ll"
+    "$BASE" --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+    fps_of "$OUT/j.json" >>"$OUT/$scene.base"
+  done
+  ll=$(median <"$OUT/$scene.ll"); base=$(median <"$OUT/$scene.base")
+  say "single view 1 light, $scene, 1280x720: LightLab $ll fps, baseline $base fps, ratio $(ratio "$ll" "$base") (target >= 0.95)"
+done
+
+# --- 2. The 3x3 grid against one view of the same total size ---
+: >"$OUT/grid"; : >"$OUT/single"
+for ((r = 0; r < ROUNDS; ++r)); do
+  "$LL" bench --size 1280x720 --frames "$FRAMES" --grid >"$OUT/j.json"; fps_of "$OUT/j.json" >>"$OUT/grid"
+  "$LL" bench --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"; fps_of "$OUT/j.json" >>"$OUT/single"
+done
+g=$(median <"$OUT/grid"); s=$(median <"$OUT/single")
+say "grid 3x3 at 1280x720: $g fps, single view 1280x720: $s fps, ratio $(ratio "$g" "$s") (target >= 0.8)"
+
+# --- 3. Many lights (culled) and the naive loop, 1280x720 ---
+for n in 1 8 64 256 1024; do
+  "$LL" bench --scene "$SCENES/many-lights.json" --lights "$n" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+  say "lights $n, culling auto: $(fps_of "$OUT/j.json") fps ($(ms_of "$OUT/j.json") ms, culled $(jq -r .light_culling "$OUT/j.json"), allocations/frame $(jq -r .allocations_per_frame "$OUT/j.json"))"
+  echo "lights clustered $n $(ms_of "$OUT/j.json")" >>"$PLOT"
+  if ((n <= 256)); then
+    "$LL" bench --scene "$SCENES/many-lights.json" --lights "$n" --size 1280x720 --frames 3 --culling off >"$OUT/j.json"
+    say "lights $n, naive loop: $(fps_of "$OUT/j.json") fps"
+    echo "lights naive-loop $n $(ms_of "$OUT/j.json")" >>"$PLOT"
+  fi
+done
+
+# --- 4. Triangle count: spheres of growing tessellation, 1 light ---
+for st in "32 16" "128 64" "362 181" "1024 512"; do
+  set -- $st
+  f="$OUT/sphere-$1.json"
+  sed -e "s/\"slices\": 1024/\"slices\": $1/" -e "s/\"stacks\": 512/\"stacks\": $2/" "$SCENES/sphere-1m.json" >"$f"
+  "$LL" bench --scene "$f" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+  tri=$(jq -r .triangles "$OUT/j.json")
+  echo "triangles lightlab $tri $(ms_of "$OUT/j.json")" >>"$PLOT"
+  "$BASE" --scene "$f" --size 1280x720 --frames "$FRAMES" >"$OUT/b.json"
+  echo "triangles baseline $tri $(ms_of "$OUT/b.json")" >>"$PLOT"
+  say "sphere $tri triangles: LightLab $(ms_of "$OUT/j.json") ms, baseline $(ms_of "$OUT/b.json") ms"
+done
+
+# --- 5. Start-up: `lightlab render` to PNG against the baseline's first frame ---
+: >"$OUT/start.ll"; : >"$OUT/start.base"; : >"$OUT/rss.ll"; : >"$OUT/rss.base"
+now_ms() { date +%s%N | awk '{printf "%.1f", $1 / 1e6}'; }
+for ((r = 0; r < ROUNDS; ++r)); do
+  t0=$(now_ms)
+  /usr/bin/time -f %M -o "$OUT/rss" "$LL" render --out "$OUT/render.png" >/dev/null
+  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/start.ll"; cat "$OUT/rss" >>"$OUT/rss.ll"
+  t0=$(now_ms)
+  /usr/bin/time -f %M -o "$OUT/rss" "$BASE" --scene "$ROOT/scenes/default.json" --size 800x600 --frames 1 >/dev/null
+  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/start.base"; cat "$OUT/rss" >>"$OUT/rss.base"
+done
+a=$(median <"$OUT/start.ll"); b=$(median <"$OUT/start.base"); ra=$(median <"$OUT/rss.ll"); rb=$(median <"$OUT/rss.base")
+say "render default 800x600 start to PNG: $a ms, baseline start to first frame: $b ms, ratio $(ratio "$a" "$b") (target <= 2)"
+say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra" "$rb") (target <= 1.3)"
+
+# --- 6. Loading a 1M-triangle OBJ: assimp, load_model, the cache ---
+"$BUILD/load_bench" --obj "$OUT/sphere-1m.obj" --write-sphere 1024 512 >"$OUT/load.json"
+say "OBJ $(jq -r .triangles "$OUT/load.json") triangles: assimp $(jq -r .assimp_ms "$OUT/load.json") ms, load_model $(jq -r .load_model_ms "$OUT/load.json") ms (ratio $(jq -r .load_over_assimp "$OUT/load.json"), target <= 1.5); cached: first $(jq -r .cached_first_ms "$OUT/load.json") ms, second $(jq -r .cached_second_ms "$OUT/load.json") ms ($(jq -r .first_over_second "$OUT/load.json")x, target >= 5)"
+
+# --- 7. The CPU side, and the plot ---
+if [[ -x "$BUILD/cpu_bench" ]]; then "$BUILD/cpu_bench" --benchmark_min_time=0.2 | tee -a "$RESULTS"; fi
+"$BUILD/bench_plot" "$PLOT" "$ROOT/docs/performance.png"
+say "plot: docs/performance.png; results: $RESULTS"
