@@ -36,8 +36,7 @@ vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
     ivec2 list = cluster_list(position_world);
     for (int k = 0; k < list.y; ++k) {
         Light light = light_at(int(texelFetch(cluster_lights, list.x + k).r));
-        if (light.direction_enabled.w < 0.5) continue;
-        color += light_contribution(light, position_world, n, to_eye);
+        if (light.direction_enabled.w >= 0.5) color += light_contribution(light, position_world, n, to_eye);
     }
     return color;
 }

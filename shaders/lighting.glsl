@@ -13,8 +13,8 @@
 #define SPECULAR_PHONG 0
 #define SPECULAR_BLINN 1
 
-// Five RGBA32F texels per light in a texture buffer, so a thousand lights
-// fit (a uniform block holds 64 KiB: 128 lights); packed by src/gpu/renderer.cpp.
+// Packed by src/gpu/renderer.cpp: five vec4 per light, in a uniform block
+// (up to 128 lights: 64 KiB) or a texture buffer (up to MAX_LIGHTS).
 struct Light {
     vec4 position_type;      // xyz position (point), w type
     vec4 direction_enabled;  // xyz direction the light travels (directional), w 1 = on
@@ -23,18 +23,38 @@ struct Light {
     vec4 attenuation;        // c, l, q; w the range (0 = unlimited)
 };
 
-uniform samplerBuffer light_data;
+// Specialised variants (the renderer compiles them on first use, keyed by
+// term set, specular model, light storage and, for a few lights, their
+// count) fix these switches as constants: llvmpipe runs both sides of every
+// branch, so a uniform switch costs as much as both of its cases, and a loop
+// of uniform length costs more than the same loop unrolled.
+#ifdef FIXED_LIGHT_COUNT
+#define light_count FIXED_LIGHT_COUNT
+#else
 uniform int light_count;
-
+#endif
+#ifdef LIGHTS_IN_UNIFORM_BLOCK
+layout(std140) uniform Lights {
+    Light lights[128];  // = Renderer::kMaxUniformLights
+};
+Light light_at(int i) { return lights[i]; }
+#else
+uniform samplerBuffer light_data;
 Light light_at(int i) {
     int t = 5 * i;
     return Light(texelFetch(light_data, t), texelFetch(light_data, t + 1), texelFetch(light_data, t + 2),
                  texelFetch(light_data, t + 3), texelFetch(light_data, t + 4));
 }
+#endif
 
 uniform vec3 ambient_light;  // La, the scene's
+#ifdef FIXED_TERMS
+#define terms FIXED_TERMS
+#define specular_model FIXED_SPECULAR_MODEL
+#else
 uniform int terms;
 uniform int specular_model;
+#endif
 uniform bool pitfall_specular_without_gate;
 
 uniform vec3 material_ambient;   // Ka
@@ -100,8 +120,8 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     if (terms == TERMS_A) return color;
     for (int i = 0; i < light_count; ++i) {
         Light light = light_at(i);
-        if (light.direction_enabled.w < 0.5) continue;
-        color += light_contribution(light, position_world, n, to_eye);
+        // An `if`, not `continue`: llvmpipe cannot unroll a loop with a continue.
+        if (light.direction_enabled.w >= 0.5) color += light_contribution(light, position_world, n, to_eye);
     }
     return color;
 }

@@ -63,13 +63,13 @@ std::vector<Light> grid_of_lights(const Scene& scene, int count) {
     for (int i = 0; i < count; ++i) {
         Light l;
         l.type = LightType::Point;
-        l.position = {centre.x - side / 2 + (float(i % n) + 0.5f) * spacing, ground + 0.35f * spacing,
+        l.position = {centre.x - side / 2 + (float(i % n) + 0.5f) * spacing, ground + 0.3f * spacing,
                       centre.z - side / 2 + (float(i / n) + 0.5f) * spacing};
         glm::vec3 c = hue_colour(float(i) * 0.618034f);
         l.diffuse = 0.9f * c;
         l.specular = 0.5f * c;
         l.attenuation = {1.0f, 0.0f, 0.0f};
-        l.range = spacing;  // each pool of light reaches the neighbouring lights' feet
+        l.range = 0.75f * spacing;  // pools of light of radius 0.66 spacing on the ground: they touch, barely overlap
         lights.push_back(l);
     }
     return lights;

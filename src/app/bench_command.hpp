@@ -40,9 +40,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg);
 int run_bench(const BenchConfig& cfg);
 
 // Exposed for tests: `count` point lights of finite range in a grid over the
-// scene's first plane (or 10 x 10 around the camera target), each reaching
-// its neighbours' positions (range = the grid spacing), colours around the
-// hue circle. Deterministic.
+// scene's first plane (or 10 x 10 around the camera target), 0.3 spacing
+// above it with a range of 0.75 spacing (pools of light on the ground that
+// just touch: about 1.5 lights reach a ground point), colours around the hue
+// circle. Deterministic.
 std::vector<Light> grid_of_lights(const Scene& scene, int count);
 
 }  // namespace lightlab

@@ -21,6 +21,8 @@ int clamp_int(int v, int lo, int hi) { return std::max(lo, std::min(v, hi)); }
 LightClusters::LightClusters(int max_lights, std::size_t max_indices)
     : max_lights_(max_lights), max_indices_(max_indices) {
     boxes_.resize(std::size_t(max_lights));
+    spheres_.resize(std::size_t(max_lights));
+    slice_depth_.resize(kSlices + 1);
     lists_.resize(2 * std::size_t(kClusters));
     cursor_.resize(std::size_t(kClusters));
 }
@@ -78,11 +80,43 @@ LightClusters::Box LightClusters::box_of(const Light& light, const ClusterView& 
     return b;
 }
 
+bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
+    const glm::vec4& s = spheres_[i];
+    if (!(s.w > 0.0f)) return true;  // unlimited
+    // The cluster's corners: tile edges in NDC at the slice's two depths.
+    // Widened a little: float rounding here and in the shader's log().
+    const float d0 = slice_depth_[std::size_t(z)] * (1.0f - 1.0e-3f), d1 = slice_depth_[std::size_t(z) + 1] * (1.0f + 1.0e-3f);
+    const float nx0 = 2.0f * x / kTilesX - 1.0f, nx1 = 2.0f * (x + 1) / kTilesX - 1.0f;
+    const float ny0 = 2.0f * y / kTilesY - 1.0f, ny1 = 2.0f * (y + 1) / kTilesY - 1.0f;
+    const float ax = ndc_to_view_.x, ay = ndc_to_view_.y;
+    glm::vec3 lo(std::min({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
+                 std::min({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d1);
+    glm::vec3 hi(std::max({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
+                 std::max({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d0);
+    const float slack = 1.0e-4f * d1;  // float rounding of the fragment's own position
+    const glm::vec3 c(s);
+    const glm::vec3 nearest = glm::clamp(c, lo - slack, hi + slack);
+    const glm::vec3 d = c - nearest;
+    return glm::dot(d, d) <= s.w * s.w;
+}
+
 bool LightClusters::build(std::span<const Light> lights, const ClusterView& view) {
     tile_size_ = {float(view.width) / kTilesX, float(view.height) / kTilesY};
     near_ = view.near_plane;
     depth_scale_ = float(kSlices) / std::log(view.far_plane / view.near_plane);
     const std::size_t n = std::min(lights.size(), std::size_t(max_lights_));
+    // Slice boundaries; the first slice also takes what lies before near,
+    // the last what lies beyond far (the shader clamps the slice).
+    for (int z = 0; z <= kSlices; ++z) slice_depth_[std::size_t(z)] = near_ * std::exp(float(z) / depth_scale_);
+    slice_depth_[0] = 0.0f;
+    slice_depth_[kSlices] = 1.0e30f;
+    ndc_to_view_ = {1.0f / view.projection[0][0], 1.0f / view.projection[1][1]};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Light& l = lights[i];
+        const bool limited = l.type == LightType::Point && l.range > 0.0f;
+        spheres_[i] = glm::vec4(glm::vec3(view.view * glm::vec4(l.position, 1.0f)),
+                                limited ? l.range * (1.0f + kRangeMargin) : 0.0f);
+    }
 
     // --- Pass 1: each light's cluster box, and the count per cluster ---
     std::fill(cursor_.begin(), cursor_.end(), 0u);
@@ -91,14 +125,17 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
         Box& b = boxes_[i];
         b = box_of(lights[i], view);
         if (b.x0 > b.x1 || b.y0 > b.y1 || b.z0 > b.z1) continue;
-        total += std::size_t(b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1) * (b.z1 - b.z0 + 1);
+        for (int z = b.z0; z <= b.z1; ++z)
+            for (int y = b.y0; y <= b.y1; ++y)
+                for (int x = b.x0; x <= b.x1; ++x)
+                    if (touches(i, x, y, z)) {
+                        ++cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)];
+                        ++total;
+                    }
         if (total > max_indices_) {
             index_count_ = 0;
             return false;
         }
-        for (int z = b.z0; z <= b.z1; ++z)
-            for (int y = b.y0; y <= b.y1; ++y)
-                for (int x = b.x0; x <= b.x1; ++x) ++cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)];
     }
 
     // --- Offsets: prefix sums ---
@@ -119,7 +156,8 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
         for (int z = b.z0; z <= b.z1; ++z)
             for (int y = b.y0; y <= b.y1; ++y)
                 for (int x = b.x0; x <= b.x1; ++x)
-                    indices_[cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)]++] = std::uint32_t(i);
+                    if (touches(i, x, y, z))
+                        indices_[cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)]++] = std::uint32_t(i);
     }
     return true;
 }

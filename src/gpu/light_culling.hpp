@@ -79,11 +79,17 @@ private:
         int x0, x1, y0, y1, z0, z1;  // inclusive; x0 > x1: in no cluster
     };
     Box box_of(const Light& light, const ClusterView& view) const;
+    // Whether light i's sphere (view space) can touch the cluster (x, y, z):
+    // the sphere against the cluster's view-space bounding box.
+    bool touches(std::size_t i, int x, int y, int z) const;
     float slice_of(float depth) const;  // fractional, unclamped
 
     int max_lights_;
     std::size_t max_indices_;
     std::vector<Box> boxes_;              // per light, reused
+    std::vector<glm::vec4> spheres_;      // per light: view-space centre, radius (0: unlimited)
+    std::vector<float> slice_depth_;      // kSlices + 1 slice boundaries (view depth)
+    glm::vec2 ndc_to_view_{1.0f};         // view x = ndc x * depth * this.x (y likewise)
     std::vector<std::uint32_t> lists_;    // 2 * kClusters
     std::vector<std::uint32_t> cursor_;   // kClusters, the fill position
     std::vector<std::uint32_t> indices_;

@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 namespace lightlab {
@@ -13,9 +14,23 @@ namespace {
 // Texture units: 0 the surface's texture, then the light data and the
 // cluster lists (texture buffers).
 constexpr GLint kUnitLights = 1, kUnitClusterLists = 2, kUnitClusterLights = 3;
+constexpr GLuint kLightsBinding = 0;
 
-ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources) {
-    ShaderProgram p(dir, sources);
+// The passes: flat, Gouraud, Phong, Phong with clustered lights.
+enum Pass { kFlat, kGouraud, kPhong, kPhongClustered };
+
+std::vector<ShaderSource> pass_sources(int pass) {
+    switch (pass) {
+        case kFlat: return {{GL_VERTEX_SHADER, "flat.vert"}, {GL_GEOMETRY_SHADER, "flat.geom"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
+        case kGouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}};
+        case kPhong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+        default: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}};
+    }
+}
+
+ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources, const std::string& defines = "") {
+    ShaderProgram p(dir, sources, defines);
+    p.bind_uniform_block("Lights", kLightsBinding);
     p.use();
     p.set("texImage", 0);
     p.set("light_data", kUnitLights);
@@ -65,6 +80,10 @@ void copy3(float* dst, const glm::vec3& v, float w) {
 Renderer::Renderer(std::string shader_dir)
     : shader_dir_(std::move(shader_dir)), clusters_(kMaxLights, max_cluster_indices()) {
     programs_ = std::make_unique<Programs>(build_programs());
+    glGenBuffers(1, &lights_ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, lights_ubo_);
+    glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kMaxUniformLights * sizeof(PackedLight)), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
     make_texture_buffer(lights_buffer_, lights_texture_, GL_RGBA32F, sizeof(packed_));
     make_texture_buffer(cluster_lists_buffer_, cluster_lists_texture_, GL_RG32UI,
                         clusters_.lists().size() * sizeof(std::uint32_t));
@@ -81,6 +100,7 @@ Renderer::~Renderer() {
     const GLuint buffers[] = {lights_buffer_, cluster_lists_buffer_, cluster_lights_buffer_};
     glDeleteTextures(3, textures);
     glDeleteBuffers(3, buffers);
+    glDeleteBuffers(1, &lights_ubo_);
 }
 
 Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
@@ -129,11 +149,35 @@ bool Renderer::reload_shaders(std::string* error) {
     try {
         auto fresh = std::make_unique<Programs>(build_programs());
         programs_ = std::move(fresh);
+        for (auto& v : variants_) v.reset();  // recompiled from the new files on first use
+        variant_failed_.fill(false);
         return true;
     } catch (const ShaderError& e) {
         if (error) *error = e.what();
         return false;
     }
+}
+
+Renderer::Variant* Renderer::variant(int pass, TermSet terms, SpecularModel model, int storage) {
+    const int i = ((pass * 3 + int(terms)) * 2 + int(model)) * kStorages + storage;
+    if (variant_failed_[i]) return nullptr;
+    if (!variants_[i]) {
+        char defines[200];
+        int n = std::snprintf(defines, sizeof defines, "#define FIXED_TERMS %d\n#define FIXED_SPECULAR_MODEL %d\n",
+                              int(terms), int(model));
+        if (storage >= 1) n += std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define LIGHTS_IN_UNIFORM_BLOCK\n");
+        if (storage >= 2) std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define FIXED_LIGHT_COUNT %d\n", storage - 2);
+        try {
+            auto v = std::make_unique<Variant>();
+            v->program = build(shader_dir_, pass_sources(pass), defines);
+            v->u = Uniforms::of(v->program.id());
+            variants_[i] = std::move(v);
+        } catch (const ShaderError&) {
+            variant_failed_[i] = true;  // the generic program still draws it
+            return nullptr;
+        }
+    }
+    return variants_[i].get();
 }
 
 std::vector<std::string> Renderer::shader_files() const {
@@ -239,7 +283,7 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // planes are seen from both sides, as in the lab
 
-    // --- Lights: a texture buffer, five texels each ---
+    // --- Lights: packed, five vec4 each (uniform block or texture buffer) ---
     int count = 0;
     for (const Light& l : scene.lights) {
         if (count == kMaxLights) break;
@@ -251,12 +295,8 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         copy3(p.specular, l.specular, 1.0f);
         copy3(p.attenuation, l.attenuation, point ? l.range : 0.0f);
     }
-    glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
-    if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(count * sizeof(PackedLight)), packed_.data());
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    bind_texture_buffer(kUnitLights, lights_texture_);
 
-    // --- Program and per-view uniforms ---
+    // --- Program: the specialised variant, else the generic one ---
     const glm::mat4 projection = scene.camera.projection(float(vp.width) / float(vp.height));
     const glm::mat4 view_proj = projection * scene.camera.view();
     const bool phong = view.shading == ShadingMode::Phong;
@@ -264,14 +304,35 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
                       (culling_ == LightCulling::On ||
                        (culling_ == LightCulling::Auto && count >= kCullingMinLights));
     last_draw_culled_ = cull && upload_clusters(scene, count, projection, vp);
-    ShaderProgram& prog = view.shading == ShadingMode::Flat ? programs_->flat
-                          : !phong                         ? programs_->gouraud
-                          : last_draw_culled_              ? programs_->phong_clustered
-                                                           : programs_->phong;
-    const Uniforms& u = view.shading == ShadingMode::Flat ? programs_->flat_u
-                        : !phong                         ? programs_->gouraud_u
-                        : last_draw_culled_              ? programs_->phong_clustered_u
-                                                         : programs_->phong_u;
+    const int pass = view.shading == ShadingMode::Flat ? kFlat
+                     : !phong                         ? kGouraud
+                     : last_draw_culled_              ? kPhongClustered
+                                                      : kPhong;
+    const bool uniform_block = pass != kPhongClustered && count <= kMaxUniformLights;
+    const int storage = !uniform_block ? 0 : count <= kMaxFixedLightCount ? 2 + count : 1;
+    Variant* special = variant(pass, view.terms, view.specular_model, storage);
+    ShaderProgram& prog = special               ? special->program
+                          : pass == kFlat       ? programs_->flat
+                          : pass == kGouraud    ? programs_->gouraud
+                          : pass == kPhong      ? programs_->phong
+                                                : programs_->phong_clustered;
+    const Uniforms& u = special               ? special->u
+                        : pass == kFlat       ? programs_->flat_u
+                        : pass == kGouraud    ? programs_->gouraud_u
+                        : pass == kPhong      ? programs_->phong_u
+                                              : programs_->phong_clustered_u;
+
+    // --- Light data where this program reads it ---
+    const GLsizeiptr light_bytes = GLsizeiptr(count * sizeof(PackedLight));
+    if (special && uniform_block) {
+        glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
+        if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, light_bytes, packed_.data());
+    } else {
+        glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
+        if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, light_bytes, packed_.data());
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        bind_texture_buffer(kUnitLights, lights_texture_);
+    }
 
     prog.use();
     glUniform1i(u.light_count, count);

@@ -29,6 +29,7 @@ enum class LightCulling { Auto, Off, On };
 class Renderer {
 public:
     static constexpr int kMaxLights = 1024;  // = MAX_LIGHTS in shaders/lighting.glsl (a texture buffer)
+    static constexpr int kMaxUniformLights = 128;  // fewer: a uniform block, read faster than a texture buffer
     static constexpr int kCullingMinLights = 8;
 
     // Compiles every shading mode's program from `shader_dir`; throws ShaderError.
@@ -84,14 +85,32 @@ private:
         Uniforms flat_u{}, gouraud_u{}, phong_u{}, phong_clustered_u{};
     };
 
+    // A specialised program: terms, specular model and light storage fixed
+    // at compile time (shaders/lighting.glsl), compiled on first use. If one
+    // fails to compile (a shader file broken since the last good build) the
+    // generic program above draws instead.
+    struct Variant {
+        ShaderProgram program;
+        Uniforms u{};
+    };
+    // Light storage: 0 texture buffer, 1 uniform block, 2 + n uniform block
+    // with exactly n lights (n <= kMaxFixedLightCount; the loop unrolled).
+    static constexpr int kMaxFixedLightCount = 8;
+    static constexpr int kStorages = 3 + kMaxFixedLightCount;
+    static constexpr int kVariants = 4 * 3 * 2 * kStorages;  // pass x terms x specular model x storage
+    Variant* variant(int pass, TermSet terms, SpecularModel model, int storage);
+
     Programs build_programs() const;
     bool upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection, const Viewport& vp);
     const Texture* texture_for(const std::string& path, std::vector<std::string>& warnings);
 
     std::string shader_dir_;
     std::unique_ptr<Programs> programs_;
+    std::array<std::unique_ptr<Variant>, kVariants> variants_;
+    std::array<bool, kVariants> variant_failed_{};
     std::vector<GpuObject> objects_;
     std::map<std::string, Texture> textures_;  // by resolved path; "" is white
+    GLuint lights_ubo_ = 0;                                            // the first kMaxUniformLights lights
     GLuint lights_buffer_ = 0, lights_texture_ = 0;                    // texture buffer, 5 RGBA32F per light
     GLuint cluster_lists_buffer_ = 0, cluster_lists_texture_ = 0;      // RG32UI per cluster
     GLuint cluster_lights_buffer_ = 0, cluster_lights_texture_ = 0;    // R32UI light indices

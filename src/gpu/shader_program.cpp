@@ -107,7 +107,8 @@ std::string map_log_to_files(const std::string& log, const std::vector<std::stri
     return out;
 }
 
-ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources) {
+ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources,
+                             const std::string& defines) {
     std::vector<GLuint> shaders;
     auto cleanup = [&] {
         for (GLuint s : shaders) glDeleteShader(s);
@@ -116,6 +117,11 @@ ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<Sh
         for (const ShaderSource& s : sources) {
             std::vector<std::string> files;
             std::string text = expand_includes(shader_dir, s.path, files);
+            if (!defines.empty()) {  // after "#version ...\n", before the #line that follows it
+                std::size_t v = text.find("#version");
+                std::size_t eol = v == std::string::npos ? std::string::npos : text.find('\n', v);
+                if (eol != std::string::npos) text.insert(eol + 1, defines);
+            }
             for (auto& f : files)
                 if (std::find(files_.begin(), files_.end(), f) == files_.end()) files_.push_back(f);
             shaders.push_back(compile(s.stage, text, files));

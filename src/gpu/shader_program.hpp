@@ -26,8 +26,11 @@ class ShaderProgram {
 public:
     ShaderProgram() = default;
     // Compiles and links; throws ShaderError with every message mapped to
-    // file:line. `shader_dir` is where sources and includes live.
-    ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources);
+    // file:line. `shader_dir` is where sources and includes live. `defines`
+    // ("#define X 1\n" lines) go right after each stage's #version line, for
+    // specialised variants of the same files.
+    ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources,
+                  const std::string& defines = "");
     ~ShaderProgram();
     ShaderProgram(ShaderProgram&& o) noexcept;
     ShaderProgram& operator=(ShaderProgram&& o) noexcept;
