@@ -78,18 +78,22 @@ for st in "32 16" "128 64" "362 181" "1024 512"; do
 done
 
 # --- 5. Start-up: `lightlab render` to PNG against the baseline's first frame ---
-: >"$OUT/start.ll"; : >"$OUT/start.base"; : >"$OUT/rss.ll"; : >"$OUT/rss.base"
+: >"$OUT/start.ll"; : >"$OUT/start.ll0"; : >"$OUT/start.base"; : >"$OUT/rss.ll"; : >"$OUT/rss.base"
 now_ms() { date +%s%N | awk '{printf "%.1f", $1 / 1e6}'; }
 for ((r = 0; r < ROUNDS; ++r)); do
   t0=$(now_ms)
   /usr/bin/time -f %M -o "$OUT/rss" "$LL" render --out "$OUT/render.png" >/dev/null
   t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/start.ll"; cat "$OUT/rss" >>"$OUT/rss.ll"
   t0=$(now_ms)
+  "$LL" render --out "$OUT/render0.png" --msaa 0 >/dev/null  # one sample per pixel, as the baseline
+  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/start.ll0"
+  t0=$(now_ms)
   /usr/bin/time -f %M -o "$OUT/rss" "$BASE" --scene "$ROOT/scenes/default.json" --size 800x600 --frames 1 >/dev/null
   t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/start.base"; cat "$OUT/rss" >>"$OUT/rss.base"
 done
 a=$(median <"$OUT/start.ll"); b=$(median <"$OUT/start.base"); ra=$(median <"$OUT/rss.ll"); rb=$(median <"$OUT/rss.base")
-say "render default 800x600 start to PNG: $a ms, baseline start to first frame: $b ms, ratio $(ratio "$a" "$b") (target <= 2)"
+a0=$(median <"$OUT/start.ll0")
+say "render default 800x600 start to PNG: $a ms (--msaa 0: $a0 ms), baseline start to first frame: $b ms, ratio $(ratio "$a" "$b") (--msaa 0: $(ratio "$a0" "$b")) (target <= 2)"
 say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra" "$rb") (target <= 1.3)"
 
 # --- 6. Loading a 1M-triangle OBJ: assimp, load_model, the cache ---

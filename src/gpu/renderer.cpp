@@ -308,6 +308,8 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
                      : !phong                         ? kGouraud
                      : last_draw_culled_              ? kPhongClustered
                                                       : kPhong;
+    // The clustered pass reads lights by an index from its list: a texture
+    // buffer is faster for that on llvmpipe than a uniform block (measured).
     const bool uniform_block = pass != kPhongClustered && count <= kMaxUniformLights;
     const int storage = !uniform_block ? 0 : count <= kMaxFixedLightCount ? 2 + count : 1;
     Variant* special = variant(pass, view.terms, view.specular_model, storage);
