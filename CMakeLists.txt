@@ -84,7 +84,9 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 add_executable(test_cpu ${CPU_TEST_SOURCES})
 target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
+# Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.
+set(LIGHTLAB_TEST_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
+gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
 add_executable(test_gl ${GL_TEST_SOURCES})
@@ -93,13 +95,14 @@ target_compile_definitions(test_gl PRIVATE
   LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
   LIGHTLAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
-gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
+gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 
 # Command-line and window tests drive the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
 foreach(t ${CLI_TESTS})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/cli)
+  set_tests_properties(cli.${n} PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 endforeach()
 file(GLOB WINDOW_TESTS CONFIGURE_DEPENDS tests/window/*.sh)
 foreach(t ${WINDOW_TESTS})

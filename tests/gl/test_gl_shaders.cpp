@@ -76,3 +76,31 @@ TEST(ShaderLog, MapsMesaAndNvidiaPositions) {
     EXPECT_EQ(map_log_to_files("1:12(5): error: x", files), "shaders/lighting.glsl:12: error: x");
     EXPECT_EQ(map_log_to_files("0(7) : error C1: y", files), "shaders/phong.frag:7: error C1: y");
 }
+
+// The renderer compiles specialised programs on first use (terms, specular
+// model, light storage fixed at compile time). One that cannot compile, a
+// file broken on disk since the last good build, leaves the generic program
+// to draw: the image is still the reference's.
+TEST_F(GlShaders, ASpecialisedProgramThatFailsFallsBackToTheGenericOne) {
+    for (const auto& f : std::filesystem::directory_iterator(shader_dir()))
+        std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
+    Renderer r(dir_.string());
+    Scene scene = sphere_scene(LightType::Point);
+    r.sync(scene);
+    ViewSettings ads = ViewSettings::from_scene(scene);
+    Image before = render_view(r, scene, ads, 64, 64, 0);  // compiles the ads variant
+
+    write("lighting.glsl", "#version 330 core\nbroken\n");  // every new variant fails now
+    ViewSettings ad = ads;
+    ad.terms = TermSet::AD;
+    Image generic = render_view(r, scene, ad, 64, 64, 0);
+    std::vector<ObjectGeometry> geometry{build_geometry(scene, scene.objects[0])};
+    ReferenceOptions opt;
+    opt.width = opt.height = 64;
+    ReferenceImage ref = render_reference(scene, geometry, ad, opt);
+    DiffStats d = diff_images(generic, ref.to_image(), comparable_mask(ref));
+    EXPECT_LE(d.max, 2) << "the generic program draws the ad view";
+    EXPECT_LT(d.mean, 0.1);
+    Image again = render_view(r, scene, ads, 64, 64, 0);  // the compiled variant is kept
+    EXPECT_EQ(diff_images(before, again, {}).max, 0);
+}
