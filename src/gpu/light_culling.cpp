@@ -97,7 +97,16 @@ bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
     const glm::vec3 c(s);
     const glm::vec3 nearest = glm::clamp(c, lo - slack, hi + slack);
     const glm::vec3 d = c - nearest;
-    return glm::dot(d, d) <= s.w * s.w;
+    if (glm::dot(d, d) > s.w * s.w) return false;
+    // The box of a long cell is much larger than the cell: also the four
+    // side planes through the eye. A sphere meeting the cell has its centre
+    // at most r outside each of them (a point of the cell is inside all).
+    const float r = s.w + slack;
+    auto outside = [&](float nx, float nz) { return (nx * c.x + nz * c.z) / std::sqrt(nx * nx + nz * nz) < -r; };
+    auto outside_y = [&](float ny, float nz) { return (ny * c.y + nz * c.z) / std::sqrt(ny * ny + nz * nz) < -r; };
+    if (outside(1.0f, nx0 * ax) || outside(-1.0f, -nx1 * ax)) return false;   // x >= nx0 ax depth, x <= nx1 ax depth
+    if (outside_y(1.0f, ny0 * ay) || outside_y(-1.0f, -ny1 * ay)) return false;
+    return true;
 }
 
 bool LightClusters::build(std::span<const Light> lights, const ClusterView& view) {
