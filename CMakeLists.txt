@@ -46,6 +46,7 @@ add_library(lightlab_core STATIC
   src/scene/animation.cpp
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
+  src/scene/mesh_cache.cpp
   src/scene/image.cpp
   src/scene/orbit_camera.cpp
   src/reference/rasterizer.cpp
@@ -53,6 +54,7 @@ add_library(lightlab_core STATIC
   src/ui/probe.cpp
   src/ui/strings.cpp
   src/ui/overlay.cpp
+  src/gpu/light_culling.cpp   # pure maths (no GL) beside the renderer that uploads it; tests/cpu checks it
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
@@ -90,6 +92,8 @@ add_library(lightlab_app STATIC
   src/app/camera_input.cpp
   src/app/window_app.cpp
   src/ui/scene_panel.cpp
+  src/app/bench_command.cpp
+  src/app/alloc_counter.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
@@ -103,7 +107,9 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 add_executable(test_cpu ${CPU_TEST_SOURCES})
 target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
+# Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.
+set(LIGHTLAB_TEST_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
+gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
 add_executable(test_gl ${GL_TEST_SOURCES})
@@ -112,13 +118,14 @@ target_compile_definitions(test_gl PRIVATE
   LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
   LIGHTLAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
-gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
+gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 
 # Command-line and window tests drive the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
 foreach(t ${CLI_TESTS})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/cli)
+  set_tests_properties(cli.${n} PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 endforeach()
 file(GLOB WINDOW_TESTS CONFIGURE_DEPENDS tests/window/*.sh)
 foreach(t ${WINDOW_TESTS})
@@ -126,3 +133,16 @@ foreach(t ${WINDOW_TESTS})
   add_test(NAME window.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/window)
   set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE)
 endforeach()
+
+# --- bench/: the baseline (the floor), model loading, the CPU benchmarks, the
+# plot. Built by `make bench` only (bench/run.sh; docs/performance.md). ---
+add_executable(lightlab_baseline EXCLUDE_FROM_ALL bench/baseline.cpp)
+target_link_libraries(lightlab_baseline PRIVATE lightlab_core PkgConfig::EPOXY)
+add_executable(load_bench EXCLUDE_FROM_ALL bench/load_bench.cpp)
+target_link_libraries(load_bench PRIVATE lightlab_core)
+add_executable(bench_plot EXCLUDE_FROM_ALL bench/plot.cpp)
+target_link_libraries(bench_plot PRIVATE lightlab_app)
+if(benchmark_FOUND)
+  add_executable(cpu_bench EXCLUDE_FROM_ALL bench/cpu_bench.cpp)
+  target_link_libraries(cpu_bench PRIVATE lightlab_core benchmark::benchmark)
+endif()

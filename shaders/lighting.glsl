@@ -5,7 +5,7 @@
 #define LIGHT_POINT 0
 #define LIGHT_DIRECTIONAL 1
 #define LIGHT_SPOT 2
-#define MAX_LIGHTS 128
+#define MAX_LIGHTS 1024  // = Renderer::kMaxLights
 
 #define TERMS_A 0
 #define TERMS_AD 1
@@ -23,24 +23,49 @@
 #define DEBUG_SI 2
 #define DEBUG_NORMAL 3
 
-// std140: six vec4 per light (the renderer packs them, src/gpu/renderer.cpp).
+// Packed by src/gpu/renderer.cpp: six vec4 per light, in a uniform block
+// (up to 128 lights) or a texture buffer (up to MAX_LIGHTS).
 struct Light {
     vec4 position_type;      // xyz position (point, spot), w type
     vec4 direction_enabled;  // xyz direction the light travels (directional, spot), w 1 = on
     vec4 diffuse;            // Ld
     vec4 specular;           // Ls
-    vec4 attenuation;        // c, l, q
+    vec4 attenuation;        // c, l, q; w the range (0 = unlimited)
     vec4 cone;               // spot: cos(inner angle), cos(outer angle)
 };
 
-layout(std140) uniform Lights {
-    Light lights[MAX_LIGHTS];
-};
+// Specialised variants (the renderer compiles them on first use, keyed by
+// term set, specular model, light storage and, for a few lights, their
+// count) fix these switches as constants: llvmpipe runs both sides of every
+// branch, so a uniform switch costs as much as both of its cases, and a loop
+// of uniform length costs more than the same loop unrolled.
+#ifdef FIXED_LIGHT_COUNT
+#define light_count FIXED_LIGHT_COUNT
+#else
 uniform int light_count;
+#endif
+#ifdef LIGHTS_IN_UNIFORM_BLOCK
+layout(std140) uniform Lights {
+    Light lights[128];  // = Renderer::kMaxUniformLights
+};
+Light light_at(int i) { return lights[i]; }
+#else
+uniform samplerBuffer light_data;
+Light light_at(int i) {
+    int t = 6 * i;
+    return Light(texelFetch(light_data, t), texelFetch(light_data, t + 1), texelFetch(light_data, t + 2),
+                 texelFetch(light_data, t + 3), texelFetch(light_data, t + 4), texelFetch(light_data, t + 5));
+}
+#endif
 
 uniform vec3 ambient_light;  // La, the scene's
+#ifdef FIXED_TERMS
+#define terms FIXED_TERMS
+#define specular_model FIXED_SPECULAR_MODEL
+#else
 uniform int terms;
 uniform int specular_model;
+#endif
 uniform bool pitfall_specular_without_gate;
 uniform int debug_view;  // DEBUG_*: also declared in the fragment stages that skip the texture
 
@@ -72,6 +97,16 @@ float spot_cone(vec3 to_light, vec3 direction, float cos_inner, float cos_outer)
     return t * t * (3.0 - 2.0 * t);  // smoothstep, written out as the CPU twin has it
 }
 
+// A finite range as a smooth cut-off: exactly 0 at d >= range, 1 without
+// a range. Keep in sync with range_window() in src/lighting/lighting.cpp.
+float range_window(float distance, float range) {
+    if (!(range > 0.0)) return 1.0;  // unlimited
+    float x = distance / range;
+    float x2 = x * x;
+    float w = clamp(1.0 - x2 * x2, 0.0, 1.0);
+    return w * w;
+}
+
 vec3 ambient_term() {
     return ambient_light * material_ambient;  // component-wise, La * Ka
 }
@@ -95,7 +130,7 @@ LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye
         float distance = length(d);
         to_light = d / distance;
         vec3 k = light.attenuation.xyz;
-        f.attenuation = 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+        f.attenuation = range_window(distance, light.attenuation.w) / (k.x + k.y * distance + k.z * distance * distance);
         if (int(light.position_type.w) == LIGHT_SPOT)
             f.attenuation *= spot_cone(to_light, normalize(light.direction_enabled.xyz), light.cone.x, light.cone.y);
     }
@@ -153,10 +188,13 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
     for (int i = 0; i < light_count; ++i) {
-        if (lights[i].direction_enabled.w < 0.5) continue;
-        vec3 c = light_contribution(lights[i], position_world, n, to_eye);
-        if (i == shadow_light) c *= shadow_visibility(position_world);
-        color += c;
+        Light light = light_at(i);
+        // An `if`, not `continue`: llvmpipe cannot unroll a loop with a continue.
+        if (light.direction_enabled.w >= 0.5) {
+            vec3 c = light_contribution(light, position_world, n, to_eye);
+            if (i == shadow_light) c *= shadow_visibility(position_world);
+            color += c;
+        }
     }
     return color;
 }
@@ -172,9 +210,11 @@ vec3 shade_view(vec3 position_world, vec3 n, vec3 eye_world) {
     vec3 to_eye = normalize(eye_world - position_world);
     float strongest = 0.0;
     for (int i = 0; i < light_count; ++i) {
-        if (lights[i].direction_enabled.w < 0.5) continue;
-        LightFactors f = light_factors(lights[i], position_world, n, to_eye);
-        strongest = max(strongest, debug_view == DEBUG_DI ? f.di : f.si);
+        Light light = light_at(i);
+        if (light.direction_enabled.w >= 0.5) {
+            LightFactors f = light_factors(light, position_world, n, to_eye);
+            strongest = max(strongest, debug_view == DEBUG_DI ? f.di : f.si);
+        }
     }
     return vec3(strongest);
 }

@@ -1,6 +1,7 @@
 // Command-line parsing (CLI11) and the headless commands.
 #include "app/cli.hpp"
 
+#include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -159,6 +160,8 @@ int run_cli(int argc, char** argv) {
     add_enum(&app, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
     add_enum(&app, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
     add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    BenchConfig bench_cfg;
+    CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     app.require_subcommand(0, 1);
 
     try {
@@ -180,6 +183,7 @@ int run_cli(int argc, char** argv) {
     cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
 
     try {
+        if (bench->parsed()) return run_bench(bench_cfg);
         if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);
     } catch (const SceneError& e) {

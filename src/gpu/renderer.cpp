@@ -1,29 +1,83 @@
 // The scene renderer.
 #include "gpu/renderer.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "scene/shadows.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
+#include <cstdio>
 #include <cstring>
 
 namespace lightlab {
 
 namespace {
 
+// Texture units: 0 the surface's texture, then the light data and the
+// cluster lists (texture buffers), the shadow map and the lighting maps.
+constexpr GLint kUnitLights = 1, kUnitClusterLists = 2, kUnitClusterLights = 3, kUnitShadowMap = 4;
+constexpr GLint kUnitDiffuseMap = 5, kUnitSpecularMap = 6, kUnitEmissionMap = 7, kUnitNormalMap = 8;
 constexpr GLuint kLightsBinding = 0;
 const std::string kBlack = "\x01black";  // texture cache key of the default emission map
 
-ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources) {
-    ShaderProgram p(dir, sources);
+// The passes: flat, Gouraud, Phong, Phong with clustered lights.
+enum Pass { kFlat, kGouraud, kPhong, kPhongClustered };
+
+std::vector<ShaderSource> pass_sources(int pass) {
+    switch (pass) {
+        case kFlat: return {{GL_VERTEX_SHADER, "flat.vert"}, {GL_GEOMETRY_SHADER, "flat.geom"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
+        case kGouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}};
+        case kPhong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+        default: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}};
+    }
+}
+
+ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources, const std::string& defines = "") {
+    ShaderProgram p(dir, sources, defines);
     p.bind_uniform_block("Lights", kLightsBinding);
     p.use();
     p.set("texImage", 0);
+    p.set("light_data", kUnitLights);
+    p.set("cluster_lists", kUnitClusterLists);
+    p.set("cluster_lights", kUnitClusterLights);
+    p.set("shadow_map", kUnitShadowMap);
+    p.set("diffuse_map", kUnitDiffuseMap);
+    p.set("specular_map", kUnitSpecularMap);
+    p.set("emission_map", kUnitEmissionMap);
+    p.set("normal_map", kUnitNormalMap);
     return p;
 }
+
+// A buffer and the buffer texture that reads it as `format`.
+void make_texture_buffer(GLuint& buffer, GLuint& texture, GLenum format, std::size_t bytes) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_DRAW);
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+// The cluster index list is capped by the texture buffer size the driver
+// allows (GL guarantees 65536 texels; llvmpipe has far more) and by 16 MiB.
+std::size_t max_cluster_indices() {
+    GLint texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    return std::min<std::size_t>(std::size_t(std::max(texels, 65536)), std::size_t(1) << 22);
+}
+
+void bind_texture_buffer(GLint unit, GLuint texture) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void uniform3(GLint location, const glm::vec3& v) { glUniform3f(location, v.x, v.y, v.z); }
+void uniform_matrix(GLint location, const glm::mat4& m) { glUniformMatrix4fv(location, 1, GL_FALSE, &m[0][0]); }
 
 void copy3(float* dst, const glm::vec3& v, float w) {
     dst[0] = v.x;
@@ -34,12 +88,19 @@ void copy3(float* dst, const glm::vec3& v, float w) {
 
 }  // namespace
 
-Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {
+Renderer::Renderer(std::string shader_dir)
+    : shader_dir_(std::move(shader_dir)), clusters_(kMaxLights, max_cluster_indices()) {
     programs_ = std::make_unique<Programs>(build_programs());
     glGenBuffers(1, &lights_ubo_);
     glBindBuffer(GL_UNIFORM_BUFFER, lights_ubo_);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof(packed_), nullptr, GL_DYNAMIC_DRAW);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
+    glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kMaxUniformLights * sizeof(PackedLight)), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    make_texture_buffer(lights_buffer_, lights_texture_, GL_RGBA32F, sizeof(packed_));
+    make_texture_buffer(cluster_lists_buffer_, cluster_lists_texture_, GL_RG32UI,
+                        clusters_.lists().size() * sizeof(std::uint32_t));
+    cluster_lights_capacity_ = 1 << 16;
+    make_texture_buffer(cluster_lights_buffer_, cluster_lights_texture_, GL_R32UI,
+                        cluster_lights_capacity_ * sizeof(std::uint32_t));
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
     textures_.emplace("", std::make_pair(Texture(white), Texture(white, true)));
@@ -69,7 +130,11 @@ Renderer::Renderer(std::string shader_dir) : shader_dir_(std::move(shader_dir)) 
 }
 
 Renderer::~Renderer() {
-    if (lights_ubo_) glDeleteBuffers(1, &lights_ubo_);
+    const GLuint textures[] = {lights_texture_, cluster_lists_texture_, cluster_lights_texture_};
+    const GLuint buffers[] = {lights_buffer_, cluster_lists_buffer_, cluster_lights_buffer_};
+    glDeleteTextures(3, textures);
+    glDeleteBuffers(3, buffers);
+    glDeleteBuffers(1, &lights_ubo_);
     if (shadow_fbo_) glDeleteFramebuffers(1, &shadow_fbo_);
     if (shadow_depth_) glDeleteTextures(1, &shadow_depth_);
 }
@@ -103,10 +168,9 @@ glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);  // slope-scaled bias against shadow acne
-    ShaderProgram& depth = programs_->shadow_depth;
-    depth.use();
+    programs_->shadow_depth.use();
     for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
-        depth.set("light_MVP", light_vp * scene.objects[i].transform.world());
+        uniform_matrix(programs_->shadow_light_MVP, light_vp * scene.objects[i].transform.world());
         for (const GpuPart& part : objects_[i].parts)
             if (part.material.opacity >= 1.0f) part.mesh.draw();  // translucent surfaces cast no shadow
     }
@@ -137,6 +201,43 @@ Image Renderer::shadow_map_image() {
     return img;
 }
 
+
+
+Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
+    auto at = [program](const char* name) { return glGetUniformLocation(program, name); };
+    Uniforms u;
+    u.MVP = at("MVP");
+    u.world = at("world");
+    u.worldIT = at("worldIT");
+    u.eye_world = at("eye_world");
+    u.light_count = at("light_count");
+    u.ambient_light = at("ambient_light");
+    u.terms = at("terms");
+    u.specular_model = at("specular_model");
+    u.pitfall_specular_without_gate = at("pitfall_specular_without_gate");
+    u.pitfall_normal_with_world = at("pitfall_normal_with_world");
+    u.pitfall_normal_w1 = at("pitfall_normal_w1");
+    u.pitfall_no_renormalize = at("pitfall_no_renormalize");
+    u.material_ambient = at("material_ambient");
+    u.material_diffuse = at("material_diffuse");
+    u.material_specular = at("material_specular");
+    u.material_shininess = at("material_shininess");
+    u.material_emission = at("material_emission");
+    u.material_unlit = at("material_unlit");
+    u.material_opacity = at("material_opacity");
+    u.has_normal_map = at("has_normal_map");
+    u.srgb_output = at("srgb_output");
+    u.debug_view = at("debug_view");
+    u.shadow_light = at("shadow_light");
+    u.shadow_matrix = at("shadow_matrix");
+    u.shadow_texel = at("shadow_texel");
+    u.cluster_viewport_origin = at("cluster_viewport_origin");
+    u.cluster_tile_size = at("cluster_tile_size");
+    u.cluster_view_z = at("cluster_view_z");
+    u.cluster_depth = at("cluster_depth");
+    return u;
+}
+
 Renderer::Programs Renderer::build_programs() const {
     Programs p;
     p.flat = build(shader_dir_, {{GL_VERTEX_SHADER, "flat.vert"},
@@ -144,16 +245,15 @@ Renderer::Programs Renderer::build_programs() const {
                                  {GL_FRAGMENT_SHADER, "flat.frag"}});
     p.gouraud = build(shader_dir_, {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}});
     p.phong = build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}});
+    p.flat_u = Uniforms::of(p.flat.id());
+    p.gouraud_u = Uniforms::of(p.gouraud.id());
+    p.phong_clustered =
+        build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}});
+    p.phong_u = Uniforms::of(p.phong.id());
+    p.phong_clustered_u = Uniforms::of(p.phong_clustered.id());
     p.shadow_depth = ShaderProgram(shader_dir_, {{GL_VERTEX_SHADER, "shadow_depth.vert"},
                                                  {GL_FRAGMENT_SHADER, "shadow_depth.frag"}});
-    for (ShaderProgram* prog : {&p.flat, &p.gouraud, &p.phong}) {
-        prog->use();
-        prog->set("shadow_map", 1);  // texture unit 1; texImage is 0
-        prog->set("diffuse_map", 2);
-        prog->set("specular_map", 3);
-        prog->set("emission_map", 4);
-        prog->set("normal_map", 5);
-    }
+    p.shadow_light_MVP = glGetUniformLocation(p.shadow_depth.id(), "light_MVP");
     return p;
 }
 
@@ -161,6 +261,8 @@ bool Renderer::reload_shaders(std::string* error) {
     try {
         auto fresh = std::make_unique<Programs>(build_programs());
         programs_ = std::move(fresh);
+        for (auto& v : variants_) v.reset();  // recompiled from the new files on first use
+        variant_failed_.fill(false);
         return true;
     } catch (const ShaderError& e) {
         if (error) *error = e.what();
@@ -168,9 +270,31 @@ bool Renderer::reload_shaders(std::string* error) {
     }
 }
 
+Renderer::Variant* Renderer::variant(int pass, TermSet terms, SpecularModel model, int storage) {
+    const int i = ((pass * 3 + int(terms)) * 3 + int(model)) * kStorages + storage;
+    if (variant_failed_[i]) return nullptr;
+    if (!variants_[i]) {
+        char defines[200];
+        int n = std::snprintf(defines, sizeof defines, "#define FIXED_TERMS %d\n#define FIXED_SPECULAR_MODEL %d\n",
+                              int(terms), int(model));
+        if (storage >= 1) n += std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define LIGHTS_IN_UNIFORM_BLOCK\n");
+        if (storage >= 2) std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define FIXED_LIGHT_COUNT %d\n", storage - 2);
+        try {
+            auto v = std::make_unique<Variant>();
+            v->program = build(shader_dir_, pass_sources(pass), defines);
+            v->u = Uniforms::of(v->program.id());
+            variants_[i] = std::move(v);
+        } catch (const ShaderError&) {
+            variant_failed_[i] = true;  // the generic program still draws it
+            return nullptr;
+        }
+    }
+    return variants_[i].get();
+}
+
 std::vector<std::string> Renderer::shader_files() const {
     std::vector<std::string> all;
-    for (const ShaderProgram* p : {&programs_->flat, &programs_->gouraud, &programs_->phong})
+    for (const ShaderProgram* p : {&programs_->flat, &programs_->gouraud, &programs_->phong, &programs_->phong_clustered})
         for (const std::string& f : p->files())
             if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
     return all;
@@ -267,6 +391,35 @@ std::size_t Renderer::triangle_count() const {
     return n;
 }
 
+bool Renderer::upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection,
+                               const Viewport& vp) {
+    ClusterView cv;
+    cv.view = scene.camera.view();
+    cv.projection = projection;
+    cv.near_plane = scene.camera.near_plane;
+    cv.far_plane = scene.camera.far_plane;
+    cv.width = vp.width;
+    cv.height = vp.height;
+    if (!clusters_.build(std::span<const Light>(scene.lights.data(), std::size_t(light_count)), cv)) return false;
+
+    glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.lists().size() * sizeof(std::uint32_t)),
+                    clusters_.lists().data());
+    glBindBuffer(GL_TEXTURE_BUFFER, cluster_lights_buffer_);
+    if (clusters_.index_count() > cluster_lights_capacity_) {  // grows only: no reallocation in the steady state
+        cluster_lights_capacity_ = std::max(clusters_.index_count(), 2 * cluster_lights_capacity_);
+        glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(cluster_lights_capacity_ * sizeof(std::uint32_t)), nullptr,
+                     GL_DYNAMIC_DRAW);
+    }
+    if (clusters_.index_count() > 0)
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.index_count() * sizeof(std::uint32_t)),
+                        clusters_.indices().data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
+    bind_texture_buffer(kUnitClusterLights, cluster_lights_texture_);
+    return true;
+}
+
 void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport& vp) {
     // --- Shadow map first: it has its own framebuffer and viewport ---
     const int shadow_light = shadow_light_index(scene, view);
@@ -287,47 +440,88 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // planes are seen from both sides, as in the lab
 
-    // --- Lights ---
+    // --- Lights: packed, six vec4 each (uniform block or texture buffer) ---
     int count = 0;
     for (const Light& l : scene.lights) {
         if (count == kMaxLights) break;
         PackedLight& p = packed_[count++];
+        const bool positional = l.type != LightType::Directional;
         copy3(p.position_type, l.position, float(int(l.type)));  // = LIGHT_* in lighting.glsl
         copy3(p.direction_enabled, l.direction, l.enabled ? 1.0f : 0.0f);
         copy3(p.diffuse, l.diffuse, 1.0f);
         copy3(p.specular, l.specular, 1.0f);
-        copy3(p.attenuation, l.attenuation, 0.0f);
+        copy3(p.attenuation, l.attenuation, positional ? l.range : 0.0f);
         // The same expressions as spot_cone() in src/lighting/lighting.cpp, so both get the same floats.
         copy3(p.cone, {std::cos(glm::radians(l.inner_cone_degrees)), std::cos(glm::radians(l.outer_cone_degrees)), 0.0f},
               0.0f);
     }
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
-    if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(count * sizeof(PackedLight)), packed_.data());
 
-    // --- Program and per-view uniforms ---
-    ShaderProgram& prog = view.shading == ShadingMode::Flat      ? programs_->flat
-                          : view.shading == ShadingMode::Gouraud ? programs_->gouraud
-                                                                 : programs_->phong;
+    // --- Program: the specialised variant, else the generic one ---
+    const glm::mat4 projection = scene.camera.projection(float(vp.width) / float(vp.height));
+    const glm::mat4 view_proj = projection * scene.camera.view();
+    const bool phong = view.shading == ShadingMode::Phong;
+    // (The false-colour views are phong.frag's alone: no culling there.)
+    const bool cull = phong && view.terms != TermSet::A && view.debug_view == DebugView::Shaded &&
+                      (culling_ == LightCulling::On ||
+                       (culling_ == LightCulling::Auto && count >= kCullingMinLights));
+    last_draw_culled_ = cull && upload_clusters(scene, count, projection, vp);
+    const int pass = view.shading == ShadingMode::Flat ? kFlat
+                     : !phong                         ? kGouraud
+                     : last_draw_culled_              ? kPhongClustered
+                                                      : kPhong;
+    // The clustered pass reads lights by an index from its list: a texture
+    // buffer is faster for that on llvmpipe than a uniform block (measured).
+    const bool uniform_block = pass != kPhongClustered && count <= kMaxUniformLights;
+    const int storage = !uniform_block ? 0 : count <= kMaxFixedLightCount ? 2 + count : 1;
+    Variant* special = variant(pass, view.terms, view.specular_model, storage);
+    ShaderProgram& prog = special               ? special->program
+                          : pass == kFlat       ? programs_->flat
+                          : pass == kGouraud    ? programs_->gouraud
+                          : pass == kPhong      ? programs_->phong
+                                                : programs_->phong_clustered;
+    const Uniforms& u = special               ? special->u
+                        : pass == kFlat       ? programs_->flat_u
+                        : pass == kGouraud    ? programs_->gouraud_u
+                        : pass == kPhong      ? programs_->phong_u
+                                              : programs_->phong_clustered_u;
+
+    // --- Light data where this program reads it ---
+    const GLsizeiptr light_bytes = GLsizeiptr(count * sizeof(PackedLight));
+    if (special && uniform_block) {
+        glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
+        if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, light_bytes, packed_.data());
+    } else {
+        glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
+        if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, light_bytes, packed_.data());
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        bind_texture_buffer(kUnitLights, lights_texture_);
+    }
+
     prog.use();
-    prog.set("light_count", count);
-    prog.set("ambient_light", scene.ambient);
-    prog.set("terms", int(view.terms));
-    prog.set("specular_model", int(view.specular_model));
-    prog.set("eye_world", scene.camera.eye);
-    prog.set("pitfall_specular_without_gate", view.pitfalls.specular_without_gate);
-    prog.set("pitfall_normal_with_world", view.pitfalls.normal_with_world);
-    prog.set("pitfall_normal_w1", view.pitfalls.normal_w1);
-    prog.set("pitfall_no_renormalize", view.pitfalls.no_renormalize);
-    prog.set("srgb_output", srgb);
-    prog.set("debug_view", int(view.debug_view));
-    prog.set("shadow_light", shadow_light);
-    prog.set("shadow_matrix", shadow_matrix);
-    prog.set("shadow_texel", 1.0f / float(kShadowMapSize));
-    glActiveTexture(GL_TEXTURE1);
+    glUniform1i(u.light_count, count);
+    uniform3(u.ambient_light, scene.ambient);
+    glUniform1i(u.terms, int(view.terms));
+    glUniform1i(u.specular_model, int(view.specular_model));
+    uniform3(u.eye_world, scene.camera.eye);
+    glUniform1i(u.pitfall_specular_without_gate, view.pitfalls.specular_without_gate);
+    glUniform1i(u.pitfall_normal_with_world, view.pitfalls.normal_with_world);
+    glUniform1i(u.pitfall_normal_w1, view.pitfalls.normal_w1);
+    glUniform1i(u.pitfall_no_renormalize, view.pitfalls.no_renormalize);
+    glUniform1i(u.srgb_output, srgb);
+    glUniform1i(u.debug_view, int(view.debug_view));
+    glUniform1i(u.shadow_light, shadow_light);
+    uniform_matrix(u.shadow_matrix, shadow_matrix);
+    glUniform1f(u.shadow_texel, 1.0f / float(kShadowMapSize));
+    glActiveTexture(GLenum(GL_TEXTURE0 + kUnitShadowMap));
     glBindTexture(GL_TEXTURE_2D, shadow_depth_);  // always a depth texture on the shadow sampler
     glActiveTexture(GL_TEXTURE0);
-    const glm::mat4 view_proj =
-        scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view();
+    if (last_draw_culled_) {
+        const glm::mat4 v = scene.camera.view();
+        glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));
+        glUniform2f(u.cluster_tile_size, clusters_.tile_size().x, clusters_.tile_size().y);
+        glUniform4f(u.cluster_view_z, v[0][2], v[1][2], v[2][2], v[3][2]);  // row 2 (GLM is column-major)
+        glUniform2f(u.cluster_depth, clusters_.near_plane(), clusters_.depth_scale());
+    }
 
     // --- Surfaces: opaque first, then translucent back to front (scene/draw_order.hpp) ---
     draw_order(scene, centres_, opacity_, order_);
@@ -343,31 +537,32 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         if (item.object != current_object) {
             current_object = item.object;
             const glm::mat4 world = scene.objects[item.object].transform.world();
-            prog.set("MVP", view_proj * world);
-            prog.set("world", world);
-            prog.set("worldIT", normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
+            uniform_matrix(u.MVP, view_proj * world);
+            uniform_matrix(u.world, world);
+            uniform_matrix(u.worldIT, normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
         }
         const GpuPart& part = objects_[item.object].parts[item.part];
-        prog.set("material_ambient", part.material.ambient);
-        prog.set("material_diffuse", part.material.diffuse);
-        prog.set("material_specular", part.material.specular);
-        prog.set("material_shininess", part.material.shininess);
-        prog.set("material_emission", part.material.emission);
-        prog.set("material_unlit", part.material.unlit);
-        prog.set("material_opacity", part.material.opacity);
+        uniform3(u.material_ambient, part.material.ambient);
+        uniform3(u.material_diffuse, part.material.diffuse);
+        uniform3(u.material_specular, part.material.specular);
+        glUniform1f(u.material_shininess, part.material.shininess);
+        uniform3(u.material_emission, part.material.emission);
+        glUniform1i(u.material_unlit, part.material.unlit);
+        glUniform1f(u.material_opacity, part.material.opacity);
         (srgb ? part.texture_srgb : part.texture)->bind(0);
-        (srgb ? part.diffuse_map.second : part.diffuse_map.first)->bind(2);
-        part.specular_map->bind(3);
-        (srgb ? part.emission_map.second : part.emission_map.first)->bind(4);
+        (srgb ? part.diffuse_map.second : part.diffuse_map.first)->bind(kUnitDiffuseMap);
+        part.specular_map->bind(kUnitSpecularMap);
+        (srgb ? part.emission_map.second : part.emission_map.first)->bind(kUnitEmissionMap);
         const bool normal_mapped = part.normal_map && view.normal_maps;
-        if (normal_mapped) part.normal_map->bind(5);
-        prog.set("has_normal_map", normal_mapped);
+        if (normal_mapped) part.normal_map->bind(kUnitNormalMap);
+        glUniform1i(u.has_normal_map, normal_mapped);
         part.mesh.draw();
     }
     if (blending) {
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
     }
+    glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(0);
 }
 

@@ -3,6 +3,7 @@
 // only when an object's geometry changes (scene/geometry.hpp's key).
 #pragma once
 
+#include "gpu/light_culling.hpp"
 #include "gpu/mesh_buffer.hpp"
 #include "gpu/shader_program.hpp"
 #include "gpu/texture.hpp"
@@ -22,9 +23,15 @@ struct Viewport {
     int x = 0, y = 0, width = 1, height = 1;  // GL convention: y from the bottom
 };
 
+// When the Phong pass culls lights by cluster (gpu/light_culling.hpp).
+// Auto: from kCullingMinLights lights on; with fewer the plain loop is cheaper.
+enum class LightCulling { Auto, Off, On };
+
 class Renderer {
 public:
-    static constexpr int kMaxLights = 128;  // = MAX_LIGHTS in shaders/lighting.glsl
+    static constexpr int kMaxLights = 1024;  // = MAX_LIGHTS in shaders/lighting.glsl (a texture buffer)
+    static constexpr int kMaxUniformLights = 128;  // fewer: a uniform block, read faster than a texture buffer
+    static constexpr int kCullingMinLights = 8;
 
     // Compiles every shading mode's program from `shader_dir`; throws ShaderError.
     explicit Renderer(std::string shader_dir);
@@ -50,6 +57,10 @@ public:
 
     std::size_t triangle_count() const;
 
+    void set_light_culling(LightCulling mode) { culling_ = mode; }
+    // Whether the last draw() looped over cluster lists (false: over all lights).
+    bool last_draw_culled() const { return last_draw_culled_; }
+
     // The last shadow map drawn, as a grey image (near white, far black):
     // the lab's view of what the light sees. Empty if none was drawn.
     Image shadow_map_image();
@@ -66,44 +77,83 @@ private:
         const Texture* specular_map = nullptr;
         const Texture* normal_map = nullptr;  // null: none
     };
-    void assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings);
     struct GpuObject {
         std::string key;
         std::vector<GpuPart> parts;
         std::vector<glm::vec3> centres;  // per part, object space
         std::vector<std::pair<glm::vec3, glm::vec3>> bounds;  // per part: object-space box
     };
+    void assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings);
+    // Uniform locations resolved once per program, so a frame builds no
+    // string and looks nothing up (-1: not in this program; GL ignores it).
+    struct Uniforms {
+        GLint MVP, world, worldIT, eye_world;
+        GLint light_count, ambient_light, terms, specular_model;
+        GLint pitfall_specular_without_gate, pitfall_normal_with_world, pitfall_normal_w1, pitfall_no_renormalize;
+        GLint material_ambient, material_diffuse, material_specular, material_shininess;
+        GLint material_emission, material_unlit, material_opacity, has_normal_map;
+        GLint srgb_output, debug_view, shadow_light, shadow_matrix, shadow_texel;
+        GLint cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
+        static Uniforms of(GLuint program);
+    };
     struct Programs {
-        ShaderProgram flat, gouraud, phong;
+        ShaderProgram flat, gouraud, phong, phong_clustered;  // phong_clustered: many lights, culled
+        Uniforms flat_u{}, gouraud_u{}, phong_u{}, phong_clustered_u{};
         ShaderProgram shadow_depth;  // the shadow map pass
+        GLint shadow_light_MVP = -1;
     };
 
+    // A specialised program: terms, specular model and light storage fixed
+    // at compile time (shaders/lighting.glsl), compiled on first use. If one
+    // fails to compile (a shader file broken since the last good build) the
+    // generic program above draws instead.
+    struct Variant {
+        ShaderProgram program;
+        Uniforms u{};
+    };
+    // Light storage: 0 texture buffer, 1 uniform block, 2 + n uniform block
+    // with exactly n lights (n <= kMaxFixedLightCount; the loop unrolled).
+    static constexpr int kMaxFixedLightCount = 8;
+    static constexpr int kStorages = 3 + kMaxFixedLightCount;
+    static constexpr int kVariants = 4 * 3 * 3 * kStorages;  // pass x terms x specular model x storage
+    Variant* variant(int pass, TermSet terms, SpecularModel model, int storage);
+
     Programs build_programs() const;
+    bool upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection, const Viewport& vp);
     // Both variants of a texture (linear, sRGB-decoded), loaded once.
     std::pair<const Texture*, const Texture*> textures_for(const std::string& path,
                                                            std::vector<std::string>& warnings);
-
-    std::string shader_dir_;
-    std::unique_ptr<Programs> programs_;
-    std::vector<GpuObject> objects_;
-    std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
-    GLuint lights_ubo_ = 0;
-    GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
-    bool shadow_drawn_ = false;
     // Draws the opaque parts' depth from `light` into the shadow map and
     // returns world -> shadow map coordinates. Restores framebuffer and viewport.
     glm::mat4 draw_shadow_map(const Scene& scene, const Light& light);
+
+    std::string shader_dir_;
+    std::unique_ptr<Programs> programs_;
+    std::array<std::unique_ptr<Variant>, kVariants> variants_;
+    std::array<bool, kVariants> variant_failed_{};
+    std::vector<GpuObject> objects_;
+    std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
+    GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
+    bool shadow_drawn_ = false;
     // Reused every frame for the draw order (no allocation once warm).
     std::vector<std::vector<glm::vec3>> centres_;
     std::vector<std::vector<float>> opacity_;
     std::vector<DrawItem> order_;
+    GLuint lights_ubo_ = 0;                                            // the first kMaxUniformLights lights
+    GLuint lights_buffer_ = 0, lights_texture_ = 0;                    // texture buffer, 6 RGBA32F per light
+    GLuint cluster_lists_buffer_ = 0, cluster_lists_texture_ = 0;      // RG32UI per cluster
+    GLuint cluster_lights_buffer_ = 0, cluster_lights_texture_ = 0;    // R32UI light indices
+    std::size_t cluster_lights_capacity_ = 0;                          // entries the GPU buffer holds
+    LightClusters clusters_;
+    LightCulling culling_ = LightCulling::Auto;
+    bool last_draw_culled_ = false;
     struct PackedLight {
         float position_type[4];
         float direction_enabled[4];
         float diffuse[4];
         float specular[4];
-        float attenuation[4];
-        float cone[4];
+        float attenuation[4];  // w: range, 0 = unlimited
+        float cone[4];         // spot: cos(inner), cos(outer)
     };
     std::array<PackedLight, kMaxLights> packed_{};  // reused: no allocation per frame
 };

@@ -503,7 +503,7 @@ LightAnimation read_light_animation(const json& v, const std::string& path, Warn
 Light read_light(const json& v, const std::string& path, Warnings& warnings, LightAnimation& animation) {
     const json& o = expect_object(v, path);
     warn_unknown(o, path, warnings,
-                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "inner_cone",
+                 {"type", "position", "direction", "diffuse", "specular", "attenuation", "range", "inner_cone",
                   "outer_cone", "enabled", "follow", "shadows", "animation"});
     if (auto* x = find(o, "animation")) animation = read_light_animation(*x, child(path, "animation"), warnings);
     Light l;
@@ -538,6 +538,8 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings, Lig
         fail(child(path, find(o, "outer_cone") ? "outer_cone" : "inner_cone"),
              "expected inner_cone < outer_cone, got " + float_text(l.inner_cone_degrees) + " and " +
                  float_text(l.outer_cone_degrees));
+    // A finite range lets the renderer cull the light (lighting.hpp's range_window).
+    if (auto* x = find(o, "range")) l.range = read_positive(*x, child(path, "range"));
     if (auto* x = find(o, "enabled")) l.enabled = read_bool(*x, child(path, "enabled"));
     if (auto* x = find(o, "follow")) l.follow = read_string(*x, child(path, "follow"));
     if (auto* x = find(o, "shadows")) {
@@ -756,6 +758,7 @@ ordered_json light_json(const Light& l, const LightAnimation* animation) {
     j["attenuation"] = vec(l.attenuation);
     j["inner_cone"] = number(l.inner_cone_degrees);
     j["outer_cone"] = number(l.outer_cone_degrees);
+    if (l.range > 0.0f) j["range"] = number(l.range);  // absent: unlimited
     j["enabled"] = l.enabled;
     if (!l.follow.empty()) j["follow"] = l.follow;
     if (l.cast_shadows) j["shadows"] = true;

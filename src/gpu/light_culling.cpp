@@ -1,0 +1,174 @@
+// Clustered light culling (see light_culling.hpp).
+#include "gpu/light_culling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightlab {
+
+namespace {
+
+// Bounds are widened by these margins so float rounding on either side
+// (here or in the shader) can only add a light to a cluster, never drop one.
+constexpr float kRangeMargin = 1.0e-4f;   // relative, on the range
+constexpr float kPixelMargin = 0.5f;      // pixels, on the projected bounds
+constexpr float kSliceMargin = 1.0e-3f;   // slices, on the depth bounds
+
+int clamp_int(int v, int lo, int hi) { return std::max(lo, std::min(v, hi)); }
+
+}  // namespace
+
+LightClusters::LightClusters(int max_lights, std::size_t max_indices)
+    : max_lights_(max_lights), max_indices_(max_indices) {
+    boxes_.resize(std::size_t(max_lights));
+    spheres_.resize(std::size_t(max_lights));
+    slice_depth_.resize(kSlices + 1);
+    lists_.resize(2 * std::size_t(kClusters));
+    cursor_.resize(std::size_t(kClusters));
+}
+
+float LightClusters::slice_of(float depth) const { return std::log(depth / near_) * depth_scale_; }
+
+ClusterCoord LightClusters::cluster_of(const glm::vec2& pixel, float depth) const {
+    // Mirrors cluster_list() in shaders/light_clusters.glsl.
+    ClusterCoord c;
+    c.tile_x = clamp_int(int(std::floor(pixel.x / tile_size_.x)), 0, kTilesX - 1);
+    c.tile_y = clamp_int(int(std::floor(pixel.y / tile_size_.y)), 0, kTilesY - 1);
+    c.slice = clamp_int(int(std::floor(slice_of(std::max(depth, near_)))), 0, kSlices - 1);
+    return c;
+}
+
+LightClusters::Box LightClusters::box_of(const Light& light, const ClusterView& view) const {
+    const Box none{0, -1, 0, -1, 0, -1};
+    const Box all{0, kTilesX - 1, 0, kTilesY - 1, 0, kSlices - 1};
+    if (!light.enabled) return none;
+    if (light.type == LightType::Directional || !(light.range > 0.0f)) return all;  // unlimited
+
+    // --- Depth: the sphere's nearest and farthest view depth ---
+    const float r = light.range * (1.0f + kRangeMargin);
+    const glm::vec3 c = glm::vec3(view.view * glm::vec4(light.position, 1.0f));
+    const float depth = -c.z;
+    const float zmin = depth - r, zmax = depth + r;
+    if (zmax <= 0.0f || zmin > view.far_plane * (1.0f + kSliceMargin)) return none;  // behind or beyond far
+    Box b;
+    b.z0 = clamp_int(int(std::floor(slice_of(std::max(zmin, near_)) - kSliceMargin)), 0, kSlices - 1);
+    b.z1 = clamp_int(int(std::floor(slice_of(std::max(zmax, near_)) + kSliceMargin)), 0, kSlices - 1);
+
+    // --- Screen: project the corners of the sphere's view-space box ---
+    // Valid while the whole box is in front of the eye (w > 0); a sphere
+    // reaching the eye's plane may cover any pixel.
+    if (zmin <= 1.0e-3f * near_) {
+        b.x0 = 0, b.x1 = kTilesX - 1, b.y0 = 0, b.y1 = kTilesY - 1;
+        return b;
+    }
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (int k = 0; k < 8; ++k) {
+        glm::vec4 corner(c.x + ((k & 1) ? r : -r), c.y + ((k & 2) ? r : -r), c.z + ((k & 4) ? r : -r), 1.0f);
+        glm::vec4 clip = view.projection * corner;
+        glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        glm::vec2 px = (ndc * 0.5f + 0.5f) * glm::vec2(float(view.width), float(view.height));
+        lo = glm::min(lo, px);
+        hi = glm::max(hi, px);
+    }
+    lo -= kPixelMargin;
+    hi += kPixelMargin;
+    if (hi.x < 0.0f || hi.y < 0.0f || lo.x > float(view.width) || lo.y > float(view.height)) return none;
+    b.x0 = clamp_int(int(std::floor(lo.x / tile_size_.x)), 0, kTilesX - 1);
+    b.x1 = clamp_int(int(std::floor(hi.x / tile_size_.x)), 0, kTilesX - 1);
+    b.y0 = clamp_int(int(std::floor(lo.y / tile_size_.y)), 0, kTilesY - 1);
+    b.y1 = clamp_int(int(std::floor(hi.y / tile_size_.y)), 0, kTilesY - 1);
+    return b;
+}
+
+bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
+    const glm::vec4& s = spheres_[i];
+    if (!(s.w > 0.0f)) return true;  // unlimited
+    // The cluster's corners: tile edges in NDC at the slice's two depths.
+    // Widened a little: float rounding here and in the shader's log().
+    const float d0 = slice_depth_[std::size_t(z)] * (1.0f - 1.0e-3f), d1 = slice_depth_[std::size_t(z) + 1] * (1.0f + 1.0e-3f);
+    const float nx0 = 2.0f * x / kTilesX - 1.0f, nx1 = 2.0f * (x + 1) / kTilesX - 1.0f;
+    const float ny0 = 2.0f * y / kTilesY - 1.0f, ny1 = 2.0f * (y + 1) / kTilesY - 1.0f;
+    const float ax = ndc_to_view_.x, ay = ndc_to_view_.y;
+    glm::vec3 lo(std::min({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
+                 std::min({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d1);
+    glm::vec3 hi(std::max({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
+                 std::max({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d0);
+    const float slack = 1.0e-4f * d1;  // float rounding of the fragment's own position
+    const glm::vec3 c(s);
+    const glm::vec3 nearest = glm::clamp(c, lo - slack, hi + slack);
+    const glm::vec3 d = c - nearest;
+    if (glm::dot(d, d) > s.w * s.w) return false;
+    // The box of a long cell is much larger than the cell: also the four
+    // side planes through the eye. A sphere meeting the cell has its centre
+    // at most r outside each of them (a point of the cell is inside all).
+    const float r = s.w + slack;
+    auto outside = [&](float nx, float nz) { return (nx * c.x + nz * c.z) / std::sqrt(nx * nx + nz * nz) < -r; };
+    auto outside_y = [&](float ny, float nz) { return (ny * c.y + nz * c.z) / std::sqrt(ny * ny + nz * nz) < -r; };
+    if (outside(1.0f, nx0 * ax) || outside(-1.0f, -nx1 * ax)) return false;   // x >= nx0 ax depth, x <= nx1 ax depth
+    if (outside_y(1.0f, ny0 * ay) || outside_y(-1.0f, -ny1 * ay)) return false;
+    return true;
+}
+
+bool LightClusters::build(std::span<const Light> lights, const ClusterView& view) {
+    tile_size_ = {float(view.width) / kTilesX, float(view.height) / kTilesY};
+    near_ = view.near_plane;
+    depth_scale_ = float(kSlices) / std::log(view.far_plane / view.near_plane);
+    const std::size_t n = std::min(lights.size(), std::size_t(max_lights_));
+    // Slice boundaries; the first slice also takes what lies before near,
+    // the last what lies beyond far (the shader clamps the slice).
+    for (int z = 0; z <= kSlices; ++z) slice_depth_[std::size_t(z)] = near_ * std::exp(float(z) / depth_scale_);
+    slice_depth_[0] = 0.0f;
+    slice_depth_[kSlices] = 1.0e30f;
+    ndc_to_view_ = {1.0f / view.projection[0][0], 1.0f / view.projection[1][1]};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Light& l = lights[i];
+        const bool limited = l.type == LightType::Point && l.range > 0.0f;
+        spheres_[i] = glm::vec4(glm::vec3(view.view * glm::vec4(l.position, 1.0f)),
+                                limited ? l.range * (1.0f + kRangeMargin) : 0.0f);
+    }
+
+    // --- Pass 1: each light's cluster box, and the count per cluster ---
+    std::fill(cursor_.begin(), cursor_.end(), 0u);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        Box& b = boxes_[i];
+        b = box_of(lights[i], view);
+        if (b.x0 > b.x1 || b.y0 > b.y1 || b.z0 > b.z1) continue;
+        for (int z = b.z0; z <= b.z1; ++z)
+            for (int y = b.y0; y <= b.y1; ++y)
+                for (int x = b.x0; x <= b.x1; ++x)
+                    if (touches(i, x, y, z)) {
+                        ++cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)];
+                        ++total;
+                    }
+        if (total > max_indices_) {
+            index_count_ = 0;
+            return false;
+        }
+    }
+
+    // --- Offsets: prefix sums ---
+    std::uint32_t offset = 0;
+    for (int k = 0; k < kClusters; ++k) {
+        lists_[2 * k] = offset;
+        lists_[2 * k + 1] = cursor_[k];
+        offset += cursor_[k];
+        cursor_[k] = lists_[2 * k];
+    }
+    index_count_ = offset;
+    if (indices_.size() < index_count_) indices_.resize(index_count_);  // grows only
+
+    // --- Pass 2: fill, lights in scene order so each list is ascending ---
+    for (std::size_t i = 0; i < n; ++i) {
+        const Box& b = boxes_[i];
+        if (b.x0 > b.x1 || b.y0 > b.y1 || b.z0 > b.z1) continue;
+        for (int z = b.z0; z <= b.z1; ++z)
+            for (int y = b.y0; y <= b.y1; ++y)
+                for (int x = b.x0; x <= b.x1; ++x)
+                    if (touches(i, x, y, z))
+                        indices_[cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)]++] = std::uint32_t(i);
+    }
+    return true;
+}
+
+}  // namespace lightlab
