@@ -155,6 +155,15 @@ glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
     glm::vec3 centre = (lo + hi) * 0.5f;
     float radius = glm::length(hi - lo) * 0.5f;
     const glm::mat4 light_vp = shadow_view_projection(light, centre, radius);
+    bool same = shadow_valid_ && light_vp == shadow_light_vp_ && shadow_worlds_.size() == objects_.size();
+    for (std::size_t i = 0; same && i < objects_.size() && i < scene.objects.size(); ++i)
+        same = shadow_worlds_[i] == scene.objects[i].transform.world();
+    if (same) return shadow_texture_matrix(light_vp);
+    shadow_light_vp_ = light_vp;
+    shadow_worlds_.resize(objects_.size());
+    for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i)
+        shadow_worlds_[i] = scene.objects[i].transform.world();
+    shadow_valid_ = true;
 
     GLint previous_fbo = 0, previous_viewport[4];
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
@@ -317,6 +326,7 @@ std::pair<const Texture*, const Texture*> Renderer::textures_for(const std::stri
 
 std::vector<std::string> Renderer::sync(const Scene& scene) {
     std::vector<std::string> warnings;
+    shadow_valid_ = false;  // geometry or materials (opacity) may have changed
     // Build all changed geometry on the CPU first: a failure leaves us as we were.
     std::vector<std::string> keys(scene.objects.size());
     std::vector<std::unique_ptr<ObjectGeometry>> fresh(scene.objects.size());

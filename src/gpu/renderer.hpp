@@ -135,6 +135,12 @@ private:
     std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
     bool shadow_drawn_ = false;
+    // What the shadow map was last drawn for: redrawn only when the light's
+    // matrix or an object's world matrix changes, or after sync() (the grid's
+    // nine views and still scenes draw it once).
+    glm::mat4 shadow_light_vp_{0.0f};
+    std::vector<glm::mat4> shadow_worlds_;
+    bool shadow_valid_ = false;
     // Reused every frame for the draw order (no allocation once warm).
     std::vector<std::vector<glm::vec3>> centres_;
     std::vector<std::vector<float>> opacity_;
