@@ -49,6 +49,13 @@ int run_headless(const RunConfig& cfg) {
     Image image = cfg.command == Command::Grid
                       ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed
                       : render_view(renderer, scene, view, cfg.width, cfg.height, cfg.msaa);
+    if (!cfg.shadow_map_path.empty()) {
+        Image map = renderer.shadow_map_image();
+        if (map.empty())
+            throw SceneError(cfg.scene_path.empty() ? default_scene_path() + ": no light casts shadows (\"shadows\": true)"
+                                                    : cfg.scene_path + ": no light casts shadows (\"shadows\": true)");
+        write_png(map, cfg.shadow_map_path);
+    }
     write_png(image, cfg.out_path);
     std::printf("%s\n", cfg.out_path.c_str());
     return 0;
@@ -111,6 +118,8 @@ int run_cli(int argc, char** argv) {
     render->add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")
         ->check(CLI::ExistingFile);
     render->add_option("--out", cfg.out_path, "Output PNG")->required();
+    render->add_option("--shadow-map", cfg.shadow_map_path,
+                       "Also write the shadow map as seen from the light (near white, far black) to this PNG");
     render->add_option("--size", size_text, "Image size WxH (default 800x600)")->check(size_validator());
     add_enum(render, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
     add_enum(render, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");

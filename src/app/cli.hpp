@@ -29,6 +29,7 @@ struct RunConfig {
     Command command = Command::Window;
     std::string scene_path;  // empty: the default scene
     std::string out_path;
+    std::string shadow_map_path;  // render: also write the view of the shadow map
     int width = 800, height = 600;            // render
     int cell_width = 320, cell_height = 240;  // grid
     int msaa = 4;                             // 0: one sample per pixel

@@ -117,6 +117,7 @@ struct Scene {
     SpecularModel specular_model = SpecularModel::Phong;
     Gamma gamma = Gamma::Linear;
     bool shadows = true;  // lights with cast_shadows cast them (a switch for comparing)
+    bool normal_maps = true;  // materials' normal maps apply (a switch for comparing)
 
     // Folder relative paths (textures, meshes) are resolved against: the
     // scene file's own folder; empty means the current directory.
@@ -139,7 +140,7 @@ struct ViewSettings {
     bool normal_maps = true;  // off: the same surfaces without their normal maps, to compare
 
     static ViewSettings from_scene(const Scene& s) {
-        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma, s.shadows};
+        return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma, s.shadows, s.normal_maps};
     }
 };
 

@@ -678,7 +678,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
     if (!root.is_object()) fail("", "expected an object at the top level, got " + got(root));
     warn_unknown(root, "", warnings,
                  {"camera", "background", "ambient", "lights", "objects", "shading", "terms",
-                  "specular_model", "gamma", "shadows"});
+                  "specular_model", "gamma", "shadows", "normal_maps"});
     Scene scene;
     if (auto* x = find(root, "camera")) scene.camera = read_camera(*x, "camera", warnings);
     if (auto* x = find(root, "background")) scene.background = read_colour(*x, "background");
@@ -702,6 +702,7 @@ Scene read_scene(const json& root, Warnings& warnings) {
         scene.specular_model = read_choice(*x, "specular_model", specular_names);
     if (auto* x = find(root, "gamma")) scene.gamma = read_choice(*x, "gamma", gamma_names);
     if (auto* x = find(root, "shadows")) scene.shadows = read_bool(*x, "shadows");
+    if (auto* x = find(root, "normal_maps")) scene.normal_maps = read_bool(*x, "normal_maps");
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const std::string& name = scene.lights[i].follow;
         if (name.empty()) continue;
@@ -897,6 +898,7 @@ std::string scene_to_json(const Scene& scene) {
     j["specular_model"] = to_string(scene.specular_model);
     j["gamma"] = to_string(scene.gamma);
     j["shadows"] = scene.shadows;
+    j["normal_maps"] = scene.normal_maps;
     return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 

@@ -106,6 +106,8 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     radio_row(model_labels, models, scene.specular_model);
     ImGui::Checkbox("Shadows###shadows", &scene.shadows);
     ImGui::SameLine();
+    ImGui::Checkbox("Normal maps###normal_maps", &scene.normal_maps);
+    ImGui::SameLine();
     bool srgb = scene.gamma == Gamma::Srgb;
     if (ImGui::Checkbox("sRGB output (gamma)", &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
     help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
@@ -229,6 +231,46 @@ void material_section(Object& o, int index, PanelState& st) {
     }
     help_marker("A path relative to the scene file's folder; Enter applies. A file that cannot be read shows as a "
                 "magenta checker.");
+
+    // Lighting maps (Phong shading): Enter applies, an empty path removes the map.
+    MaterialMaps& maps = o.material.maps;
+    for (auto [label, value] : {std::pair{"Diffuse map###diffuse_map", &maps.diffuse},
+                                {"Specular map###specular_map", &maps.specular},
+                                {"Emission map###emission_map", &maps.emission},
+                                {"Normal map###normal_map", &maps.normal}}) {
+        std::string v = *value;
+        if (ImGui::InputText(label, &v, ImGuiInputTextFlags_EnterReturnsTrue)) *value = v;
+    }
+    help_marker("Images that vary Kd, Ks and the emission over the surface, and a tangent-space normal map; "
+                "per fragment, so in Phong shading (docs/beyond-the-sheet.md).");
+}
+
+// Attenuation presets: LearnOpenGL's table of constant, linear and quadratic
+// terms for lights that reach about a given distance (from Ogre3D's wiki).
+struct AttenuationPreset {
+    const char* name;
+    glm::vec3 k;
+};
+constexpr AttenuationPreset kAttenuationPresets[] = {
+    {"none (1, 0, 0)", {1.0f, 0.0f, 0.0f}},      {"distance 7", {1.0f, 0.7f, 1.8f}},
+    {"distance 13", {1.0f, 0.35f, 0.44f}},       {"distance 20", {1.0f, 0.22f, 0.20f}},
+    {"distance 32", {1.0f, 0.14f, 0.07f}},       {"distance 50", {1.0f, 0.09f, 0.032f}},
+    {"distance 100", {1.0f, 0.045f, 0.0075f}},   {"distance 200", {1.0f, 0.022f, 0.0019f}},
+    {"distance 600", {1.0f, 0.007f, 0.0002f}},   {"distance 3250", {1.0f, 0.0014f, 0.000007f}},
+};
+
+void attenuation_plot(const Light& l) {
+    // The factor over distance, as the shaders apply it (range window and all).
+    float far = l.range > 0.0f ? l.range * 1.2f : 20.0f;
+    float values[64];
+    for (int i = 0; i < 64; ++i) {
+        float d = far * float(i) / 63.0f;
+        const glm::vec3& k = l.attenuation;
+        values[i] = range_window(d, l.range) / (k.x + k.y * d + k.z * d * d);
+    }
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", far);
+    ImGui::PlotLines("##attenuation_plot", values, 64, 0, overlay, 0.0f, 1.0f, ImVec2(-1, 60));
 }
 
 void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
@@ -356,6 +398,14 @@ void lights_section(Scene& scene, PanelState& st) {
         l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
         if (l.attenuation == glm::vec3(0.0f)) l.attenuation.x = 1.0f;  // 1/0 is no light
         help_marker("1 / (c + l d + q d^2), d the distance to the light");
+        if (ImGui::BeginCombo("Preset###att_preset", "choose...")) {
+            for (const AttenuationPreset& p : kAttenuationPresets)
+                if (ImGui::Selectable(p.name)) l.attenuation = p.k;
+            ImGui::EndCombo();
+        }
+        ImGui::DragFloat("Range (0 = unlimited)###range", &l.range, 0.05f, 0.0f, 10000.0f, "%.2f");
+        l.range = std::max(l.range, 0.0f);
+        attenuation_plot(l);
     }
     ImGui::Checkbox(L(StringId::LightAnimate, "animate").c_str(), &a.enabled);
     if (a.enabled) {

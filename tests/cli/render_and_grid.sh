@@ -54,4 +54,10 @@ cp "$OUT/r.png" "$OUT/keep.png"; before=$(md5sum < "$OUT/keep.png")
 "$BIN" render --scene "$OUT/bad.json" --out "$OUT/keep.png" 2>/dev/null
 [[ $(md5sum < "$OUT/keep.png") == "$before" ]] || fail "failed render changed an existing output"
 
+# The shadow map view of the default scene (its directional light casts shadows).
+"$BIN" render --out "$OUT/s.png" --size 64x48 --shadow-map "$OUT/shadowmap.png" >/dev/null || fail "render --shadow-map"
+[[ $(png_size "$OUT/shadowmap.png") == 512x512 ]] || fail "shadow map view is 512x512"
+printf '{"objects": [{"shape": "sphere"}]}' > "$OUT/noshadow.json"
+expect_exit 2 'no light casts shadows' "$BIN" render --scene "$OUT/noshadow.json" --out "$OUT/x.png" --shadow-map "$OUT/y.png"
+
 finish

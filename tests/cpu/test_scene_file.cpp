@@ -148,6 +148,7 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.ambient, b.ambient);
     EXPECT_EQ(a.gamma, b.gamma);
     EXPECT_EQ(a.shadows, b.shadows);
+    EXPECT_EQ(a.normal_maps, b.normal_maps);
     EXPECT_EQ(a.specular_model, b.specular_model);
     ASSERT_EQ(a.lights.size(), b.lights.size());
     for (std::size_t i = 0; i < a.lights.size(); ++i) {
@@ -488,8 +489,8 @@ TEST(SceneFileRoundTrip, EveryKeyIsWrittenWithTwoSpaceIndent) {
         return k;
     };
     using V = std::vector<std::string>;
-    EXPECT_EQ(keys(j), (V{"ambient", "background", "camera", "gamma", "lights", "objects", "shading",
-                          "shadows", "specular_model", "terms"}));
+    EXPECT_EQ(keys(j), (V{"ambient", "background", "camera", "gamma", "lights", "normal_maps", "objects",
+                          "shading", "shadows", "specular_model", "terms"}));
     EXPECT_EQ(keys(j["camera"]), (V{"eye", "far", "fov_y", "near", "target", "up"}));
     EXPECT_EQ(keys(j["lights"][0]),
               (V{"attenuation", "diffuse", "direction", "enabled", "inner_cone", "outer_cone", "position",
