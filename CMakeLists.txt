@@ -43,6 +43,7 @@ add_library(lightlab_core STATIC
   src/scene/scene_file.cpp
   src/scene/geometry.cpp
   src/scene/model_loader.cpp
+  src/scene/mesh_repair.cpp
   src/scene/image.cpp
   src/reference/rasterizer.cpp
 )
@@ -67,6 +68,7 @@ add_library(lightlab_app STATIC
   src/app/render_job.cpp
   src/app/label_text.cpp
   src/app/cli.cpp
+  src/app/load_progress.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

@@ -2,6 +2,7 @@
 #include "app/cli.hpp"
 
 #include "app/data_dir.hpp"
+#include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
@@ -11,6 +12,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -40,12 +43,19 @@ Scene load_scene(const RunConfig& cfg) {
 int run_headless(const RunConfig& cfg) {
     Scene scene = load_scene(cfg);
     HeadlessContext context;
+    // LIGHTLAB_GL_DEBUG=fatal (set by the tests): any GL error fails the run.
+    const char* gl_debug = std::getenv("LIGHTLAB_GL_DEBUG");
+    const bool gl_fatal = gl_debug && std::string(gl_debug) == "fatal";
+    if (gl_fatal) install_gl_debug_output(true);
     Renderer renderer(shader_dir());
-    for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    StderrLoadProgress progress;
+    for (const std::string& w : renderer.sync(scene, std::ref(progress)))
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
     ViewSettings view = ViewSettings::from_scene(scene);
     Image image = cfg.command == Command::Grid
                       ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed
                       : render_view(renderer, scene, view, cfg.width, cfg.height, cfg.msaa);
+    if (gl_fatal) check_gl_errors();  // before anything is written
     write_png(image, cfg.out_path);
     std::printf("%s\n", cfg.out_path.c_str());
     return 0;

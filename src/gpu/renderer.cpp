@@ -83,10 +83,16 @@ const Texture* Renderer::texture_for(const std::string& path, std::vector<std::s
         warnings.push_back(std::string(e.what()) + " (showing a checker instead)");
         img = checker_image();
     }
+    const int limit = Texture::max_side();
+    if (img.width > limit || img.height > limit) {
+        warnings.push_back(path + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                           " is larger than this GPU's limit of " + std::to_string(limit) + " (scaled down)");
+        img = resize_to_fit(img, limit);
+    }
     return &textures_.emplace(path, Texture(img)).first->second;
 }
 
-std::vector<std::string> Renderer::sync(const Scene& scene) {
+std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgress& progress) {
     std::vector<std::string> warnings;
     // Build all changed geometry on the CPU first: a failure leaves us as we were.
     std::vector<std::string> keys(scene.objects.size());
@@ -94,12 +100,13 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         keys[i] = geometry_key(scene, scene.objects[i]);
         bool same = i < objects_.size() && objects_[i].key == keys[i];
-        if (!same) fresh[i] = std::make_unique<ObjectGeometry>(build_geometry(scene, scene.objects[i]));
+        if (!same) fresh[i] = std::make_unique<ObjectGeometry>(build_geometry(scene, scene.objects[i], progress));
     }
     objects_.resize(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         GpuObject& o = objects_[i];
         if (fresh[i]) {
+            warnings.insert(warnings.end(), fresh[i]->warnings.begin(), fresh[i]->warnings.end());
             o.key = keys[i];
             o.parts.clear();
             for (Part& part : fresh[i]->parts) {
@@ -116,6 +123,13 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
                 gp.texture = texture_for(scene.resolve(scene.objects[i].material.texture), warnings);
             }
         }
+    }
+    // Free textures nothing draws with any more (the white one stays).
+    for (auto it = textures_.begin(); it != textures_.end();) {
+        bool used = it->first.empty();
+        for (const GpuObject& o : objects_)
+            for (const GpuPart& p : o.parts) used = used || p.texture == &it->second;
+        it = used ? std::next(it) : textures_.erase(it);
     }
     return warnings;
 }

@@ -32,8 +32,11 @@ public:
     // Bring the GPU copies up to date with the scene. Builds everything new
     // before replacing anything, so on an error (GeometryError, naming the
     // file) the previous state is intact. Returns warnings, one line each
-    // (a texture that cannot be read is shown as a checker).
-    std::vector<std::string> sync(const Scene& scene);
+    // (a texture that cannot be read is shown as a checker, one larger than
+    // the GPU allows is scaled down; a model's clean-up is reported).
+    // `progress` hears about model files while they load. Textures no object
+    // uses any more are freed.
+    std::vector<std::string> sync(const Scene& scene, const GeometryProgress& progress = {});
 
     // Clear the viewport to the background and draw the scene into the
     // bound framebuffer. sync() must have seen this scene's objects.

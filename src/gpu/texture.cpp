@@ -39,6 +39,12 @@ Texture& Texture::operator=(Texture&& o) noexcept {
     return *this;
 }
 
+int Texture::max_side() {
+    GLint side = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &side);
+    return side > 0 ? side : 1024;  // the minimum GL 3.3 guarantees
+}
+
 void Texture::bind(GLuint unit) const {
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D, id_);

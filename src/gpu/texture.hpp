@@ -18,6 +18,9 @@ public:
     Texture& operator=(const Texture&) = delete;
 
     void bind(GLuint unit) const;
+    // GL_MAX_TEXTURE_SIZE of the current context: larger images must be
+    // scaled down first (scene/image.hpp's resize_to_fit).
+    static int max_side();
     GLuint id() const { return id_; }
 
 private:

@@ -8,11 +8,14 @@
 
 namespace lightlab {
 
-ObjectGeometry build_geometry(const Scene& scene, const Object& object) {
+ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress) {
     const ShapeParams& p = object.params;
     ObjectGeometry g;
     if (object.shape == ShapeKind::Mesh) {
-        g = load_model(scene.resolve(p.mesh));
+        ModelOptions options;
+        options.fit_unit_box = p.fit;
+        options.progress = progress;
+        g = load_model(scene.resolve(p.mesh), options);
         if (object.has_material)
             for (Part& part : g.parts) {
                 part.material = object.material.lighting;
@@ -49,7 +52,7 @@ std::string geometry_key(const Scene& scene, const Object& object) {
         case ShapeKind::Torus: k << p.major_radius << ',' << p.minor_radius << ',' << p.slices << ',' << p.stacks; break;
         case ShapeKind::Cube: k << p.size; break;
         case ShapeKind::Teapot: k << p.size << ',' << p.tessellation; break;
-        case ShapeKind::Mesh: k << scene.resolve(p.mesh); break;
+        case ShapeKind::Mesh: k << (p.fit ? "fit," : "") << scene.resolve(p.mesh); break;
     }
     return k.str();
 }

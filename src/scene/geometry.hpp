@@ -6,6 +6,7 @@
 #include "scene/mesh.hpp"
 #include "scene/scene.hpp"
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,14 +26,19 @@ struct Part {
 
 struct ObjectGeometry {
     std::vector<Part> parts;
+    std::vector<std::string> warnings;  // one line each, naming the file (model clean-up)
 };
 
+// Progress of a model file's loading (scene/model_loader.hpp): fraction 0..1.
+using GeometryProgress = std::function<void(const std::string& path, float fraction)>;
+
 // Build an object's meshes. A material given in the scene overrides a
-// model file's. Throws GeometryError naming the file and the problem.
-ObjectGeometry build_geometry(const Scene& scene, const Object& object);
+// model file's. Throws GeometryError naming the file and the problem (and
+// nothing else). `progress`, when set, hears about model files as they load.
+ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress = {});
 
 // A key that changes whenever build_geometry's result would: the shape and
-// its parameters, the model path. Renderers cache meshes by it.
+// its parameters, the model path and its fit option. Renderers cache meshes by it.
 std::string geometry_key(const Scene& scene, const Object& object);
 
 }  // namespace lightlab

@@ -2,8 +2,10 @@
 #include "scene/image.hpp"
 
 #include <stb_image.h>
+#include <stb_image_resize.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -16,19 +18,24 @@ namespace lightlab {
 
 Image load_image(const std::string& path) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw ImageError(path + ": cannot open: No such file or directory");
-    if (std::filesystem::is_directory(path, ec)) throw ImageError(path + ": is a directory");
+    std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(st)) throw ImageError(path + ": cannot open: No such file or directory");
+    if (std::filesystem::is_directory(st)) throw ImageError(path + ": is a directory, not an image");
+    if (!std::filesystem::is_regular_file(st)) throw ImageError(path + ": not a regular file");
+    if (std::filesystem::file_size(path, ec) == 0 && !ec) throw ImageError(path + ": empty file");
     int w = 0, h = 0, n = 0;
     // Check the header first so an enormous image is refused before it is decoded.
     if (!stbi_info(path.c_str(), &w, &h, &n)) {
         const char* why = stbi_failure_reason();
         throw ImageError(path + ": not a readable image (" + (why ? why : "unknown format") + ")");
     }
-    if (w > kMaxImageSide || h > kMaxImageSide)
+    if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
         throw ImageError(path + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
-                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side");
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +
+                         std::to_string(kMaxImagePixels >> 20) + " Mpx");
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data) {
+    if (!data || w <= 0 || h <= 0) {
+        stbi_image_free(data);
         const char* why = stbi_failure_reason();
         throw ImageError(path + ": cannot decode image (" + (why ? why : "unknown") + ")");
     }
@@ -57,6 +64,19 @@ void write_png(const Image& image, const std::string& path) {
         std::filesystem::remove(tmp, ec);
         throw ImageError(path + ": cannot write: " + ec.message());
     }
+}
+
+Image resize_to_fit(const Image& image, int max_side) {
+    if (image.empty() || max_side < 1 || (image.width <= max_side && image.height <= max_side)) return image;
+    double s = double(max_side) / std::max(image.width, image.height);
+    int w = std::clamp(int(std::lround(image.width * s)), 1, max_side);
+    int h = std::clamp(int(std::lround(image.height * s)), 1, max_side);
+    Image out(w, h, image.channels);
+    if (!stbir_resize_uint8(image.pixels.data(), image.width, image.height, 0, out.pixels.data(), w, h, 0,
+                            image.channels))
+        throw ImageError("cannot scale a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                         " image");
+    return out;
 }
 
 Image checker_image(int size, int squares) {

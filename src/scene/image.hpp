@@ -30,17 +30,23 @@ struct Image {
     const std::uint8_t* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * channels]; }
 };
 
-// Largest texture side we accept from a file; bigger images are refused
-// with a message (documented in docs/scene-format.md).
+// Largest texture we accept from a file; bigger images are refused with a
+// message before they are decoded (documented in docs/files.md).
 constexpr int kMaxImageSide = 16384;
+constexpr long long kMaxImagePixels = 64ll << 20;  // 64 Mpx = 256 MiB as RGBA
 
-// Load any format stb_image reads, converted to RGBA. Throws ImageError
-// "<path>: <reason>".
+// Load any format stb_image reads (PNG, JPEG, TGA, BMP, ...; grey, grey +
+// alpha, RGB, RGBA; any size), converted to RGBA. Throws ImageError
+// "<path>: <reason>" and nothing else.
 Image load_image(const std::string& path);
 
 // Write a PNG atomically: into a temporary file beside `path`, then rename,
 // so a reader never sees a half-written file. Throws ImageError.
 void write_png(const Image& image, const std::string& path);
+
+// Scale down (box-filtered, stb_image_resize) so neither side exceeds
+// `max_side`, keeping the aspect ratio; an image that fits is returned as is.
+Image resize_to_fit(const Image& image, int max_side);
 
 // A two-colour checkerboard (magenta/black), the visible fallback for a
 // texture that cannot be loaded.

@@ -1,12 +1,19 @@
-// Model loading through assimp.
+// Model loading through assimp, then our own clean-up (scene/mesh_repair.hpp).
 #include "scene/model_loader.hpp"
 
+#include "scene/mesh_repair.hpp"
+
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <new>
 #include <system_error>
 
 namespace lightlab {
@@ -15,65 +22,261 @@ namespace {
 
 glm::vec3 color_of(const aiMaterial* m, const char* key, unsigned type, unsigned idx, glm::vec3 fallback) {
     aiColor3D c;
-    if (m->Get(key, type, idx, c) == AI_SUCCESS) return {c.r, c.g, c.b};
-    return fallback;
+    if (m->Get(key, type, idx, c) != AI_SUCCESS) return fallback;
+    glm::vec3 v(c.r, c.g, c.b);
+    // Colours are reflectances: a file's NaN or 1e30 must not reach the shader.
+    for (int i = 0; i < 3; ++i) v[i] = std::isfinite(v[i]) ? std::clamp(v[i], 0.0f, 1.0f) : fallback[i];
+    return v;
 }
 
-}  // namespace
+// assimp's messages may span lines; ours are one line.
+std::string one_line(std::string s) {
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    std::replace(s.begin(), s.end(), '\r', ' ');
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? "unknown error" : s;
+}
 
-ObjectGeometry load_model(const std::string& path) {
+// Forwards assimp's progress (reading, then post-processing) as 0..0.9; our
+// clean-up takes the rest.
+class ProgressForwarder : public Assimp::ProgressHandler {
+public:
+    ProgressForwarder(const LoadProgress& progress, const std::string& path) : progress_(progress), path_(path) {}
+    bool Update(float percentage) override {
+        if (progress_ && percentage >= 0.0f) {
+            float f = 0.9f * std::min(percentage, 1.0f);
+            if (f > last_) {
+                last_ = f;
+                progress_(path_, f);
+            }
+        }
+        return true;  // never cancel
+    }
+
+private:
+    const LoadProgress& progress_;
+    std::string path_;
+    float last_ = -1.0f;
+};
+
+void check_file(const std::string& path) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw GeometryError(path + ": cannot open: No such file or directory");
-    if (std::filesystem::is_directory(path, ec)) throw GeometryError(path + ": is a directory");
+    fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) throw GeometryError(path + ": cannot open: No such file or directory");
+    if (fs::is_directory(st)) throw GeometryError(path + ": is a directory, not a model file");
+    if (!fs::is_regular_file(st)) throw GeometryError(path + ": not a regular file");
+    std::uintmax_t bytes = fs::file_size(path, ec);
+    if (ec) throw GeometryError(path + ": cannot read: " + ec.message());
+    if (bytes == 0) throw GeometryError(path + ": empty file");
+    if (bytes > kMaxModelFileBytes)
+        throw GeometryError(path + ": file is " + std::to_string(bytes >> 20) + " MiB, larger than the limit of " +
+                            std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw GeometryError(path + ": cannot open: permission denied or unreadable");
+}
 
+// Formats whose header declares counts: refuse a header that asks for more
+// than the limits, or for more elements than the file could hold, before
+// assimp reserves memory for them (a 200-byte PLY may claim 2e9 vertices).
+void check_declared_counts(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    if (head.rfind("ply", 0) != 0) return;
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    std::size_t end = head.find("end_header");
+    if (end == std::string::npos) return;  // assimp reports the broken header
+    const bool ascii = head.find("format ascii") < end;
+    std::size_t pos = 0;
+    unsigned long long total = 0;
+    while ((pos = head.find("element ", pos)) != std::string::npos && pos < end) {
+        std::size_t eol = head.find_first_of("\r\n", pos);
+        std::string line = head.substr(pos, eol - pos);
+        pos = eol;
+        std::size_t sp = line.find_last_of(' ');
+        if (sp == std::string::npos) continue;
+        std::string name = line.substr(8, sp - 8), count = line.substr(sp + 1);
+        if (count.empty() || count.size() > 19 || count.find_first_not_of("0123456789") != std::string::npos) continue;
+        unsigned long long n = std::stoull(count);
+        const std::size_t limit = name == "face" ? kMaxModelTriangles : kMaxModelVertices;
+        if (n > limit)
+            throw GeometryError(path + ": declares " + count + " " + name + " elements, more than the limit of " +
+                                std::to_string(limit));
+        total += n;
+    }
+    // Each element takes at least one byte (binary) or two ("0\n", ASCII).
+    if (total * (ascii ? 2 : 1) > bytes)
+        throw GeometryError(path + ": declares " + std::to_string(total) + " elements but holds only " +
+                            std::to_string(bytes) + " bytes (truncated?)");
+}
+
+ObjectGeometry load(const std::string& path, const ModelOptions& options, ModelStats& stats) {
+    check_file(path);
+    check_declared_counts(path);
+
+    // --- Import: triangulated (quads, n-gons), node transforms applied ---
     Assimp::Importer importer;
-    // Keep points and lines out: the lab lights triangles.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetProgressHandler(new ProgressForwarder(options.progress, path));  // the importer owns it
+    // Degenerates are dropped by our own relative test (mesh_repair), which
+    // also catches near-collinear triangles; assimp only marks them.
     const aiScene* ai = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                  aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_FindDegenerates |
-                  aiProcess_FindInvalidData | aiProcess_ValidateDataStructure);
-    if (!ai || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !ai->mRootNode)
-        throw GeometryError(path + ": cannot read model (" + importer.GetErrorString() + ")");
+        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    // (No aiProcess_FindInvalidData: it drops a whole mesh for one NaN
+    // vertex; we drop only the triangles that use it, with a message.)
+    if (!ai || !ai->mRootNode) {
+        std::string why = one_line(importer.GetErrorString());
+        if (why.find("mNumMeshes is 0") != std::string::npos) why = "no meshes found";
+        throw GeometryError(path + ": cannot read model (" + why + ")");
+    }
+    if (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw GeometryError(path + ": no meshes in the file");
 
+    // --- Limits before we copy anything ---
+    if (ai->mNumMeshes > kMaxModelMeshes)
+        throw GeometryError(path + ": " + std::to_string(ai->mNumMeshes) + " meshes, more than the limit of " +
+                            std::to_string(kMaxModelMeshes));
+    std::size_t vertices = 0, faces = 0;
+    for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
+        vertices += ai->mMeshes[mi]->mNumVertices;
+        faces += ai->mMeshes[mi]->mNumFaces;
+    }
+    if (vertices > kMaxModelVertices)
+        throw GeometryError(path + ": " + std::to_string(vertices) + " vertices, more than the limit of " +
+                            std::to_string(kMaxModelVertices));
+    if (faces > kMaxModelTriangles)
+        throw GeometryError(path + ": " + std::to_string(faces) + " faces, more than the limit of " +
+                            std::to_string(kMaxModelTriangles));
+
+    // --- Copy meshes and materials ---
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     ObjectGeometry out;
+    std::vector<bool> had_normals;
+    bool embedded_warned = false;
     for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
         const aiMesh* am = ai->mMeshes[mi];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+        if (!am->mVertices) continue;
         Part part;
+        std::size_t triangles = 0;
+        for (unsigned f = 0; f < am->mNumFaces; ++f) {
+            if (am->mFaces[f].mNumIndices == 3) ++triangles;
+            else stats.points_or_lines++;
+        }
+        if (triangles == 0) continue;
         part.mesh.vertices.resize(am->mNumVertices);
+        // A file's normals are used only if all are usable (STL writers
+        // often leave them zero); otherwise we make them all.
+        bool normals_ok = am->mNormals != nullptr;
         for (unsigned v = 0; v < am->mNumVertices; ++v) {
             Vertex& vx = part.mesh.vertices[v];
             vx.position = {am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z};
             if (am->mNormals) {
                 glm::vec3 n(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z);
                 float len = glm::length(n);
-                vx.normal = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
+                if (len > 0.0f && std::isfinite(len)) vx.normal = n / len;
+                else normals_ok = false;
             }
-            if (am->mTextureCoords[0]) vx.uv = {am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y};
+            if (am->mTextureCoords[0]) {
+                glm::vec2 uv(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+                vx.uv = std::isfinite(uv.x) && std::isfinite(uv.y) ? uv : glm::vec2(0.0f);
+            }
         }
+        part.mesh.indices.reserve(triangles * 3);
         for (unsigned f = 0; f < am->mNumFaces; ++f) {
             const aiFace& face = am->mFaces[f];
             if (face.mNumIndices != 3) continue;
             for (int k = 0; k < 3; ++k) part.mesh.indices.push_back(face.mIndices[k]);
         }
-        if (part.mesh.indices.empty()) continue;
         if (am->mMaterialIndex < ai->mNumMaterials) {
             const aiMaterial* m = ai->mMaterials[am->mMaterialIndex];
             part.material.ambient = color_of(m, AI_MATKEY_COLOR_AMBIENT, part.material.ambient);
             part.material.diffuse = color_of(m, AI_MATKEY_COLOR_DIFFUSE, part.material.diffuse);
             part.material.specular = color_of(m, AI_MATKEY_COLOR_SPECULAR, part.material.specular);
             float ns = 0.0f;
-            if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f) part.material.shininess = ns;
+            if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f && std::isfinite(ns))
+                part.material.shininess = std::min(ns, 10000.0f);  // the scene file's limit
             aiString tex;
-            if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0)
-                part.texture = (folder / tex.C_Str()).lexically_normal().string();
+            if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0) {
+                std::string name = tex.C_Str();
+                if (name[0] == '*' || ai->GetEmbeddedTexture(tex.C_Str())) {
+                    // Inside the file (.glb, embedded glTF images): not read yet.
+                    if (!embedded_warned)
+                        out.warnings.push_back(path + ": embedded textures are not supported (drawn untextured)");
+                    embedded_warned = true;
+                } else {
+                    std::replace(name.begin(), name.end(), '\\', '/');  // paths written on Windows
+                    part.texture = (folder / name).lexically_normal().string();
+                }
+            }
         }
+        had_normals.push_back(normals_ok);
         out.parts.push_back(std::move(part));
     }
-    if (out.parts.empty()) throw GeometryError(path + ": no triangles in the file");
+    if (out.parts.empty()) {
+        if (stats.points_or_lines > 0)
+            throw GeometryError(path + ": no triangles in the file (only " + std::to_string(stats.points_or_lines) +
+                                " points or lines)");
+        throw GeometryError(path + ": no triangles in the file");
+    }
+
+    // --- Clean-up: bad triangles, winding, normals ---
+    std::vector<Part> kept;
+    for (std::size_t i = 0; i < out.parts.size(); ++i) {
+        Part& part = out.parts[i];
+        DropCounts dropped = drop_bad_triangles(part.mesh);
+        stats.non_finite_dropped += dropped.non_finite;
+        stats.degenerate_dropped += dropped.degenerate;
+        stats.out_of_range_dropped += dropped.out_of_range;
+        if (part.mesh.indices.empty()) continue;
+        stats.winding_repaired += orient_consistently(part.mesh, had_normals[i]);
+        if (!had_normals[i]) {
+            generate_smooth_normals(part.mesh, options.crease_angle_degrees);
+            ++stats.normals_generated;
+        }
+        stats.triangles += part.mesh.triangle_count();
+        kept.push_back(std::move(part));
+    }
+    out.parts = std::move(kept);
+    if (stats.non_finite_dropped)
+        out.warnings.push_back(path + ": " + std::to_string(stats.non_finite_dropped) +
+                               " triangles with NaN or infinite coordinates dropped");
+    if (stats.out_of_range_dropped)
+        out.warnings.push_back(path + ": " + std::to_string(stats.out_of_range_dropped) +
+                               " triangles with indices out of range dropped");
+    if (stats.winding_repaired)
+        out.warnings.push_back(path + ": " + std::to_string(stats.winding_repaired) +
+                               " triangles had the opposite winding of their neighbours (repaired)");
+    if (out.parts.empty())
+        throw GeometryError(path + ": no drawable triangles (all degenerate or with NaN or infinite coordinates)");
+
+    if (options.fit_unit_box) {
+        std::vector<Mesh*> meshes;
+        for (Part& p : out.parts) meshes.push_back(&p.mesh);
+        fit_unit_box(meshes);
+    }
+    stats.meshes = out.parts.size();
+    if (options.progress) options.progress(path, 1.0f);
     return out;
+}
+
+}  // namespace
+
+ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
+    ModelStats local;
+    ModelStats& s = stats ? *stats : local;
+    s = {};
+    // The documented contract: a GeometryError naming the file, whatever went wrong.
+    try {
+        return load(path, options, s);
+    } catch (const GeometryError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw GeometryError(path + ": too large to load (out of memory)");
+    } catch (const std::exception& e) {
+        throw GeometryError(path + ": cannot read model (" + one_line(e.what()) + ")");
+    }
 }
 
 }  // namespace lightlab

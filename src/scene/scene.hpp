@@ -51,6 +51,7 @@ struct ShapeParams {
     float minor_radius = 0.35f;    // torus tube
     int tessellation = 8;          // teapot, per patch side
     std::string mesh;              // model file, as written in the scene file
+    bool fit = false;              // mesh: scale and centre into a unit box
 };
 
 struct SceneMaterial {

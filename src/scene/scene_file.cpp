@@ -424,13 +424,14 @@ std::span<const std::string_view> shape_param_keys(ShapeKind kind) {
     static constexpr std::string_view torus[] = {"major_radius", "minor_radius", "slices", "stacks"};
     static constexpr std::string_view cube[] = {"size"};
     static constexpr std::string_view teapot[] = {"size", "tessellation"};
+    static constexpr std::string_view mesh[] = {"fit"};
     switch (kind) {
         case ShapeKind::Plane: return plane;
         case ShapeKind::Sphere: return sphere;
         case ShapeKind::Torus: return torus;
         case ShapeKind::Cube: return cube;
         case ShapeKind::Teapot: return teapot;
-        case ShapeKind::Mesh: return {};
+        case ShapeKind::Mesh: return mesh;
     }
     return {};
 }
@@ -585,6 +586,7 @@ Object read_object(const json& v, const std::string& path, Warnings& warnings) {
     if (auto* x = param("minor_radius")) s.minor_radius = read_positive(*x, child(path, "minor_radius"));
     if (auto* x = param("tessellation"))
         s.tessellation = read_int(*x, child(path, "tessellation"), 1, max_tessellation);
+    if (auto* x = param("fit")) s.fit = read_bool(*x, child(path, "fit"));
     if (obj.shape == ShapeKind::Torus && !(s.minor_radius < s.major_radius)) {
         // Blame the one written; with both written, the tube.
         if (const json* minor = find(o, "minor_radius"))
@@ -706,7 +708,10 @@ ordered_json object_json(const Object& o) {
             j["size"] = number(s.size);
             j["tessellation"] = s.tessellation;
             break;
-        case ShapeKind::Mesh: j["mesh"] = s.mesh; break;
+        case ShapeKind::Mesh:
+            j["mesh"] = s.mesh;
+            if (s.fit) j["fit"] = true;  // written only when set, as files usually have it
+            break;
     }
     j["translate"] = vec(o.transform.translate);
     j["rotate"] = {{"axis", vec(o.transform.rotate_axis)}, {"degrees", number(o.transform.rotate_degrees)}};

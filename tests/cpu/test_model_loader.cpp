@@ -1,0 +1,294 @@
+// Model files through the loader: counts, materials, transforms, normals,
+// winding, and every broken input of the corpus refused with one line
+// naming the file (tests/data/, made by tests/data/make_corpus.py).
+#include "scene/geometry.hpp"
+#include "scene/model_loader.hpp"
+#include "scene/scene_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+
+namespace lightlab {
+namespace {
+
+std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
+
+std::size_t triangles(const ObjectGeometry& g) {
+    std::size_t n = 0;
+    for (const Part& p : g.parts) n += p.mesh.triangle_count();
+    return n;
+}
+
+glm::vec3 face_normal(const Mesh& m, std::size_t t) {
+    const glm::vec3& a = m.vertices[m.indices[3 * t]].position;
+    const glm::vec3& b = m.vertices[m.indices[3 * t + 1]].position;
+    const glm::vec3& c = m.vertices[m.indices[3 * t + 2]].position;
+    return glm::normalize(glm::cross(b - a, c - a));
+}
+
+glm::vec3 centroid(const Mesh& m, std::size_t t) {
+    return (m.vertices[m.indices[3 * t]].position + m.vertices[m.indices[3 * t + 1]].position +
+            m.vertices[m.indices[3 * t + 2]].position) /
+           3.0f;
+}
+
+// Every triangle of a convex solid around the origin faces outwards.
+void expect_outward(const ObjectGeometry& g) {
+    for (const Part& p : g.parts)
+        for (std::size_t t = 0; t < p.mesh.triangle_count(); ++t)
+            EXPECT_GT(glm::dot(face_normal(p.mesh, t), centroid(p.mesh, t)), 0.0f) << "triangle " << t;
+}
+
+// The message is one line, names the file and says what is wrong.
+void expect_refused(const std::string& rel, const std::string& problem) {
+    const std::string path = data(rel);
+    try {
+        load_model(path);
+        ADD_FAILURE() << rel << " was accepted";
+    } catch (const GeometryError& e) {
+        std::string what = e.what();
+        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+        EXPECT_NE(what.find(problem), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+}
+
+// --- Real files ---
+
+TEST(ModelLoader, ObjCubeWithMtlMaterialAndTexture) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("models/cube.obj"), {}, &stats);
+    ASSERT_EQ(g.parts.size(), 1u);
+    const Part& p = g.parts[0];
+    EXPECT_EQ(p.mesh.triangle_count(), 12u);  // 6 quads
+    // "newmtl red plastic": the name with a space still finds its colours.
+    EXPECT_NEAR(p.material.ambient.r, 0.2f, 1e-6);
+    EXPECT_NEAR(p.material.diffuse.r, 0.8f, 1e-6);
+    EXPECT_NEAR(p.material.diffuse.g, 0.1f, 1e-6);
+    EXPECT_NEAR(p.material.specular.b, 0.5f, 1e-6);
+    EXPECT_NEAR(p.material.shininess, 32.0f, 1e-6);
+    EXPECT_EQ(std::filesystem::path(p.texture), std::filesystem::path(data("textures/checker.png")).lexically_normal());
+    EXPECT_EQ(stats.normals_generated, 1u);
+    EXPECT_EQ(stats.winding_repaired, 0u);
+    EXPECT_TRUE(g.warnings.empty());
+    expect_outward(g);
+}
+
+TEST(ModelLoader, GeneratedNormalsKeepTheCubesEdgesHard) {
+    ObjectGeometry g = load_model(data("models/cube.obj"));
+    const Mesh& m = g.parts[0].mesh;
+    EXPECT_EQ(m.vertices.size(), 24u);  // each corner split three ways
+    for (std::size_t t = 0; t < m.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(glm::dot(m.vertices[m.indices[3 * t + k]].normal, face_normal(m, t)), 1.0f, 1e-5);
+}
+
+TEST(ModelLoader, GeneratedNormalsAreSmoothBelowTheCreaseAngle) {
+    ObjectGeometry g = load_model(data("models/cylinder.obj"));
+    const Mesh& m = g.parts[0].mesh;
+    int side = 0, cap = 0;
+    for (const Vertex& v : m.vertices) {
+        if (std::abs(v.normal.y) > 0.999f) {
+            ++cap;  // caps meet the side at 90 degrees: hard, the cap normal is (0, +-1, 0)
+        } else {
+            ++side;
+            // Side faces meet at 30 degrees: smoothed into the radial direction.
+            glm::vec3 radial = glm::normalize(glm::vec3(v.position.x, 0.0f, v.position.z));
+            EXPECT_NEAR(glm::dot(v.normal, radial), 1.0f, 1e-4);
+        }
+    }
+    EXPECT_EQ(side, 24);  // one per corner position: shared by the side faces
+    EXPECT_EQ(cap, 24);
+    // With a crease angle below 30 degrees every side face is flat again.
+    ModelOptions sharp;
+    sharp.crease_angle_degrees = 20.0f;
+    ObjectGeometry f = load_model(data("models/cylinder.obj"), sharp);
+    EXPECT_EQ(f.parts[0].mesh.vertices.size(), 4u * 12 + 24);
+}
+
+TEST(ModelLoader, FlippedFacesAreRepairedAndReported) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("models/cube_flipped.obj"), {}, &stats);
+    EXPECT_EQ(stats.winding_repaired, 4u);  // two quads
+    ASSERT_EQ(g.warnings.size(), 1u);
+    EXPECT_NE(g.warnings[0].find("cube_flipped.obj: 4 triangles had the opposite winding"), std::string::npos);
+    expect_outward(g);
+    // Normals were generated after the repair: all outward too.
+    for (const Vertex& v : g.parts[0].mesh.vertices) EXPECT_GT(glm::dot(v.normal, v.position), 0.0f);
+}
+
+TEST(ModelLoader, AnInsideOutClosedModelIsTurnedByItsVolume) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("models/cube_inside_out.obj"), {}, &stats);
+    EXPECT_EQ(stats.winding_repaired, 12u);
+    expect_outward(g);
+}
+
+TEST(ModelLoader, AnOpenSurfaceFollowsTheMajority) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("models/grid_one_flipped.obj"), {}, &stats);
+    EXPECT_EQ(stats.winding_repaired, 2u);  // the one quad (two triangles)
+    const Mesh& m = g.parts[0].mesh;
+    for (std::size_t t = 0; t < m.triangle_count(); ++t) EXPECT_GT(face_normal(m, t).y, 0.99f);
+}
+
+TEST(ModelLoader, OtherToolsConventions) {
+    // BOM, CRLF, no final newline, negative indices, a quad and a pentagon,
+    // two objects with two materials named with spaces.
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("models/two_parts.obj"), {}, &stats);
+    ASSERT_EQ(g.parts.size(), 2u);
+    EXPECT_EQ(triangles(g), 2u + 3u);
+    std::set<std::size_t> counts{g.parts[0].mesh.triangle_count(), g.parts[1].mesh.triangle_count()};
+    EXPECT_EQ(counts, (std::set<std::size_t>{2, 3}));
+    for (const Part& p : g.parts) {
+        if (p.mesh.triangle_count() == 2) {  // ground: "Green Matte"
+            EXPECT_NEAR(p.material.diffuse.g, 0.7f, 1e-6);
+            for (const Vertex& v : p.mesh.vertices) EXPECT_NEAR(v.normal.y, 1.0f, 1e-6);  // the file's vn
+        } else {  // roof: "Blue Gloss"
+            EXPECT_NEAR(p.material.diffuse.b, 0.8f, 1e-6);
+            EXPECT_NEAR(p.material.shininess, 100.0f, 1e-4);
+            for (const Vertex& v : p.mesh.vertices) EXPECT_NEAR(v.position.y, 1.0f, 1e-6);
+        }
+        for (std::size_t t = 0; t < p.mesh.triangle_count(); ++t) EXPECT_GT(face_normal(p.mesh, t).y, 0.99f);
+    }
+}
+
+// Both glTF nodes: mesh 0 translated by (2,0,0), mesh 1 scaled by 3.
+void expect_two_triangles(const std::string& rel) {
+    SCOPED_TRACE(rel);
+    ObjectGeometry g = load_model(data(rel));
+    ASSERT_EQ(g.parts.size(), 2u);
+    bool saw_translated = false, saw_scaled = false;
+    for (const Part& p : g.parts) {
+        ASSERT_EQ(p.mesh.triangle_count(), 1u);
+        glm::vec3 lo(1e9f), hi(-1e9f);
+        for (const Vertex& v : p.mesh.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+        if (std::abs(lo.x - 2.0f) < 1e-5f && std::abs(hi.x - 3.0f) < 1e-5f) {
+            saw_translated = true;
+            EXPECT_NEAR(p.material.diffuse.r, 1.0f, 1e-5);  // baseColorFactor [1, 0.5, 0]
+            EXPECT_NEAR(p.material.diffuse.g, 0.5f, 1e-5);
+        } else if (std::abs(hi.x - 3.0f) < 1e-5f && std::abs(hi.y - 3.0f) < 1e-5f && std::abs(lo.x) < 1e-5f) {
+            saw_scaled = true;
+            EXPECT_NEAR(p.material.diffuse.b, 0.5f, 1e-5);
+        }
+        for (const Vertex& v : p.mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-5);  // generated, +z
+    }
+    EXPECT_TRUE(saw_translated);
+    EXPECT_TRUE(saw_scaled);
+}
+
+TEST(ModelLoader, GltfEmbeddedBuffer) { expect_two_triangles("models/two_triangles_embedded.gltf"); }
+TEST(ModelLoader, GltfExternalBuffer) { expect_two_triangles("models/two_triangles_external.gltf"); }
+TEST(ModelLoader, Glb) { expect_two_triangles("models/two_triangles.glb"); }
+
+TEST(ModelLoader, PlyAndStlAsciiAndBinary) {
+    for (const char* rel : {"models/tetra_ascii.ply", "models/tetra_binary.ply", "models/tetra_ascii.stl",
+                            "models/tetra_binary.stl"}) {
+        SCOPED_TRACE(rel);
+        ModelStats stats;
+        ObjectGeometry g = load_model(data(rel), {}, &stats);
+        EXPECT_EQ(triangles(g), 4u);
+        EXPECT_EQ(stats.winding_repaired, 0u);
+        expect_outward(g);
+        for (const Part& p : g.parts)  // a tetrahedron's edges are all sharp: flat normals
+            for (std::size_t t = 0; t < p.mesh.triangle_count(); ++t)
+                EXPECT_NEAR(glm::dot(p.mesh.vertices[p.mesh.indices[3 * t]].normal, face_normal(p.mesh, t)), 1.0f,
+                            1e-4);
+    }
+}
+
+TEST(ModelLoader, FitToUnitBox) {
+    ModelOptions fit;
+    fit.fit_unit_box = true;
+    ObjectGeometry g = load_model(data("models/two_triangles.glb"), fit);
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const Part& p : g.parts)
+        for (const Vertex& v : p.mesh.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    glm::vec3 size = hi - lo;  // the file spans x 0..3, y 0..3: a square of side 3
+    EXPECT_NEAR(std::max({size.x, size.y, size.z}), 1.0f, 1e-6);
+    EXPECT_NEAR(lo.x + hi.x, 0.0f, 1e-6);  // centred
+    EXPECT_NEAR(lo.y + hi.y, 0.0f, 1e-6);
+}
+
+TEST(ModelLoader, ProgressGoesFromZeroToOne) {
+    std::vector<float> seen;
+    ModelOptions opt;
+    opt.progress = [&](const std::string& path, float f) {
+        EXPECT_EQ(path, data("models/cylinder.obj"));
+        seen.push_back(f);
+    };
+    load_model(data("models/cylinder.obj"), opt);
+    ASSERT_GE(seen.size(), 2u);
+    EXPECT_FLOAT_EQ(seen.back(), 1.0f);
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0f), 1);
+}
+
+// --- Broken files ---
+
+TEST(ModelLoaderBadInput, MissingEmptyDirectory) {
+    expect_refused("models/nosuch.obj", "No such file");
+    expect_refused("models", "is a directory");
+    expect_refused("broken/empty.obj", "empty file");
+}
+
+TEST(ModelLoaderBadInput, GarbageTruncatedMalformed) {
+    expect_refused("broken/garbage.obj", "cannot read model");
+    expect_refused("broken/truncated.glb", "cannot read model");
+    expect_refused("broken/truncated.ply", "cannot read model");
+    expect_refused("broken/bad_json.gltf", "cannot read model");
+}
+
+TEST(ModelLoaderBadInput, OnlyPointsOrLines) { expect_refused("broken/points_only.obj", "no triangles"); }
+
+TEST(ModelLoaderBadInput, HeadersClaimingMoreThanTheFileHolds) {
+    expect_refused("broken/huge_claim.ply", "declares 2000000000 vertex elements, more than the limit");
+    expect_refused("broken/huge_claim.stl", "cannot read model");
+}
+
+TEST(ModelLoaderBadInput, NonFiniteCoordinatesDropped) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("broken/nan.obj"), {}, &stats);
+    EXPECT_EQ(triangles(g), 1u);
+    EXPECT_EQ(stats.non_finite_dropped, 2u);
+    ASSERT_FALSE(g.warnings.empty());
+    EXPECT_NE(g.warnings[0].find("nan.obj: 2 triangles with NaN or infinite coordinates dropped"), std::string::npos);
+    for (const Part& p : g.parts)
+        for (std::uint32_t i : p.mesh.indices) EXPECT_TRUE(std::isfinite(p.mesh.vertices[i].position.x));
+    expect_refused("broken/all_nan.obj", "no drawable triangles");
+}
+
+TEST(ModelLoaderBadInput, IndicesOutOfRange) { expect_refused("broken/out_of_range.obj", "out of range"); }
+
+TEST(ModelLoaderBadInput, DegenerateTrianglesDropped) {
+    ModelStats stats;
+    ObjectGeometry g = load_model(data("broken/degenerate.obj"), {}, &stats);
+    EXPECT_EQ(triangles(g), 1u);
+    EXPECT_GE(stats.degenerate_dropped, 1u);  // assimp may already have removed the repeated corner
+}
+
+// --- Through the scene: "fit" and the geometry key ---
+
+TEST(ModelLoaderScene, FitKeyReachesTheLoader) {
+    SceneLoadResult r = load_scene_file(data("scenes/model_fit.json"));
+    EXPECT_TRUE(r.warnings.empty());
+    ASSERT_EQ(r.scene.objects.size(), 1u);
+    EXPECT_TRUE(r.scene.objects[0].params.fit);
+    ObjectGeometry g = build_geometry(r.scene, r.scene.objects[0]);
+    float longest = 0;
+    for (const Vertex& v : g.parts[0].mesh.vertices) longest = std::max(longest, std::abs(v.position.x));
+    EXPECT_NEAR(longest, 0.5f, 1e-6);  // the cube of side 2 became side 1
+    Object unfit = r.scene.objects[0];
+    unfit.params.fit = false;
+    EXPECT_NE(geometry_key(r.scene, unfit), geometry_key(r.scene, r.scene.objects[0]));
+}
+
+}  // namespace
+}  // namespace lightlab
