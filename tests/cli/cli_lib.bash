@@ -7,6 +7,8 @@ mkdir -p "$OUT"
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 failures=0
+# Every GL error fails the run it happens in (src/app/cli.cpp).
+export LIGHTLAB_GL_DEBUG=fatal
 
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
