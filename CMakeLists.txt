@@ -11,9 +11,14 @@ endif()
 
 option(LIGHTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(LIGHTLAB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-if(LIGHTLAB_SANITIZE)
+if(LIGHTLAB_SANITIZE OR LIGHTLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(LIGHTLAB_FUZZ)
+  # Coverage instrumentation for all our code; the fuzz targets add the
+  # libFuzzer main (tests/fuzz/, `make fuzz`).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -105,3 +110,12 @@ foreach(t ${WINDOW_TESTS})
   add_test(NAME window.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/window)
   set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE)
 endforeach()
+
+# --- libFuzzer targets (`make fuzz`: clang, a separate build-fuzz/) ---
+if(LIGHTLAB_FUZZ)
+  foreach(f scene_file model_import)
+    add_executable(fuzz_${f} tests/fuzz/fuzz_${f}.cpp)
+    target_link_libraries(fuzz_${f} PRIVATE lightlab_core)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -32,7 +32,7 @@ struct Image {
 
 // Largest texture we accept from a file; bigger images are refused with a
 // message before they are decoded (documented in docs/files.md).
-constexpr int kMaxImageSide = 16384;
+constexpr int kMaxImageSide = 32768;  // above GPUs' limits: those are scaled (gpu/texture.hpp)
 constexpr long long kMaxImagePixels = 64ll << 20;  // 64 Mpx = 256 MiB as RGBA
 
 // Load any format stb_image reads (PNG, JPEG, TGA, BMP, ...; grey, grey +

@@ -309,7 +309,8 @@ const json& expect_array(const json& v, const std::string& path) {
 void warn_unknown(const json& object, const std::string& path, Warnings& warnings,
                   std::initializer_list<std::string_view> known,
                   std::span<const std::string_view> also_known = {}) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+        const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture those
         auto is = [&](std::string_view k) { return k == key; };
         if (std::none_of(known.begin(), known.end(), is) &&
             std::none_of(also_known.begin(), also_known.end(), is))

@@ -160,7 +160,7 @@ TEST(ModelLoader, OtherToolsConventions) {
     }
 }
 
-// Both glTF nodes: mesh 0 translated by (2,0,0), mesh 1 scaled by 3.
+// Both glTF nodes: mesh 0 translated by (2,0,0.5), mesh 1 scaled by 3.
 void expect_two_triangles(const std::string& rel) {
     SCOPED_TRACE(rel);
     ObjectGeometry g = load_model(data(rel));

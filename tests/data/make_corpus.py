@@ -137,7 +137,8 @@ write(os.path.join(M, "grid_one_flipped.obj"), "".join("v %g %g %g\n" % v for v 
 
 
 # glTF 2.0: two nodes (translated, scaled) with one triangle mesh each and
-# two materials; buffers embedded, external, and binary (.glb).
+# two materials; buffers embedded, external, and binary (.glb). The first
+# sits in front of the second (z 0.5), so they never overlap in depth.
 def gltf_doc(uri):
     pos = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
     idx = struct.pack("<3H", 0, 1, 2) + b"\x00\x00"
@@ -146,7 +147,7 @@ def gltf_doc(uri):
         "asset": {"version": "2.0", "generator": "lightlab make_corpus.py"},
         "scene": 0,
         "scenes": [{"nodes": [0, 1]}],
-        "nodes": [{"mesh": 0, "translation": [2, 0, 0]}, {"mesh": 1, "scale": [3, 3, 3]}],
+        "nodes": [{"mesh": 0, "translation": [2, 0, 0.5]}, {"mesh": 1, "scale": [3, 3, 3]}],
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]},
                    {"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 1}]}],
         "materials": [{"name": "orange", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0, 1]}},

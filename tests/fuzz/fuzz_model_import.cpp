@@ -1,0 +1,57 @@
+// libFuzzer target: the model and texture import path (scene/model_loader,
+// scene/image). The first byte picks the file type, the rest is the file:
+// written to a private temporary folder and loaded the way a scene loads
+// it. Any input must give geometry or a GeometryError / ImageError naming
+// the file; anything else is a bug (ours, or assimp's/stb's reached
+// through us). Seeds: tests/fuzz/corpus/model_import/ (made from
+// tests/data by tests/fuzz/make_seeds.sh).
+#include "scene/image.hpp"
+#include "scene/model_loader.hpp"
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+constexpr const char* kTypes[] = {"obj", "gltf", "glb", "ply", "stl", "off", "png", "jpg", "tga", "bmp"};
+constexpr std::size_t kTypeCount = sizeof kTypes / sizeof kTypes[0];
+
+const std::filesystem::path& work_dir() {
+    static const std::filesystem::path dir = [] {
+        auto d = std::filesystem::temp_directory_path() / ("lightlab-fuzz-" + std::to_string(getpid()));
+        std::filesystem::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size < 1) return 0;
+    const std::string type = kTypes[data[0] % kTypeCount];
+    const std::string path = (work_dir() / ("input." + type)).string();
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
+    }
+    try {
+        if (type == "png" || type == "jpg" || type == "tga" || type == "bmp") {
+            lightlab::Image img = lightlab::load_image(path);
+            lightlab::resize_to_fit(img, 64);  // the path a texture over the GL limit takes
+        } else {
+            lightlab::ModelOptions options;
+            options.fit_unit_box = (data[0] / kTypeCount) % 2 == 1;
+            lightlab::load_model(path, options);
+        }
+    } catch (const lightlab::GeometryError&) {
+    } catch (const lightlab::ImageError&) {
+    }
+    return 0;
+}
