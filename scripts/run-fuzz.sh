@@ -10,7 +10,7 @@ for target in scene_file model_import; do
   work="$build/fuzz-corpus/$target"; artifacts="$build/fuzz-artifacts/$target/"
   mkdir -p "$work" "$artifacts"
   echo "fuzz: $target for ${seconds}s" >&2
-  if ! ASAN_OPTIONS=detect_leaks=1 "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+  if ! ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" \
       "$work" "$root/tests/fuzz/corpus/$target" > "$build/fuzz-$target.log" 2>&1; then
     echo "fuzz: $target FAILED (see $build/fuzz-$target.log, inputs in $artifacts)" >&2

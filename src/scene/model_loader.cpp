@@ -9,8 +9,17 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <new>
@@ -113,10 +122,16 @@ void check_declared_counts(const std::string& path) {
                             std::to_string(bytes) + " bytes (truncated?)");
 }
 
-ObjectGeometry load(const std::string& path, const ModelOptions& options, ModelStats& stats) {
-    check_file(path);
-    check_declared_counts(path);
+// What assimp gives us, copied into our types: the part of loading that
+// runs in the importer process.
+struct Imported {
+    ObjectGeometry geometry;
+    std::vector<std::uint8_t> had_normals;
+    std::size_t points_or_lines = 0;
+};
 
+Imported import_with_assimp(const std::string& path, const ModelOptions& options) {
+    ModelStats stats;
     // --- Import: triangulated (quads, n-gons), node transforms applied ---
     Assimp::Importer importer;
     importer.SetProgressHandler(new ProgressForwarder(options.progress, path));  // the importer owns it
@@ -153,7 +168,7 @@ ObjectGeometry load(const std::string& path, const ModelOptions& options, ModelS
     // --- Copy meshes and materials ---
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     ObjectGeometry out;
-    std::vector<bool> had_normals;
+    std::vector<std::uint8_t> had_normals;
     bool embedded_warned = false;
     for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
         const aiMesh* am = ai->mMeshes[mi];
@@ -214,6 +229,15 @@ ObjectGeometry load(const std::string& path, const ModelOptions& options, ModelS
         had_normals.push_back(normals_ok);
         out.parts.push_back(std::move(part));
     }
+    Imported imported{std::move(out), std::move(had_normals), stats.points_or_lines};
+    return imported;
+}
+
+ObjectGeometry clean_up(const std::string& path, const ModelOptions& options, Imported imported,
+                        ModelStats& stats) {
+    ObjectGeometry out = std::move(imported.geometry);
+    const std::vector<std::uint8_t>& had_normals = imported.had_normals;
+    stats.points_or_lines = imported.points_or_lines;
     if (out.parts.empty()) {
         if (stats.points_or_lines > 0)
             throw GeometryError(path + ": no triangles in the file (only " + std::to_string(stats.points_or_lines) +
@@ -261,6 +285,207 @@ ObjectGeometry load(const std::string& path, const ModelOptions& options, ModelS
     return out;
 }
 
+// --- The importer process -------------------------------------------------
+// assimp 5.2 crashes on some malformed files (fuzz_model_import finds such
+// inputs in seconds: tests/data/broken/ply_assimp_crash.ply). So the import
+// runs in a forked child that sends back what it read through a pipe; if
+// it dies, the file is refused with a message and our process lives on.
+// Messages on the pipe: 'P' + float (progress), 'R' + u64 size + result,
+// 'E' + u64 size + error text.
+
+class Writer {
+public:
+    template <typename T>
+    void pod(const T& v) {
+        const auto* b = reinterpret_cast<const std::uint8_t*>(&v);
+        bytes.insert(bytes.end(), b, b + sizeof v);
+    }
+    template <typename T>
+    void array(const std::vector<T>& v) {
+        pod(std::uint64_t(v.size()));
+        if (v.empty()) return;
+        const auto* b = reinterpret_cast<const std::uint8_t*>(v.data());
+        bytes.insert(bytes.end(), b, b + v.size() * sizeof(T));
+    }
+    void text(const std::string& s) { array(std::vector<char>(s.begin(), s.end())); }
+    std::vector<std::uint8_t> bytes;
+};
+
+class Reader {
+public:
+    explicit Reader(const std::vector<std::uint8_t>& b) : b_(b) {}
+    template <typename T>
+    T pod() {
+        T v;
+        take(&v, sizeof v);
+        return v;
+    }
+    template <typename T>
+    std::vector<T> array() {
+        auto n = pod<std::uint64_t>();
+        if (n > (b_.size() - at_) / sizeof(T)) throw GeometryError("importer result is malformed");
+        std::vector<T> v(n);
+        take(v.data(), n * sizeof(T));
+        return v;
+    }
+    std::string text() {
+        auto v = array<char>();
+        return {v.begin(), v.end()};
+    }
+
+private:
+    void take(void* dst, std::size_t n) {
+        if (n == 0) return;  // dst may be an empty vector's null data()
+        if (n > b_.size() - at_) throw GeometryError("importer result is malformed");
+        std::memcpy(dst, b_.data() + at_, n);
+        at_ += n;
+    }
+    const std::vector<std::uint8_t>& b_;
+    std::size_t at_ = 0;
+};
+
+bool write_all(int fd, const void* data, std::size_t n) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    while (n > 0) {
+        ssize_t w = ::write(fd, p, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) return false;
+        p += w, n -= std::size_t(w);
+    }
+    return true;
+}
+
+void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
+    std::uint64_t n = payload.size();
+    write_all(fd, &tag, 1) && write_all(fd, &n, sizeof n) && write_all(fd, payload.data(), payload.size());
+}
+
+[[noreturn]] void run_child(int fd, const std::string& path, const ModelOptions& options) {
+    // A crash here must end only this process, quietly: no core file, no
+    // sanitizer report on the user's terminal.
+    rlimit no_core{0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    if (options.crash_importer_for_test) raise(SIGSEGV);
+    ModelOptions child = options;
+    if (options.progress)
+        child.progress = [fd](const std::string&, float f) {
+            char tag = 'P';
+            write_all(fd, &tag, 1) && write_all(fd, &f, sizeof f);
+        };
+    try {
+        Imported im = import_with_assimp(path, child);
+        Writer w;
+        w.pod(std::uint64_t(im.geometry.parts.size()));
+        for (const Part& p : im.geometry.parts) {
+            w.array(p.mesh.vertices);
+            w.array(p.mesh.indices);
+            w.pod(p.material);
+            w.text(p.texture);
+        }
+        w.pod(std::uint64_t(im.geometry.warnings.size()));
+        for (const std::string& line : im.geometry.warnings) w.text(line);
+        w.array(im.had_normals);
+        w.pod(std::uint64_t(im.points_or_lines));
+        send(fd, 'R', w.bytes);
+    } catch (const std::exception& e) {
+        std::string msg = e.what();
+        send(fd, 'E', std::vector<std::uint8_t>(msg.begin(), msg.end()));
+    }
+    _exit(0);  // no atexit handlers, no leak check: the parent owns the results
+}
+
+Imported import_isolated(const std::string& path, const ModelOptions& options) {
+    int fds[2];
+    if (pipe(fds) != 0) throw GeometryError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(fds[0]), close(fds[1]);
+        throw GeometryError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
+    }
+    if (pid == 0) {
+        close(fds[0]);
+        run_child(fds[1], path, options);
+    }
+    close(fds[1]);
+
+    // --- Read messages until the child closes the pipe ---
+    std::vector<std::uint8_t> buffer, result, error;
+    bool got_result = false, got_error = false, timed_out = false;
+    std::uint8_t chunk[65536];
+    for (;;) {
+        pollfd pfd{fds[0], POLLIN, 0};
+        int ready = poll(&pfd, 1, std::max(1, options.importer_timeout_seconds) * 1000);
+        if (ready == 0) {  // silent for too long: a loop inside the importer
+            timed_out = true;
+            kill(pid, SIGKILL);
+            break;
+        }
+        if (ready < 0 && errno == EINTR) continue;
+        ssize_t n = read(fds[0], chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        buffer.insert(buffer.end(), chunk, chunk + n);
+        // Parse complete messages off the front.
+        std::size_t at = 0;
+        for (;;) {
+            if (buffer.size() - at < 1) break;
+            char tag = char(buffer[at]);
+            if (tag == 'P') {
+                if (buffer.size() - at < 1 + sizeof(float)) break;
+                float f;
+                std::memcpy(&f, &buffer[at + 1], sizeof f);
+                at += 1 + sizeof f;
+                if (options.progress) options.progress(path, std::clamp(f, 0.0f, 0.9f));
+                continue;
+            }
+            std::uint64_t size;
+            if (buffer.size() - at < 1 + sizeof size) break;
+            std::memcpy(&size, &buffer[at + 1], sizeof size);
+            if (buffer.size() - at - 1 - sizeof size < size) break;
+            auto begin = buffer.begin() + std::ptrdiff_t(at + 1 + sizeof size);
+            (tag == 'R' ? result : error).assign(begin, begin + std::ptrdiff_t(size));
+            (tag == 'R' ? got_result : got_error) = true;
+            at += 1 + sizeof size + size;
+        }
+        buffer.erase(buffer.begin(), buffer.begin() + std::ptrdiff_t(at));
+    }
+    close(fds[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+
+    if (timed_out)
+        throw GeometryError(path + ": the model importer stopped responding for " +
+                            std::to_string(std::max(1, options.importer_timeout_seconds)) +
+                            " s (malformed file?)");
+    if (got_error) throw GeometryError(std::string(error.begin(), error.end()));
+    if (!got_result) {
+        if (WIFSIGNALED(status))
+            throw GeometryError(path + ": the model importer crashed reading this file (signal " +
+                                std::to_string(WTERMSIG(status)) + "; malformed or unsupported file)");
+        throw GeometryError(path + ": the model importer failed without a message");
+    }
+    Reader r(result);
+    Imported im;
+    auto parts = r.pod<std::uint64_t>();
+    if (parts > kMaxModelMeshes) throw GeometryError("importer result is malformed");
+    for (std::uint64_t i = 0; i < parts; ++i) {
+        Part p;
+        p.mesh.vertices = r.array<Vertex>();
+        p.mesh.indices = r.array<std::uint32_t>();
+        p.material = r.pod<Material>();
+        p.texture = r.text();
+        im.geometry.parts.push_back(std::move(p));
+    }
+    auto lines = r.pod<std::uint64_t>();
+    for (std::uint64_t i = 0; i < lines && i < 1000; ++i) im.geometry.warnings.push_back(r.text());
+    im.had_normals = r.array<std::uint8_t>();
+    im.points_or_lines = std::size_t(r.pod<std::uint64_t>());
+    if (im.had_normals.size() != im.geometry.parts.size()) throw GeometryError("importer result is malformed");
+    return im;
+}
+
 }  // namespace
 
 ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
@@ -269,7 +494,11 @@ ObjectGeometry load_model(const std::string& path, const ModelOptions& options, 
     s = {};
     // The documented contract: a GeometryError naming the file, whatever went wrong.
     try {
-        return load(path, options, s);
+        check_file(path);
+        check_declared_counts(path);
+        Imported imported = options.isolate_importer ? import_isolated(path, options)
+                                                     : import_with_assimp(path, options);
+        return clean_up(path, options, std::move(imported), s);
     } catch (const GeometryError&) {
         throw;
     } catch (const std::bad_alloc&) {

@@ -17,6 +17,9 @@ constexpr std::uintmax_t kMaxModelFileBytes = 256u << 20;  // 256 MiB on disk
 constexpr std::size_t kMaxModelVertices = 8'000'000;       // after import, all meshes
 constexpr std::size_t kMaxModelTriangles = 8'000'000;
 constexpr std::size_t kMaxModelMeshes = 65'536;
+// The importer process is killed after this long without a sign of life
+// (ModelOptions::importer_timeout_seconds).
+constexpr int kImporterSilenceSeconds = 60;
 
 // Progress of one load: `fraction` grows from 0 to 1 (1 is sent once, at
 // the end). Called on the loading thread.
@@ -26,6 +29,13 @@ struct ModelOptions {
     bool fit_unit_box = false;           // the scene file's "fit": true
     float crease_angle_degrees = 60.0f;  // generated normals: sharper edges stay hard
     LoadProgress progress;               // may be empty
+    // Run assimp in a forked child process, so a file that crashes or hangs
+    // assimp is refused with a message instead of taking us down.
+    bool isolate_importer = true;
+    int importer_timeout_seconds = kImporterSilenceSeconds;  // silence before it is killed
+    // Tests only: the importer process kills itself with SIGSEGV, to prove
+    // the caller survives an importer crash.
+    bool crash_importer_for_test = false;
 };
 
 // What the clean-up did, for messages and tests.

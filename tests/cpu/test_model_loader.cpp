@@ -253,6 +253,65 @@ TEST(ModelLoaderBadInput, HeadersClaimingMoreThanTheFileHolds) {
     expect_refused("broken/huge_claim.stl", "cannot read model");
 }
 
+// Inputs found by fuzz_model_import that crashed (under ASan) or leaked
+// inside assimp 5.2: refused with a message.
+TEST(ModelLoaderBadInput, FilesThatBreakAssimpAreRefused) {
+    expect_refused("broken/ply_assimp_crash.ply", "cannot read model");
+    expect_refused("broken/stl_assimp_leak.stl", "cannot read model");
+}
+
+// The importer runs in a child process: its crash is a message, not ours.
+TEST(ModelLoaderBadInput, ImporterCrashIsAMessage) {
+    ModelOptions crash;
+    crash.crash_importer_for_test = true;
+    try {
+        load_model(data("models/cube.obj"), crash);
+        ADD_FAILURE() << "no error";
+    } catch (const GeometryError& e) {
+        EXPECT_NE(std::string(e.what()).find("cube.obj: the model importer crashed reading this file (signal 11"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
+}
+
+// Found by fuzz_model_import: this PLY sends assimp 5.2 into an endless loop.
+TEST(ModelLoaderBadInput, FileThatHangsAssimpIsRefusedAfterTheTimeout) {
+    ModelOptions quick;
+    quick.importer_timeout_seconds = 1;
+    try {
+        load_model(data("broken/ply_assimp_hang.ply"), quick);
+        ADD_FAILURE() << "no error";
+    } catch (const GeometryError& e) {
+        EXPECT_NE(std::string(e.what()).find("ply_assimp_hang.ply: the model importer stopped responding for 1 s"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(ModelLoaderBadInput, ImporterErrorsAreTheSameInProcess) {
+    ModelOptions in_process;
+    in_process.isolate_importer = false;
+    for (const char* rel : {"broken/out_of_range.obj", "broken/garbage.obj", "broken/points_only.obj"}) {
+        std::string isolated, direct;
+        try { load_model(data(rel)); } catch (const GeometryError& e) { isolated = e.what(); }
+        try { load_model(data(rel), in_process); } catch (const GeometryError& e) { direct = e.what(); }
+        EXPECT_EQ(isolated, direct);
+        EXPECT_FALSE(isolated.empty()) << rel;
+    }
+    ModelStats a, b;
+    ObjectGeometry g1 = load_model(data("models/two_parts.obj"), {}, &a);
+    ObjectGeometry g2 = load_model(data("models/two_parts.obj"), in_process, &b);
+    ASSERT_EQ(g1.parts.size(), g2.parts.size());
+    for (std::size_t i = 0; i < g1.parts.size(); ++i) {
+        EXPECT_EQ(g1.parts[i].mesh.indices, g2.parts[i].mesh.indices);
+        EXPECT_EQ(g1.parts[i].mesh.vertices.size(), g2.parts[i].mesh.vertices.size());
+        EXPECT_EQ(g1.parts[i].material.diffuse, g2.parts[i].material.diffuse);
+        EXPECT_EQ(g1.parts[i].texture, g2.parts[i].texture);
+    }
+    EXPECT_EQ(a.triangles, b.triangles);
+}
+
 TEST(ModelLoaderBadInput, NonFiniteCoordinatesDropped) {
     ModelStats stats;
     ObjectGeometry g = load_model(data("broken/nan.obj"), {}, &stats);

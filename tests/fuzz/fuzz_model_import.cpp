@@ -48,6 +48,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         } else {
             lightlab::ModelOptions options;
             options.fit_unit_box = (data[0] / kTypeCount) % 2 == 1;
+            // Below libFuzzer's -timeout, so a file that hangs assimp is the
+            // refusal we promise, not a fuzzer timeout.
+            options.importer_timeout_seconds = 2;
             lightlab::load_model(path, options);
         }
     } catch (const lightlab::GeometryError&) {
