@@ -59,8 +59,15 @@ write(os.path.join(T, "grey_alpha.png"), png(4, 2, checker_rows(4, 2, 1, (220, 2
 write(os.path.join(T, "npot.png"), png(5, 3, checker_rows(5, 3, 1, (255, 0, 0), (0, 255, 0), 3), 2))
 # A red/white 16x16 checker in each of the other formats.
 write(os.path.join(T, "source.png"), png(16, 16, checker_rows(16, 16, 4, (230, 30, 30), (250, 250, 250), 3), 2))
-for ext in ("jpg", "tga", "bmp"):
+for ext in ("jpg", "bmp"):
     subprocess.run(["convert", os.path.join(T, "source.png"), os.path.join(T, "checker." + ext)], check=True)
+# TGA written here, not by ImageMagick 6 (whose files put the top row first
+# while their header says bottom-left origin): uncompressed BGR, bottom row
+# first as the header's origin bit says, as most exporters write it.
+tga_rows = checker_rows(16, 16, 4, (230, 30, 30), (250, 250, 250), 3)
+tga = struct.pack("<BBBHHBHHHHBB", 0, 0, 2, 0, 0, 0, 0, 0, 16, 16, 24, 0)
+tga += b"".join(b"".join(r[i:i + 3][::-1] for i in range(0, 48, 3)) for r in reversed(tga_rows))
+write(os.path.join(T, "checker.tga"), tga, mode="wb")
 os.rename(os.path.join(T, "source.png"), os.path.join(T, "checker.png"))
 
 # --- Models ---
@@ -232,7 +239,7 @@ write(os.path.join(B, "huge_claim.ply"), "ply\nformat ascii 1.0\nelement vertex 
       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 write(os.path.join(B, "huge_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I", 0xFFFFFFF0) + b"\x00" * 100,
       mode="wb")
-ihdr = struct.pack(">IIBBBBB", 20000, 20000, 8, 6, 0, 0, 0)
+ihdr = struct.pack(">IIBBBBB", 9000, 9000, 8, 6, 0, 0, 0)  # 81 Mpx: over our 64 Mpx, under stb's own limit
 write(os.path.join(B, "huge_claim.png"), b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + ihdr
       + struct.pack(">I", zlib.crc32(b"IHDR" + ihdr) & 0xFFFFFFFF) + b"\x00" * 64, mode="wb")
 write(os.path.join(B, "bad_json.gltf"), '{"asset": {"version": "2.0"}, "meshes": [ {"primitives": [}\n')

@@ -1,0 +1,85 @@
+// Texture files of the corpus through load_image (scene/image.hpp): every
+// format and kind, and the broken ones refused with one line naming them.
+#include "scene/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace lightlab {
+namespace {
+
+std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
+
+TEST(ImageFiles, EveryFormatGivesTheSameChecker) {
+    Image png = load_image(data("textures/checker.png"));
+    ASSERT_EQ(png.width, 16);
+    ASSERT_EQ(png.channels, 4);
+    EXPECT_EQ(png.at(0, 0)[0], 230);
+    EXPECT_EQ(png.at(4, 0)[1], 250);
+    for (const char* rel : {"textures/checker.tga", "textures/checker.bmp", "textures/checker.jpg"}) {
+        SCOPED_TRACE(rel);
+        Image img = load_image(data(rel));
+        ASSERT_EQ(img.width, 16);
+        ASSERT_EQ(img.height, 16);
+        const int tolerance = std::string(rel).ends_with(".jpg") ? 40 : 0;  // JPEG is lossy at the edges
+        for (int y = 1; y < 16; y += 4)
+            for (int x = 1; x < 16; x += 4)
+                for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(x, y)[c], png.at(x, y)[c], tolerance);
+    }
+}
+
+TEST(ImageFiles, GreyAlphaAndOddSizesBecomeRgba) {
+    Image grey = load_image(data("textures/grey.png"));
+    EXPECT_EQ(grey.channels, 4);
+    EXPECT_EQ(grey.at(0, 0)[0], 200);
+    EXPECT_EQ(grey.at(0, 0)[1], 200);
+    EXPECT_EQ(grey.at(0, 0)[3], 255);
+    Image ga = load_image(data("textures/grey_alpha.png"));
+    EXPECT_EQ(ga.at(1, 0)[2], 30);
+    EXPECT_EQ(ga.at(1, 0)[3], 100);
+    Image npot = load_image(data("textures/npot.png"));
+    EXPECT_EQ(npot.width, 5);
+    EXPECT_EQ(npot.height, 3);
+    EXPECT_EQ(npot.at(1, 0)[1], 255);  // green on odd texels
+}
+
+void expect_refused(const std::string& rel, const std::string& problem) {
+    const std::string path = data(rel);
+    try {
+        load_image(path);
+        ADD_FAILURE() << rel << " was accepted";
+    } catch (const ImageError& e) {
+        std::string what = e.what();
+        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+        EXPECT_NE(what.find(problem), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+}
+
+TEST(ImageFiles, BrokenImagesAreRefusedWithTheFileName) {
+    expect_refused("textures/nosuch.png", "No such file");
+    expect_refused("textures", "is a directory");
+    expect_refused("broken/empty.obj", "empty file");
+    expect_refused("broken/garbage.png", "not a readable image");
+    expect_refused("broken/text.png", "not a readable image");
+    expect_refused("broken/truncated.png", "");
+    // The header claims 9000x9000: refused before any pixel is decoded.
+    expect_refused("broken/huge_claim.png", "larger than the limit");
+}
+
+TEST(ImageFiles, ResizeToFitKeepsTheAspectAndTheColour) {
+    Image img(300, 100, 4);
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+        img.pixels[i] = 10, img.pixels[i + 1] = 200, img.pixels[i + 2] = 30, img.pixels[i + 3] = 255;
+    Image small = resize_to_fit(img, 64);
+    EXPECT_EQ(small.width, 64);
+    EXPECT_EQ(small.height, 21);
+    EXPECT_NEAR(small.at(10, 10)[1], 200, 1);
+    Image same = resize_to_fit(img, 300);
+    EXPECT_EQ(same.width, 300);
+    EXPECT_EQ(same.pixels, img.pixels);
+}
+
+}  // namespace
+}  // namespace lightlab
