@@ -14,6 +14,7 @@ option(LIGHTLAB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 if(LIGHTLAB_SANITIZE OR LIGHTLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(LIGHTLAB_LEAK_CHECKED)
 endif()
 if(LIGHTLAB_FUZZ)
   # Coverage instrumentation for all our code; the fuzz targets add the

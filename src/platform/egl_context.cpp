@@ -57,7 +57,14 @@ HeadlessContext::~HeadlessContext() {
     if (display_) {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_) eglDestroyContext(display_, context_);
+#ifndef LIGHTLAB_LEAK_CHECKED
         eglTerminate(display_);
+#else
+        // Sanitizer builds: eglTerminate unloads Mesa's driver, and its
+        // allocations kept until exit would then be reported at addresses
+        // of no library, which tests/lsan.supp cannot name. Left loaded,
+        // they are attributed to Mesa and suppressed as third-party.
+#endif
     }
 }
 

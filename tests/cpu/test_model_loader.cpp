@@ -349,5 +349,28 @@ TEST(ModelLoaderScene, FitKeyReachesTheLoader) {
     EXPECT_NE(geometry_key(r.scene, unfit), geometry_key(r.scene, r.scene.objects[0]));
 }
 
+TEST(ModelLoaderScene, FitKeyRoundTripsAndBelongsToMeshesOnly) {
+    SceneLoadResult r = parse_scene(R"({"objects": [{"mesh": "a.obj", "fit": true}, {"mesh": "b.obj"}]})", "s.json", "");
+    EXPECT_TRUE(r.scene.objects[0].params.fit);
+    EXPECT_FALSE(r.scene.objects[1].params.fit);  // the default
+    std::string json = scene_to_json(r.scene);
+    SceneLoadResult again = parse_scene(json, "again.json", "");
+    EXPECT_TRUE(again.scene.objects[0].params.fit);
+    EXPECT_FALSE(again.scene.objects[1].params.fit);
+    EXPECT_TRUE(again.warnings.empty());
+    // On a shape it is an unknown key: a warning naming it, and not read.
+    SceneLoadResult shape = parse_scene(R"({"objects": [{"shape": "sphere", "fit": true}]})", "s.json", "");
+    ASSERT_EQ(shape.warnings.size(), 1u);
+    EXPECT_NE(shape.warnings[0].find("objects[0].fit: unknown key"), std::string::npos) << shape.warnings[0];
+    EXPECT_FALSE(shape.scene.objects[0].params.fit);
+    try {
+        parse_scene(R"({"objects": [{"mesh": "a.obj", "fit": 1}]})", "s.json", "");
+        ADD_FAILURE() << "fit: 1 accepted";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("s.json: objects[0].fit: expected true or false, got 1"), std::string::npos)
+            << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace lightlab

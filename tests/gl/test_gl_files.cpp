@@ -5,9 +5,13 @@
 // Tolerances as in test_gl_images.cpp (see there for why).
 #include "gl_test_support.hpp"
 
+#include "app/load_progress.hpp"
+
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 using namespace lightlab;
@@ -142,6 +146,31 @@ TEST_F(GlFiles, TextureLargerThanTheGpuLimitIsScaledWithAWarning) {
     EXPECT_NE(w[0].find("scaled down"), std::string::npos) << w[0];
     Image frame = render_view(renderer(), s, ViewSettings::from_scene(s), 32, 32, 0);
     EXPECT_GT(drawn_pixels(frame, s.background), 100);
+}
+
+// The command line's progress line (no GL needed; lives here because it is
+// app code, which only the GL tests link).
+TEST(StderrLoadProgress, SilentForFastLoadsThenALinePerTenPercent) {
+    char* buf = nullptr;
+    std::size_t len = 0;
+    std::FILE* f = open_memstream(&buf, &len);
+    {
+        StderrLoadProgress fast(1.0, f);
+        fast("small.obj", 0.5f);
+        fast("small.obj", 1.0f);
+    }
+    std::fflush(f);
+    EXPECT_EQ(len, 0u) << "a load under a second prints nothing";
+    StderrLoadProgress slow(0.0, f);
+    for (int i = 0; i <= 100; ++i) slow("big.obj", float(i) / 100.0f);
+    std::fflush(f);
+    std::string out(buf, len);
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 11) << out;  // 0%, 10%, ..., 100%
+    EXPECT_NE(out.find("loading big.obj: 50%\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("loading big.obj: 100%\n"), std::string::npos) << out;
+    EXPECT_TRUE(slow.printed());
+    std::fclose(f);
+    std::free(buf);
 }
 
 }  // namespace
