@@ -43,7 +43,8 @@ TEST_F(GlSoak, ThousandsOfFramesWithChangingObjectsKeepMemoryFlat) {
                             "models/two_triangles.glb", "models/cylinder.obj"};
     const char* textures[] = {"textures/checker.png", "textures/checker.jpg", "textures/grey.png",
                               "textures/npot.png", "textures/nosuch.png"};
-    constexpr int kFrames = 3000, kWarmUp = 500;
+    // Fewer under ASan (about 20x slower per frame) to stay within a minute.
+    const int kFrames = kAsan ? 1500 : 3000, kWarmUp = 500;
     Scene s = sphere_scene(LightType::Point, 16, 8);
     long long warm = 0, peak = 0;
     std::size_t warnings = 0;
@@ -81,8 +82,10 @@ TEST_F(GlSoak, ThousandsOfFramesWithChangingObjectsKeepMemoryFlat) {
     const long long growth = peak - warm;
     std::printf("soak: %d frames, RSS after warm-up %.1f MiB, peak %.1f MiB, growth %.2f MiB\n", kFrames,
                 warm / 1048576.0, peak / 1048576.0, growth / 1048576.0);
-    if (kAsan) GTEST_SKIP() << "RSS bound not checked under AddressSanitizer (LeakSanitizer checks leaks at exit)";
-    EXPECT_LT(growth, 8ll << 20) << "resident memory grew by " << growth / 1048576.0 << " MiB after warm-up";
+    // Under ASan the quarantine keeps freed memory, so RSS is not flat by
+    // design; LeakSanitizer checks this test at exit instead.
+    if (!kAsan)
+        EXPECT_LT(growth, 8ll << 20) << "resident memory grew by " << growth / 1048576.0 << " MiB after warm-up";
 }
 
 }  // namespace
