@@ -84,8 +84,9 @@ TEST_F(GlSoak, ThousandsOfFramesWithChangingObjectsKeepMemoryFlat) {
                 warm / 1048576.0, peak / 1048576.0, growth / 1048576.0);
     // Under ASan the quarantine keeps freed memory, so RSS is not flat by
     // design; LeakSanitizer checks this test at exit instead.
-    if (!kAsan)
+    if (!kAsan) {
         EXPECT_LT(growth, 8ll << 20) << "resident memory grew by " << growth / 1048576.0 << " MiB after warm-up";
+    }
 }
 
 }  // namespace
