@@ -11,9 +11,15 @@ endif()
 
 option(LIGHTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(LIGHTLAB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-if(LIGHTLAB_SANITIZE)
+if(LIGHTLAB_SANITIZE OR LIGHTLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(LIGHTLAB_LEAK_CHECKED)
+endif()
+if(LIGHTLAB_FUZZ)
+  # Coverage instrumentation for all our code; the fuzz targets add the
+  # libFuzzer main (tests/fuzz/, `make fuzz`).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -47,6 +53,7 @@ add_library(lightlab_core STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/mesh_cache.cpp
+  src/scene/mesh_repair.cpp
   src/scene/image.cpp
   src/scene/orbit_camera.cpp
   src/reference/rasterizer.cpp
@@ -94,6 +101,7 @@ add_library(lightlab_app STATIC
   src/ui/scene_panel.cpp
   src/app/bench_command.cpp
   src/app/alloc_counter.cpp
+  src/app/load_progress.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
@@ -145,4 +153,13 @@ target_link_libraries(bench_plot PRIVATE lightlab_app)
 if(benchmark_FOUND)
   add_executable(cpu_bench EXCLUDE_FROM_ALL bench/cpu_bench.cpp)
   target_link_libraries(cpu_bench PRIVATE lightlab_core benchmark::benchmark)
+endif()
+
+# --- libFuzzer targets (`make fuzz`: clang, a separate build-fuzz/) ---
+if(LIGHTLAB_FUZZ)
+  foreach(f scene_file model_import)
+    add_executable(fuzz_${f} tests/fuzz/fuzz_${f}.cpp)
+    target_link_libraries(fuzz_${f} PRIVATE lightlab_core)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -94,8 +94,8 @@ int main(int argc, char** argv) {
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);  // a cold cache
     bool hit_first = true, hit_second = false;
-    const double first_ms = time_ms([&] { load_model_cached(obj, &hit_first); });
-    const double second_ms = time_ms([&] { load_model_cached(obj, &hit_second); });
+    const double first_ms = time_ms([&] { load_model_cached(obj, {}, &hit_first); });
+    const double second_ms = time_ms([&] { load_model_cached(obj, {}, &hit_second); });
     std::printf("{\"obj\":\"%s\",\"triangles\":%zu,\"assimp_ms\":%.1f,\"load_model_ms\":%.1f,"
                 "\"cached_first_ms\":%.1f,\"cached_second_ms\":%.1f,\"first_was_hit\":%s,\"second_was_hit\":%s,"
                 "\"load_over_assimp\":%.3f,\"first_over_second\":%.1f}\n",

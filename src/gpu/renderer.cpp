@@ -320,11 +320,17 @@ std::pair<const Texture*, const Texture*> Renderer::textures_for(const std::stri
         warnings.push_back(std::string(e.what()) + " (showing a checker instead)");
         img = checker_image();
     }
+    const int limit = Texture::max_side();
+    if (img.width > limit || img.height > limit) {
+        warnings.push_back(path + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                           " is larger than this GPU's limit of " + std::to_string(limit) + " (scaled down)");
+        img = resize_to_fit(img, limit);
+    }
     auto& pair = textures_.emplace(path, std::make_pair(Texture(img), Texture(img, true))).first->second;
     return {&pair.first, &pair.second};
 }
 
-std::vector<std::string> Renderer::sync(const Scene& scene) {
+std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgress& progress) {
     std::vector<std::string> warnings;
     shadow_valid_ = false;  // geometry or materials (opacity) may have changed
     // Build all changed geometry on the CPU first: a failure leaves us as we were.
@@ -333,12 +339,13 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         keys[i] = geometry_key(scene, scene.objects[i]);
         bool same = i < objects_.size() && objects_[i].key == keys[i];
-        if (!same) fresh[i] = std::make_unique<ObjectGeometry>(build_geometry(scene, scene.objects[i]));
+        if (!same) fresh[i] = std::make_unique<ObjectGeometry>(build_geometry(scene, scene.objects[i], progress));
     }
     objects_.resize(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         GpuObject& o = objects_[i];
         if (fresh[i]) {
+            warnings.insert(warnings.end(), fresh[i]->warnings.begin(), fresh[i]->warnings.end());
             o.key = keys[i];
             o.parts.clear();
             o.centres.clear();
@@ -378,6 +385,16 @@ std::vector<std::string> Renderer::sync(const Scene& scene) {
         opacity_[i].resize(objects_[i].parts.size());
         for (std::size_t p = 0; p < objects_[i].parts.size(); ++p)
             opacity_[i][p] = objects_[i].parts[p].material.opacity;
+    }
+    // Free textures nothing draws with any more (the white and black ones stay).
+    for (auto it = textures_.begin(); it != textures_.end();) {
+        bool used = it->first.empty() || it->first == kBlack;
+        const Texture* t = &it->second.first;
+        for (const GpuObject& o : objects_)
+            for (const GpuPart& p : o.parts)
+                used = used || p.texture == t || p.diffuse_map.first == t || p.specular_map == t ||
+                       p.emission_map.first == t || p.normal_map == t;
+        it = used ? std::next(it) : textures_.erase(it);
     }
     return warnings;
 }

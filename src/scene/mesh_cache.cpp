@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '1'};  // bump with the layout
+constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '2'};  // 02: Vertex has a tangent  // bump with the layout
 constexpr std::uint32_t kMaxCount = 1u << 28;                          // sanity bound on any count
 
 struct FileCloser {
@@ -136,18 +136,19 @@ std::string mesh_cache_dir() {
     return "";
 }
 
-ObjectGeometry load_model_cached(const std::string& path, bool* from_cache) {
+ObjectGeometry load_model_cached(const std::string& path, const ModelOptions& options, bool* from_cache) {
     if (from_cache) *from_cache = false;
     const std::string dir = mesh_cache_dir();
-    const std::string key = dir.empty() ? "" : key_of(path);
-    if (key.empty()) return load_model(path);  // no cache, or not a regular file: load_model says why
+    std::string key = dir.empty() ? "" : key_of(path);
+    if (key.empty()) return load_model(path, options);  // no cache, or not a regular file: load_model says why
+    key += "|fit=" + std::to_string(int(options.fit_unit_box)) + "|crease=" + std::to_string(options.crease_angle_degrees);
     const fs::path file = cache_file_for(dir, key);
     ObjectGeometry g;
     if (read_cache(file, key, g)) {
         if (from_cache) *from_cache = true;
         return g;
     }
-    g = load_model(path);
+    g = load_model(path, options);
     write_cache(file, key, g);
     return g;
 }

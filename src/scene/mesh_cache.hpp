@@ -10,6 +10,7 @@
 #pragma once
 
 #include "scene/geometry.hpp"
+#include "scene/model_loader.hpp"
 
 #include <string>
 
@@ -18,7 +19,11 @@ namespace lightlab {
 // load_model(path), through the cache. `from_cache` (optional) tells whether
 // the cache answered. Throws GeometryError as load_model does; a cache that
 // cannot be written is not an error.
-ObjectGeometry load_model_cached(const std::string& path, bool* from_cache = nullptr);
+// `options` that change the result (fit, crease angle) are part of the key;
+// the progress callback is called only when the file is really imported. A
+// cached load returns no clean-up warnings (they were given the first time).
+ObjectGeometry load_model_cached(const std::string& path, const ModelOptions& options = {},
+                                 bool* from_cache = nullptr);
 
 // The folder cache files go to; empty when there is none (no $HOME) or the
 // cache is switched off.

@@ -1,12 +1,28 @@
-// Model loading through assimp.
+// Model loading through assimp, then our own clean-up (scene/mesh_repair.hpp).
 #include "scene/model_loader.hpp"
 
+#include "scene/mesh_repair.hpp"
+
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <new>
 #include <system_error>
 
 namespace lightlab {
@@ -15,65 +31,481 @@ namespace {
 
 glm::vec3 color_of(const aiMaterial* m, const char* key, unsigned type, unsigned idx, glm::vec3 fallback) {
     aiColor3D c;
-    if (m->Get(key, type, idx, c) == AI_SUCCESS) return {c.r, c.g, c.b};
-    return fallback;
+    if (m->Get(key, type, idx, c) != AI_SUCCESS) return fallback;
+    glm::vec3 v(c.r, c.g, c.b);
+    // Colours are reflectances: a file's NaN or 1e30 must not reach the shader.
+    for (int i = 0; i < 3; ++i) v[i] = std::isfinite(v[i]) ? std::clamp(v[i], 0.0f, 1.0f) : fallback[i];
+    return v;
 }
 
-}  // namespace
+// assimp's messages may span lines; ours are one line.
+std::string one_line(std::string s) {
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    std::replace(s.begin(), s.end(), '\r', ' ');
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? "unknown error" : s;
+}
 
-ObjectGeometry load_model(const std::string& path) {
+// Forwards assimp's progress (reading, then post-processing) as 0..0.9; our
+// clean-up takes the rest.
+class ProgressForwarder : public Assimp::ProgressHandler {
+public:
+    ProgressForwarder(const LoadProgress& progress, const std::string& path) : progress_(progress), path_(path) {}
+    bool Update(float percentage) override {
+        if (progress_ && percentage >= 0.0f) {
+            float f = 0.9f * std::min(percentage, 1.0f);
+            if (f > last_) {
+                last_ = f;
+                progress_(path_, f);
+            }
+        }
+        return true;  // never cancel
+    }
+
+private:
+    const LoadProgress& progress_;
+    std::string path_;
+    float last_ = -1.0f;
+};
+
+void check_file(const std::string& path) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw GeometryError(path + ": cannot open: No such file or directory");
-    if (std::filesystem::is_directory(path, ec)) throw GeometryError(path + ": is a directory");
+    fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) throw GeometryError(path + ": cannot open: No such file or directory");
+    if (fs::is_directory(st)) throw GeometryError(path + ": is a directory, not a model file");
+    if (!fs::is_regular_file(st)) throw GeometryError(path + ": not a regular file");
+    std::uintmax_t bytes = fs::file_size(path, ec);
+    if (ec) throw GeometryError(path + ": cannot read: " + ec.message());
+    if (bytes == 0) throw GeometryError(path + ": empty file");
+    if (bytes > kMaxModelFileBytes)
+        throw GeometryError(path + ": file is " + std::to_string(bytes >> 20) + " MiB, larger than the limit of " +
+                            std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw GeometryError(path + ": cannot open: permission denied or unreadable");
+}
 
+// Formats whose header declares counts: refuse a header that asks for more
+// than the limits, or for more elements than the file could hold, before
+// assimp reserves memory for them (a 200-byte PLY may claim 2e9 vertices).
+void check_declared_counts(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    if (head.rfind("ply", 0) != 0) return;
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    std::size_t end = head.find("end_header");
+    if (end == std::string::npos) return;  // assimp reports the broken header
+    const bool ascii = head.find("format ascii") < end;
+    std::size_t pos = 0;
+    unsigned long long total = 0;
+    while ((pos = head.find("element ", pos)) != std::string::npos && pos < end) {
+        std::size_t eol = head.find_first_of("\r\n", pos);
+        std::string line = head.substr(pos, eol - pos);
+        pos = eol;
+        std::size_t sp = line.find_last_of(' ');
+        if (sp == std::string::npos) continue;
+        std::string name = line.substr(8, sp - 8), count = line.substr(sp + 1);
+        if (count.empty() || count.size() > 19 || count.find_first_not_of("0123456789") != std::string::npos) continue;
+        unsigned long long n = std::stoull(count);
+        const std::size_t limit = name == "face" ? kMaxModelTriangles : kMaxModelVertices;
+        if (n > limit)
+            throw GeometryError(path + ": declares " + count + " " + name + " elements, more than the limit of " +
+                                std::to_string(limit));
+        total += n;
+    }
+    // Each element takes at least one byte (binary) or two ("0\n", ASCII).
+    if (total * (ascii ? 2 : 1) > bytes)
+        throw GeometryError(path + ": declares " + std::to_string(total) + " elements but holds only " +
+                            std::to_string(bytes) + " bytes (truncated?)");
+}
+
+// What assimp gives us, copied into our types: the part of loading that
+// runs in the importer process.
+struct Imported {
+    ObjectGeometry geometry;
+    std::vector<std::uint8_t> had_normals;
+    std::size_t points_or_lines = 0;
+};
+
+Imported import_with_assimp(const std::string& path, const ModelOptions& options) {
+    ModelStats stats;
+    // --- Import: triangulated (quads, n-gons), node transforms applied ---
     Assimp::Importer importer;
-    // Keep points and lines out: the lab lights triangles.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetProgressHandler(new ProgressForwarder(options.progress, path));  // the importer owns it
+    // Degenerates are dropped by our own relative test (mesh_repair), which
+    // also catches near-collinear triangles; assimp only marks them.
     const aiScene* ai = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                  aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_FindDegenerates |
-                  aiProcess_FindInvalidData | aiProcess_ValidateDataStructure);
-    if (!ai || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !ai->mRootNode)
-        throw GeometryError(path + ": cannot read model (" + importer.GetErrorString() + ")");
+        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    // (No aiProcess_FindInvalidData: it drops a whole mesh for one NaN
+    // vertex; we drop only the triangles that use it, with a message.)
+    if (!ai || !ai->mRootNode) {
+        std::string why = one_line(importer.GetErrorString());
+        if (why.find("mNumMeshes is 0") != std::string::npos) why = "no meshes found";
+        throw GeometryError(path + ": cannot read model (" + why + ")");
+    }
+    if (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw GeometryError(path + ": no meshes in the file");
 
+    // --- Limits before we copy anything ---
+    if (ai->mNumMeshes > kMaxModelMeshes)
+        throw GeometryError(path + ": " + std::to_string(ai->mNumMeshes) + " meshes, more than the limit of " +
+                            std::to_string(kMaxModelMeshes));
+    std::size_t vertices = 0, faces = 0;
+    for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
+        vertices += ai->mMeshes[mi]->mNumVertices;
+        faces += ai->mMeshes[mi]->mNumFaces;
+    }
+    if (vertices > kMaxModelVertices)
+        throw GeometryError(path + ": " + std::to_string(vertices) + " vertices, more than the limit of " +
+                            std::to_string(kMaxModelVertices));
+    if (faces > kMaxModelTriangles)
+        throw GeometryError(path + ": " + std::to_string(faces) + " faces, more than the limit of " +
+                            std::to_string(kMaxModelTriangles));
+
+    // --- Copy meshes and materials ---
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     ObjectGeometry out;
+    std::vector<std::uint8_t> had_normals;
+    bool embedded_warned = false;
     for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
         const aiMesh* am = ai->mMeshes[mi];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+        if (!am->mVertices) continue;
         Part part;
+        std::size_t triangles = 0;
+        for (unsigned f = 0; f < am->mNumFaces; ++f) {
+            if (am->mFaces[f].mNumIndices == 3) ++triangles;
+            else stats.points_or_lines++;
+        }
+        if (triangles == 0) continue;
         part.mesh.vertices.resize(am->mNumVertices);
+        // A file's normals are used only if all are usable (STL writers
+        // often leave them zero); otherwise we make them all.
+        bool normals_ok = am->mNormals != nullptr;
         for (unsigned v = 0; v < am->mNumVertices; ++v) {
             Vertex& vx = part.mesh.vertices[v];
             vx.position = {am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z};
             if (am->mNormals) {
                 glm::vec3 n(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z);
                 float len = glm::length(n);
-                vx.normal = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
+                if (len > 0.0f && std::isfinite(len)) vx.normal = n / len;
+                else normals_ok = false;
             }
-            if (am->mTextureCoords[0]) vx.uv = {am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y};
+            if (am->mTextureCoords[0]) {
+                glm::vec2 uv(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+                vx.uv = std::isfinite(uv.x) && std::isfinite(uv.y) ? uv : glm::vec2(0.0f);
+            }
         }
+        part.mesh.indices.reserve(triangles * 3);
         for (unsigned f = 0; f < am->mNumFaces; ++f) {
             const aiFace& face = am->mFaces[f];
             if (face.mNumIndices != 3) continue;
             for (int k = 0; k < 3; ++k) part.mesh.indices.push_back(face.mIndices[k]);
         }
-        if (part.mesh.indices.empty()) continue;
         if (am->mMaterialIndex < ai->mNumMaterials) {
             const aiMaterial* m = ai->mMaterials[am->mMaterialIndex];
             part.material.ambient = color_of(m, AI_MATKEY_COLOR_AMBIENT, part.material.ambient);
             part.material.diffuse = color_of(m, AI_MATKEY_COLOR_DIFFUSE, part.material.diffuse);
             part.material.specular = color_of(m, AI_MATKEY_COLOR_SPECULAR, part.material.specular);
             float ns = 0.0f;
-            if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f) part.material.shininess = ns;
+            if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f && std::isfinite(ns))
+                part.material.shininess = std::min(ns, 10000.0f);  // the scene file's limit
             aiString tex;
-            if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0)
-                part.texture = (folder / tex.C_Str()).lexically_normal().string();
+            if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0) {
+                std::string name = tex.C_Str();
+                if (name[0] == '*' || ai->GetEmbeddedTexture(tex.C_Str())) {
+                    // Inside the file (.glb, embedded glTF images): not read yet.
+                    if (!embedded_warned)
+                        out.warnings.push_back(path + ": embedded textures are not supported (drawn untextured)");
+                    embedded_warned = true;
+                } else {
+                    std::replace(name.begin(), name.end(), '\\', '/');  // paths written on Windows
+                    part.texture = (folder / name).lexically_normal().string();
+                }
+            }
         }
+        had_normals.push_back(normals_ok);
         out.parts.push_back(std::move(part));
     }
-    if (out.parts.empty()) throw GeometryError(path + ": no triangles in the file");
+    Imported imported{std::move(out), std::move(had_normals), stats.points_or_lines};
+    return imported;
+}
+
+ObjectGeometry clean_up(const std::string& path, const ModelOptions& options, Imported imported,
+                        ModelStats& stats) {
+    ObjectGeometry out = std::move(imported.geometry);
+    const std::vector<std::uint8_t>& had_normals = imported.had_normals;
+    stats.points_or_lines = imported.points_or_lines;
+    if (out.parts.empty()) {
+        if (stats.points_or_lines > 0)
+            throw GeometryError(path + ": no triangles in the file (only " + std::to_string(stats.points_or_lines) +
+                                " points or lines)");
+        throw GeometryError(path + ": no triangles in the file");
+    }
+
+    // --- Clean-up: bad triangles, winding, normals ---
+    std::vector<Part> kept;
+    for (std::size_t i = 0; i < out.parts.size(); ++i) {
+        Part& part = out.parts[i];
+        DropCounts dropped = drop_bad_triangles(part.mesh);
+        stats.non_finite_dropped += dropped.non_finite;
+        stats.degenerate_dropped += dropped.degenerate;
+        stats.out_of_range_dropped += dropped.out_of_range;
+        if (part.mesh.indices.empty()) continue;
+        stats.winding_repaired += orient_consistently(part.mesh, had_normals[i]);
+        if (!had_normals[i]) {
+            generate_smooth_normals(part.mesh, options.crease_angle_degrees);
+            ++stats.normals_generated;
+        }
+        stats.triangles += part.mesh.triangle_count();
+        kept.push_back(std::move(part));
+    }
+    out.parts = std::move(kept);
+    if (stats.non_finite_dropped)
+        out.warnings.push_back(path + ": " + std::to_string(stats.non_finite_dropped) +
+                               " triangles with NaN or infinite coordinates dropped");
+    if (stats.out_of_range_dropped)
+        out.warnings.push_back(path + ": " + std::to_string(stats.out_of_range_dropped) +
+                               " triangles with indices out of range dropped");
+    if (stats.winding_repaired)
+        out.warnings.push_back(path + ": " + std::to_string(stats.winding_repaired) +
+                               " triangles had the opposite winding of their neighbours (repaired)");
+    if (out.parts.empty())
+        throw GeometryError(path + ": no drawable triangles (all degenerate or with NaN or infinite coordinates)");
+
+    if (options.fit_unit_box) {
+        std::vector<Mesh*> meshes;
+        for (Part& p : out.parts) meshes.push_back(&p.mesh);
+        fit_unit_box(meshes);
+    }
+    stats.meshes = out.parts.size();
+    if (options.progress) options.progress(path, 1.0f);
     return out;
+}
+
+// --- The importer process -------------------------------------------------
+// assimp 5.2 crashes on some malformed files (fuzz_model_import finds such
+// inputs in seconds: tests/data/broken/ply_assimp_crash.ply). So the import
+// runs in a forked child that sends back what it read through a pipe; if
+// it dies, the file is refused with a message and our process lives on.
+// Messages on the pipe: 'P' + float (progress), 'R' + u64 size + result,
+// 'E' + u64 size + error text.
+
+class Writer {
+public:
+    template <typename T>
+    void pod(const T& v) {
+        const auto* b = reinterpret_cast<const std::uint8_t*>(&v);
+        bytes.insert(bytes.end(), b, b + sizeof v);
+    }
+    template <typename T>
+    void array(const std::vector<T>& v) {
+        pod(std::uint64_t(v.size()));
+        if (v.empty()) return;
+        const auto* b = reinterpret_cast<const std::uint8_t*>(v.data());
+        bytes.insert(bytes.end(), b, b + v.size() * sizeof(T));
+    }
+    void text(const std::string& s) { array(std::vector<char>(s.begin(), s.end())); }
+    std::vector<std::uint8_t> bytes;
+};
+
+class Reader {
+public:
+    explicit Reader(const std::vector<std::uint8_t>& b) : b_(b) {}
+    template <typename T>
+    T pod() {
+        T v;
+        take(&v, sizeof v);
+        return v;
+    }
+    template <typename T>
+    std::vector<T> array() {
+        auto n = pod<std::uint64_t>();
+        if (n > (b_.size() - at_) / sizeof(T)) throw GeometryError("importer result is malformed");
+        std::vector<T> v(n);
+        take(v.data(), n * sizeof(T));
+        return v;
+    }
+    std::string text() {
+        auto v = array<char>();
+        return {v.begin(), v.end()};
+    }
+
+private:
+    void take(void* dst, std::size_t n) {
+        if (n == 0) return;  // dst may be an empty vector's null data()
+        if (n > b_.size() - at_) throw GeometryError("importer result is malformed");
+        std::memcpy(dst, b_.data() + at_, n);
+        at_ += n;
+    }
+    const std::vector<std::uint8_t>& b_;
+    std::size_t at_ = 0;
+};
+
+bool write_all(int fd, const void* data, std::size_t n) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    while (n > 0) {
+        ssize_t w = ::write(fd, p, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) return false;
+        p += w, n -= std::size_t(w);
+    }
+    return true;
+}
+
+void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
+    std::uint64_t n = payload.size();
+    write_all(fd, &tag, 1) && write_all(fd, &n, sizeof n) && write_all(fd, payload.data(), payload.size());
+}
+
+[[noreturn]] void run_child(int fd, const std::string& path, const ModelOptions& options) {
+    // A crash here must end only this process, quietly: no core file, no
+    // sanitizer report on the user's terminal.
+    rlimit no_core{0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    if (options.crash_importer_for_test) raise(SIGSEGV);
+    ModelOptions child = options;
+    if (options.progress)
+        child.progress = [fd](const std::string&, float f) {
+            char tag = 'P';
+            write_all(fd, &tag, 1) && write_all(fd, &f, sizeof f);
+        };
+    try {
+        Imported im = import_with_assimp(path, child);
+        Writer w;
+        w.pod(std::uint64_t(im.geometry.parts.size()));
+        for (const Part& p : im.geometry.parts) {
+            w.array(p.mesh.vertices);
+            w.array(p.mesh.indices);
+            w.pod(p.material);
+            w.text(p.texture);
+        }
+        w.pod(std::uint64_t(im.geometry.warnings.size()));
+        for (const std::string& line : im.geometry.warnings) w.text(line);
+        w.array(im.had_normals);
+        w.pod(std::uint64_t(im.points_or_lines));
+        send(fd, 'R', w.bytes);
+    } catch (const std::exception& e) {
+        std::string msg = e.what();
+        send(fd, 'E', std::vector<std::uint8_t>(msg.begin(), msg.end()));
+    }
+    _exit(0);  // no atexit handlers, no leak check: the parent owns the results
+}
+
+Imported import_isolated(const std::string& path, const ModelOptions& options) {
+    int fds[2];
+    if (pipe(fds) != 0) throw GeometryError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(fds[0]), close(fds[1]);
+        throw GeometryError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
+    }
+    if (pid == 0) {
+        close(fds[0]);
+        run_child(fds[1], path, options);
+    }
+    close(fds[1]);
+
+    // --- Read messages until the child closes the pipe ---
+    std::vector<std::uint8_t> buffer, result, error;
+    bool got_result = false, got_error = false, timed_out = false;
+    std::uint8_t chunk[65536];
+    for (;;) {
+        pollfd pfd{fds[0], POLLIN, 0};
+        int ready = poll(&pfd, 1, std::max(1, options.importer_timeout_seconds) * 1000);
+        if (ready == 0) {  // silent for too long: a loop inside the importer
+            timed_out = true;
+            kill(pid, SIGKILL);
+            break;
+        }
+        if (ready < 0 && errno == EINTR) continue;
+        ssize_t n = read(fds[0], chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        buffer.insert(buffer.end(), chunk, chunk + n);
+        // Parse complete messages off the front.
+        std::size_t at = 0;
+        for (;;) {
+            if (buffer.size() - at < 1) break;
+            char tag = char(buffer[at]);
+            if (tag == 'P') {
+                if (buffer.size() - at < 1 + sizeof(float)) break;
+                float f;
+                std::memcpy(&f, &buffer[at + 1], sizeof f);
+                at += 1 + sizeof f;
+                if (options.progress) options.progress(path, std::clamp(f, 0.0f, 0.9f));
+                continue;
+            }
+            std::uint64_t size;
+            if (buffer.size() - at < 1 + sizeof size) break;
+            std::memcpy(&size, &buffer[at + 1], sizeof size);
+            if (buffer.size() - at - 1 - sizeof size < size) break;
+            auto begin = buffer.begin() + std::ptrdiff_t(at + 1 + sizeof size);
+            (tag == 'R' ? result : error).assign(begin, begin + std::ptrdiff_t(size));
+            (tag == 'R' ? got_result : got_error) = true;
+            at += 1 + sizeof size + size;
+        }
+        buffer.erase(buffer.begin(), buffer.begin() + std::ptrdiff_t(at));
+    }
+    close(fds[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+
+    if (timed_out)
+        throw GeometryError(path + ": the model importer stopped responding for " +
+                            std::to_string(std::max(1, options.importer_timeout_seconds)) +
+                            " s (malformed file?)");
+    if (got_error) throw GeometryError(std::string(error.begin(), error.end()));
+    if (!got_result) {
+        if (WIFSIGNALED(status))
+            throw GeometryError(path + ": the model importer crashed reading this file (signal " +
+                                std::to_string(WTERMSIG(status)) + "; malformed or unsupported file)");
+        throw GeometryError(path + ": the model importer failed without a message");
+    }
+    Reader r(result);
+    Imported im;
+    auto parts = r.pod<std::uint64_t>();
+    if (parts > kMaxModelMeshes) throw GeometryError("importer result is malformed");
+    for (std::uint64_t i = 0; i < parts; ++i) {
+        Part p;
+        p.mesh.vertices = r.array<Vertex>();
+        p.mesh.indices = r.array<std::uint32_t>();
+        p.material = r.pod<Material>();
+        p.texture = r.text();
+        im.geometry.parts.push_back(std::move(p));
+    }
+    auto lines = r.pod<std::uint64_t>();
+    for (std::uint64_t i = 0; i < lines && i < 1000; ++i) im.geometry.warnings.push_back(r.text());
+    im.had_normals = r.array<std::uint8_t>();
+    im.points_or_lines = std::size_t(r.pod<std::uint64_t>());
+    if (im.had_normals.size() != im.geometry.parts.size()) throw GeometryError("importer result is malformed");
+    return im;
+}
+
+}  // namespace
+
+ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
+    ModelStats local;
+    ModelStats& s = stats ? *stats : local;
+    s = {};
+    // The documented contract: a GeometryError naming the file, whatever went wrong.
+    try {
+        check_file(path);
+        check_declared_counts(path);
+        Imported imported = options.isolate_importer ? import_isolated(path, options)
+                                                     : import_with_assimp(path, options);
+        return clean_up(path, options, std::move(imported), s);
+    } catch (const GeometryError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw GeometryError(path + ": too large to load (out of memory)");
+    } catch (const std::exception& e) {
+        throw GeometryError(path + ": cannot read model (" + one_line(e.what()) + ")");
+    }
 }
 
 }  // namespace lightlab

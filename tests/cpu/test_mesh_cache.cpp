@@ -74,10 +74,10 @@ void expect_same(const ObjectGeometry& a, const ObjectGeometry& b) {
 TEST_F(MeshCache, SecondLoadComesFromTheCacheAndEqualsTheFirst) {
     std::string obj = write_obj("quad.obj", 1.0f);
     bool hit = true;
-    ObjectGeometry first = load_model_cached(obj, &hit);
+    ObjectGeometry first = load_model_cached(obj, {}, &hit);
     EXPECT_FALSE(hit);
     ASSERT_EQ(cache_files().size(), 1u);
-    ObjectGeometry second = load_model_cached(obj, &hit);
+    ObjectGeometry second = load_model_cached(obj, {}, &hit);
     EXPECT_TRUE(hit);
     expect_same(second, first);
     expect_same(second, load_model(obj));
@@ -86,15 +86,15 @@ TEST_F(MeshCache, SecondLoadComesFromTheCacheAndEqualsTheFirst) {
 TEST_F(MeshCache, EditingTheModelInvalidatesIt) {
     std::string obj = write_obj("quad.obj", 1.0f);
     bool hit = false;
-    load_model_cached(obj, &hit);
+    load_model_cached(obj, {}, &hit);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a different mtime even on coarse clocks
     write_obj("quad.obj", 2.0f);
-    ObjectGeometry edited = load_model_cached(obj, &hit);
+    ObjectGeometry edited = load_model_cached(obj, {}, &hit);
     EXPECT_FALSE(hit);
     float top = 0.0f;
     for (const Vertex& v : edited.parts[0].mesh.vertices) top = std::max(top, v.position.y);
     EXPECT_EQ(top, 2.0f);
-    load_model_cached(obj, &hit);
+    load_model_cached(obj, {}, &hit);
     EXPECT_TRUE(hit) << "the new version is cached in its turn";
     EXPECT_EQ(cache_files().size(), 1u) << "one file per model, replaced";
 }
@@ -106,17 +106,17 @@ TEST_F(MeshCache, ADamagedCacheFileIsIgnoredAndRewritten) {
     const fs::path file = cache_files()[0];
     fs::resize_file(file, fs::file_size(file) - 7);  // truncated
     bool hit = true;
-    ObjectGeometry g = load_model_cached(obj, &hit);
+    ObjectGeometry g = load_model_cached(obj, {}, &hit);
     EXPECT_FALSE(hit);
     expect_same(g, load_model(obj));
     {
         std::ofstream garbage(file, std::ios::binary | std::ios::trunc);
         garbage << "not a cache file at all";
     }
-    g = load_model_cached(obj, &hit);
+    g = load_model_cached(obj, {}, &hit);
     EXPECT_FALSE(hit);
     expect_same(g, load_model(obj));
-    load_model_cached(obj, &hit);
+    load_model_cached(obj, {}, &hit);
     EXPECT_TRUE(hit);
 }
 
@@ -124,7 +124,7 @@ TEST_F(MeshCache, OffWritesNothingAndErrorsStayLoadModels) {
     setenv("LIGHTLAB_MESH_CACHE", "off", 1);
     std::string obj = write_obj("quad.obj", 1.0f);
     bool hit = true;
-    load_model_cached(obj, &hit);
+    load_model_cached(obj, {}, &hit);
     EXPECT_FALSE(hit);
     EXPECT_TRUE(cache_files().empty());
     unsetenv("LIGHTLAB_MESH_CACHE");
