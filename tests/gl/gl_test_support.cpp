@@ -114,6 +114,17 @@ Rendered render_both(const Scene& scene, const ViewSettings& view, int width, in
     return out;
 }
 
+void expect_matches_reference(const Rendered& r, const std::string& name, Tolerance tol) {
+    auto mask = comparable_mask(r.ref);
+    Image expected = r.ref.to_image();
+    DiffStats d = diff_images(r.gpu, expected, mask);
+    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
+    EXPECT_LT(d.mean, tol.mean) << name;
+    EXPECT_LE(d.max, tol.max) << name;
+    EXPECT_LE(d.over_fraction(1), tol.over1) << name;
+    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
+}
+
 std::vector<std::uint8_t> comparable_mask(const ReferenceImage& ref) {
     std::vector<std::uint8_t> mask(ref.covered.size());
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !ref.ambiguous[i];

@@ -62,6 +62,24 @@ Rendered render_both(const Scene& scene, const ViewSettings& view, int width, in
 // from edges.
 std::vector<std::uint8_t> comparable_mask(const ReferenceImage& ref);
 
+// How close the GPU must be to the CPU reference, in 8-bit levels (the
+// largest of R, G, B per pixel), over comparable_mask(). The default: both
+// evaluate float32 equations, but the GPU's pow/normalize/interpolation round
+// differently now and then (docs/testing.md).
+struct Tolerance {
+    double mean = 0.1;
+    int max = 2;
+    double over1 = 0.01;  // share of pixels more than 1 level off
+};
+
+// Textured surfaces: llvmpipe computes bilinear weights in 8-bit fixed
+// point, so a step of D levels between neighbouring texels is off by up to
+// D/256 levels (about 0.7 for steps of 180), and many pixels round the other way.
+constexpr Tolerance kTextured{0.6, 2, 0.5};
+
+// Compare the GPU image with the reference; on failure write the images.
+void expect_matches_reference(const Rendered& r, const std::string& name, Tolerance tol = {});
+
 // Small scenes for the tests.
 Scene sphere_scene(LightType light_type, int slices = 48, int stacks = 24);
 Scene plane_scene(int subdivisions);

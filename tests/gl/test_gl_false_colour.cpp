@@ -11,16 +11,6 @@ using namespace lightlab::test;
 
 namespace {
 
-void expect_matches_reference(const Rendered& r, const std::string& name) {
-    auto mask = comparable_mask(r.ref);
-    Image expected = r.ref.to_image();
-    DiffStats d = diff_images(r.gpu, expected, mask);
-    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
-    EXPECT_LT(d.mean, 0.1) << name;
-    EXPECT_LE(d.max, 2) << name;
-    EXPECT_LE(d.over_fraction(1), 0.01) << name;
-    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
-}
 
 // Two lights, so the views show the larger factor of the two.
 Scene two_light_sphere() {

@@ -21,24 +21,8 @@ namespace {
 
 std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
 
-struct Tolerance {
-    double mean;
-    int max;
-    double over1;
-};
-constexpr Tolerance kUntextured{0.1, 2, 0.01};
-constexpr Tolerance kTextured{0.6, 2, 0.5};  // llvmpipe's 8-bit bilinear weights
+constexpr Tolerance kUntextured{};
 
-void expect_matches_reference(const Rendered& r, const std::string& name, Tolerance tol) {
-    auto mask = comparable_mask(r.ref);
-    Image expected = r.ref.to_image();
-    DiffStats d = diff_images(r.gpu, expected, mask);
-    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
-    EXPECT_LT(d.mean, tol.mean) << name;
-    EXPECT_LE(d.max, tol.max) << name;
-    EXPECT_LE(d.over_fraction(1), tol.over1) << name;
-    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
-}
 
 // Pixels that differ from the background: the model is really there.
 int drawn_pixels(const Image& img, glm::vec3 background) {

@@ -25,33 +25,6 @@ using namespace lightlab::test;
 
 namespace {
 
-constexpr double kMeanLevels = 0.1;
-constexpr int kMaxLevels = 2;
-constexpr double kOver1Fraction = 0.01;
-
-struct Tolerance {
-    double mean = kMeanLevels;
-    int max = kMaxLevels;
-    double over1 = kOver1Fraction;
-};
-
-// Textured surfaces: llvmpipe computes bilinear weights in 8-bit fixed
-// point, so a step of D levels between neighbouring texels is off by up to
-// D/256 levels (about 0.7 for this test texture's steps of 180), and many
-// pixels round the other way.
-constexpr Tolerance kTextured{0.6, 2, 0.5};
-
-void expect_matches_reference(const Rendered& r, const std::string& name, Tolerance tol = {}) {
-    auto mask = comparable_mask(r.ref);
-    Image expected = r.ref.to_image();
-    DiffStats d = diff_images(r.gpu, expected, mask);
-    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
-    EXPECT_LT(d.mean, tol.mean) << name;
-    EXPECT_LE(d.max, tol.max) << name;
-    EXPECT_LE(d.over_fraction(1), tol.over1) << name;
-    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
-}
-
 using Combo = std::tuple<ShadingMode, TermSet, SpecularModel, LightType>;
 
 std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {

@@ -16,16 +16,6 @@ using namespace lightlab::test;
 
 namespace {
 
-void expect_matches_reference(const Rendered& r, const std::string& name) {
-    auto mask = comparable_mask(r.ref);
-    Image expected = r.ref.to_image();
-    DiffStats d = diff_images(r.gpu, expected, mask);
-    EXPECT_GT(d.compared, int(mask.size() / 2)) << "too few pixels compared";
-    EXPECT_LT(d.mean, 0.1) << name;
-    EXPECT_LE(d.max, 2) << name;
-    EXPECT_LE(d.over_fraction(1), 0.01) << name;
-    if (::testing::Test::HasFailure()) write_failure_images(name, r.gpu, expected, mask);
-}
 
 // A floor of 10 x 10 with a sphere and a torus on it, seen from above at an
 // angle so the floor fills the frame, lit by `count` lights of finite range
