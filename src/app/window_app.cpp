@@ -115,8 +115,8 @@ std::vector<ViewCell> layout_cells(ViewLayout layout, const Viewport& area, cons
         case ViewLayout::PitfallSplit: {
             ViewSettings right = base, wrong = base;
             wrong.pitfalls = pitfalls;
-            cells.push_back({cell(0, 0, 2, 1), right, "Correct"});
-            cells.push_back({cell(1, 0, 2, 1), wrong, "Pitfalls: " + pitfall_list(pitfalls)});
+            cells.push_back({cell(0, 0, 2, 1), right, tr(StringId::ViewCorrect)});
+            cells.push_back({cell(1, 0, 2, 1), wrong, std::string(tr(StringId::ViewWithPitfalls)) + " " + pitfall_list(pitfalls)});
             break;
         }
     }

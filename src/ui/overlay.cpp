@@ -4,6 +4,7 @@
 #include "reference/rasterizer.hpp"
 #include "scene/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lightlab {
@@ -92,11 +93,28 @@ OverlayGeometry build_overlay(const Scene& scene, const std::vector<ObjectGeomet
         for (const Light& light : scene.lights) {
             glm::vec3 colour = glm::clamp(light.diffuse, 0.0f, 1.0f);
             if (!light.enabled) colour *= 0.3f;  // switched off: dimmed, still findable
-            if (light.type == LightType::Point) {
+            if (light.type != LightType::Directional) {
                 for (std::uint32_t i : ball.indices)
                     out.triangles.push_back(
                         {light.position + ball.vertices[i].position * settings.light_radius, colour});
-            } else if (glm::dot(light.direction, light.direction) > 0.0f) {
+            }
+            if (light.type == LightType::Spot && glm::dot(light.direction, light.direction) > 0.0f) {
+                // The outer cone: 16 lines from the light to a circle one arrow length along it.
+                glm::vec3 d = glm::normalize(light.direction);
+                glm::vec3 side = glm::normalize(glm::cross(d, std::abs(d.y) < 0.99f ? glm::vec3(0, 1, 0)
+                                                                                   : glm::vec3(1, 0, 0)));
+                glm::vec3 up = glm::cross(side, d);
+                float h = settings.light_arrow_length;
+                float r = h * std::tan(glm::radians(std::min(light.outer_cone_degrees, 85.0f)));
+                glm::vec3 centre = light.position + d * h, previous{0.0f};
+                for (int k = 0; k <= 16; ++k) {
+                    float a = 6.2831853f * float(k) / 16.0f;
+                    glm::vec3 rim = centre + (side * std::cos(a) + up * std::sin(a)) * r;
+                    if (k < 16) add_line(out, light.position, rim, colour);
+                    if (k > 0) add_line(out, previous, rim, colour);
+                    previous = rim;
+                }
+            } else if (light.type == LightType::Directional && glm::dot(light.direction, light.direction) > 0.0f) {
                 glm::vec3 d = glm::normalize(light.direction);
                 glm::vec3 end = scene.camera.target - d * settings.light_arrow_length;
                 add_arrow(out, end - d * settings.light_arrow_length, end, colour);

@@ -100,22 +100,22 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     static constexpr TermSet terms[] = {TermSet::A, TermSet::AD, TermSet::ADS};
     radio_row(term_labels, terms, scene.terms);
     ImGui::Text("%s", tr(StringId::SpecularModel));
-    const char* const model_labels[] = {"Phong (r)", "Blinn (h)", "Blinn, normalized"};
+    const char* const model_labels[] = {"Phong (r)", "Blinn (h)", tr(StringId::SpecularBlinnNormalized)};
     static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn,
                                                SpecularModel::BlinnNormalized};
     radio_row(model_labels, models, scene.specular_model);
-    ImGui::Checkbox("Shadows###shadows", &scene.shadows);
+    ImGui::Checkbox(L(StringId::ShadowsOn, "shadows").c_str(), &scene.shadows);
     ImGui::SameLine();
-    ImGui::Checkbox("Normal maps###normal_maps", &scene.normal_maps);
+    ImGui::Checkbox(L(StringId::NormalMapsOn, "normal_maps").c_str(), &scene.normal_maps);
     ImGui::SameLine();
     bool srgb = scene.gamma == Gamma::Srgb;
-    if (ImGui::Checkbox("sRGB output (gamma)", &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
+    if (ImGui::Checkbox(L(StringId::SrgbOutput, "srgb").c_str(), &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
     help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
                 "result encoded to sRGB (docs/beyond-the-sheet.md).");
 
     ImGui::Text("%s", tr(StringId::View));
     const char* const layout_labels[] = {tr(StringId::ViewSingle), tr(StringId::ViewGrid), tr(StringId::ViewRow),
-                                         "Pitfall split"};
+                                         tr(StringId::ViewPitfallSplit)};
     static constexpr ViewLayout layouts[] = {ViewLayout::Single, ViewLayout::Grid, ViewLayout::Row,
                                              ViewLayout::PitfallSplit};
     for (int i = 0; i < 4; ++i) {
@@ -196,18 +196,18 @@ void shape_section(Object& o) {
 
 void material_section(Object& o, int index, PanelState& st) {
     if (o.shape == ShapeKind::Mesh) {
-        ImGui::Checkbox("Override the model's materials", &o.has_material);
+        ImGui::Checkbox(L(StringId::OverrideModelMaterials, "override").c_str(), &o.has_material);
         if (!o.has_material) return;
     }
     Material& m = o.material.lighting;
     colour(L(StringId::MaterialAmbient, "ka").c_str(), m.ambient);
     colour(L(StringId::MaterialDiffuse, "kd").c_str(), m.diffuse);
     colour(L(StringId::MaterialSpecular, "ks").c_str(), m.specular);
-    colour("Emission###emission", m.emission);
-    ImGui::Checkbox("Unlit (emission only)###unlit", &m.unlit);
+    colour(L(StringId::MaterialEmission, "emission").c_str(), m.emission);
+    ImGui::Checkbox(L(StringId::MaterialUnlit, "unlit").c_str(), &m.unlit);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
-    ImGui::SliderFloat("Opacity###opacity", &m.opacity, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat(L(StringId::MaterialOpacity, "opacity").c_str(), &m.opacity, 0.0f, 1.0f, "%.2f");
     m.opacity = std::clamp(m.opacity, 0.0f, 1.0f);
     ImGui::SliderFloat(L(StringId::Shininess, "shininess").c_str(), &m.shininess, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
     m.shininess = std::clamp(m.shininess, 0.0f, 10000.0f);
@@ -234,12 +234,12 @@ void material_section(Object& o, int index, PanelState& st) {
 
     // Lighting maps (Phong shading): Enter applies, an empty path removes the map.
     MaterialMaps& maps = o.material.maps;
-    for (auto [label, value] : {std::pair{"Diffuse map###diffuse_map", &maps.diffuse},
-                                {"Specular map###specular_map", &maps.specular},
-                                {"Emission map###emission_map", &maps.emission},
-                                {"Normal map###normal_map", &maps.normal}}) {
+    for (auto [id, key, value] : {std::tuple{StringId::DiffuseMap, "diffuse_map", &maps.diffuse},
+                                  {StringId::SpecularMap, "specular_map", &maps.specular},
+                                  {StringId::EmissionMap, "emission_map", &maps.emission},
+                                  {StringId::NormalMap, "normal_map", &maps.normal}}) {
         std::string v = *value;
-        if (ImGui::InputText(label, &v, ImGuiInputTextFlags_EnterReturnsTrue)) *value = v;
+        if (ImGui::InputText(L(id, key).c_str(), &v, ImGuiInputTextFlags_EnterReturnsTrue)) *value = v;
     }
     help_marker("Images that vary Kd, Ks and the emission over the surface, and a tangent-space normal map; "
                 "per fragment, so in Phong shading (docs/beyond-the-sheet.md).");
@@ -318,9 +318,9 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     ImGui::DragFloat(L(StringId::RotateDegrees, "degrees").c_str(), &o.transform.rotate_degrees, 0.5f, -360.0f, 360.0f);
     ImGui::DragFloat3(L(StringId::Scale, "scale").c_str(), &o.transform.scale.x, 0.01f, -100.0f, 100.0f);
     keep_non_zero(o.transform.scale);
-    ImGui::DragFloat("Spin (degrees/s)###spin", &o.spin.degrees_per_second, 0.5f, -720.0f, 720.0f);
+    ImGui::DragFloat(L(StringId::SpinSpeed, "spin").c_str(), &o.spin.degrees_per_second, 0.5f, -720.0f, 720.0f);
     if (o.spin.degrees_per_second != 0.0f) {
-        ImGui::DragFloat3("Spin axis###spin_axis", &o.spin.axis.x, 0.01f, -1.0f, 1.0f);
+        ImGui::DragFloat3(L(StringId::SpinAxis, "spin_axis").c_str(), &o.spin.axis.x, 0.01f, -1.0f, 1.0f);
         if (glm::length(o.spin.axis) < 1e-6f) o.spin.axis = {0.0f, 1.0f, 0.0f};
     }
     if (ImGui::TreeNodeEx(L(StringId::Tessellation, "shape").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -359,6 +359,8 @@ void lights_section(Scene& scene, PanelState& st) {
     if (ImGui::Button(L(StringId::AddPointLight, "add_point").c_str())) add(LightType::Point);
     ImGui::SameLine();
     if (ImGui::Button(L(StringId::AddDirectionalLight, "add_dir").c_str())) add(LightType::Directional);
+    ImGui::SameLine();
+    if (ImGui::Button((std::string("+ ") + tr(StringId::SpotLight) + "###add_spot").c_str())) add(LightType::Spot);
     if (ImGui::Button(L(StringId::RemoveLight, "remove_light").c_str()) && st.selected_light >= 0 && st.selected_light < int(scene.lights.size())) {
         scene.lights.erase(scene.lights.begin() + st.selected_light);
         scene.light_animations.erase(scene.light_animations.begin() + st.selected_light);
@@ -371,24 +373,24 @@ void lights_section(Scene& scene, PanelState& st) {
     ImGui::PushID("light");
     ImGui::Separator();
     ImGui::Checkbox(L(StringId::LightOn, "on").c_str(), &l.enabled);
-    const char* const type_labels[] = {tr(StringId::PointLight), tr(StringId::DirectionalLight), "Spot"};
+    const char* const type_labels[] = {tr(StringId::PointLight), tr(StringId::DirectionalLight), tr(StringId::SpotLight)};
     static constexpr LightType types[] = {LightType::Point, LightType::Directional, LightType::Spot};
     radio_row(type_labels, types, l.type);
-    if (!l.follow.empty()) ImGui::TextDisabled("Follows \"%s\" (position and direction in its space)", l.follow.c_str());
+    if (!l.follow.empty()) ImGui::TextDisabled("%s \"%s\"", tr(StringId::FollowsObject), l.follow.c_str());
     if (l.type != LightType::Directional) ImGui::DragFloat3(L(StringId::LightPosition, "position").c_str(), &l.position.x, 0.05f);
     if (l.type != LightType::Point) {
         ImGui::DragFloat3(L(StringId::LightDirection, "direction").c_str(), &l.direction.x, 0.01f, -1.0f, 1.0f);
         if (glm::length(l.direction) < 1e-6f) l.direction = {0.0f, -1.0f, 0.0f};
     }
     if (l.type == LightType::Spot) {
-        ImGui::DragFloat("Inner cone (degrees)###inner", &l.inner_cone_degrees, 0.2f, 0.0f, 89.0f);
-        ImGui::DragFloat("Outer cone (degrees)###outer", &l.outer_cone_degrees, 0.2f, 0.0f, 89.9f);
+        ImGui::DragFloat(L(StringId::InnerCone, "inner").c_str(), &l.inner_cone_degrees, 0.2f, 0.0f, 89.0f);
+        ImGui::DragFloat(L(StringId::OuterCone, "outer").c_str(), &l.outer_cone_degrees, 0.2f, 0.0f, 89.9f);
         // The scene file wants 0 <= inner < outer <= 90.
         l.outer_cone_degrees = std::clamp(l.outer_cone_degrees, 0.2f, 90.0f);
         l.inner_cone_degrees = std::clamp(l.inner_cone_degrees, 0.0f, l.outer_cone_degrees - 0.1f);
     }
     if (l.type != LightType::Point) {
-        ImGui::Checkbox("Casts shadows###cast_shadows", &l.cast_shadows);
+        ImGui::Checkbox(L(StringId::CastsShadows, "cast_shadows").c_str(), &l.cast_shadows);
         help_marker("Shadow mapping, one light per view (docs/beyond-the-sheet.md); View > Shadows switches all off.");
     }
     colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
@@ -398,12 +400,12 @@ void lights_section(Scene& scene, PanelState& st) {
         l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
         if (l.attenuation == glm::vec3(0.0f)) l.attenuation.x = 1.0f;  // 1/0 is no light
         help_marker("1 / (c + l d + q d^2), d the distance to the light");
-        if (ImGui::BeginCombo("Preset###att_preset", "choose...")) {
+        if (ImGui::BeginCombo(L(StringId::AttenuationPreset, "att_preset").c_str(), tr(StringId::AttenuationChoose))) {
             for (const AttenuationPreset& p : kAttenuationPresets)
                 if (ImGui::Selectable(p.name)) l.attenuation = p.k;
             ImGui::EndCombo();
         }
-        ImGui::DragFloat("Range (0 = unlimited)###range", &l.range, 0.05f, 0.0f, 10000.0f, "%.2f");
+        ImGui::DragFloat(L(StringId::LightRange, "range").c_str(), &l.range, 0.05f, 0.0f, 10000.0f, "%.2f");
         l.range = std::max(l.range, 0.0f);
         attenuation_plot(l);
     }

@@ -65,11 +65,21 @@ const char* tr(TermSet terms) {
 }
 
 const char* tr(SpecularModel model) {
-    return tr(model == SpecularModel::Blinn ? StringId::SpecularBlinn : StringId::SpecularPhong);
+    switch (model) {
+        case SpecularModel::Phong: return tr(StringId::SpecularPhong);
+        case SpecularModel::Blinn: return tr(StringId::SpecularBlinn);
+        case SpecularModel::BlinnNormalized: return tr(StringId::SpecularBlinnNormalized);
+    }
+    return "?";
 }
 
 const char* tr(LightType type) {
-    return tr(type == LightType::Directional ? StringId::DirectionalLight : StringId::PointLight);
+    switch (type) {
+        case LightType::Point: return tr(StringId::PointLight);
+        case LightType::Directional: return tr(StringId::DirectionalLight);
+        case LightType::Spot: return tr(StringId::SpotLight);
+    }
+    return "?";
 }
 
 const char* tr(ShapeKind shape) {

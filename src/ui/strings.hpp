@@ -198,7 +198,33 @@ namespace lightlab {
     X(MsgSceneError, "Scene not loaded; the current scene is kept:",                                             \
       "A színtér nem töltődött be; a jelenlegi marad:")                                                          \
     X(MsgModelError, "Model not loaded:", "A modell nem töltődött be:")                                          \
-    X(MsgTextureError, "Texture not readable, showing a checker:", "A textúra nem olvasható, sakktábla helyette:")
+    X(MsgTextureError, "Texture not readable, showing a checker:", "A textúra nem olvasható, sakktábla helyette:") \
+    /* --- beyond the sheet --- */                                                                              \
+    X(SpecularBlinnNormalized, "Blinn, normalized (energy-conserving)", "Blinn, normalizált (energiamegőrző)")   \
+    X(SpotLight, "Spot light", "Reflektor (spotlámpa)")                                                          \
+    X(ShadowsOn, "Shadows", "Árnyékok")                                                                          \
+    X(NormalMapsOn, "Normal maps", "Normáltérképek")                                                             \
+    X(SrgbOutput, "sRGB output (gamma)", "sRGB kimenet (gamma)")                                                 \
+    X(ViewPitfallSplit, "Correct / mistakes side by side", "Helyes / hibás egymás mellett")                      \
+    X(ViewCorrect, "Correct", "Helyes")                                                                          \
+    X(ViewWithPitfalls, "With the mistakes:", "A hibákkal:")                                                     \
+    X(OverrideModelMaterials, "Override the model's materials", "A modell anyagainak felülírása")                \
+    X(MaterialEmission, "Emission", "Kibocsátás (emisszió)")                                                     \
+    X(MaterialUnlit, "Unlit (emission only)", "Megvilágítatlan (csak emisszió)")                                 \
+    X(MaterialOpacity, "Opacity", "Átlátszatlanság")                                                             \
+    X(DiffuseMap, "Diffuse map", "Diffúz térkép")                                                                \
+    X(SpecularMap, "Specular map", "Spekuláris térkép")                                                          \
+    X(EmissionMap, "Emission map", "Emissziós térkép")                                                           \
+    X(NormalMap, "Normal map", "Normáltérkép")                                                                   \
+    X(SpinSpeed, "Spin (degrees/s)", "Forgás (fok/s)")                                                           \
+    X(SpinAxis, "Spin axis", "Forgástengely")                                                                    \
+    X(FollowsObject, "Follows an object (position and direction in its space):", "Egy objektumot követ (pozíció és irány annak terében):")\
+    X(InnerCone, "Inner cone (degrees)", "Belső kúp (fok)")                                                      \
+    X(OuterCone, "Outer cone (degrees)", "Külső kúp (fok)")                                                      \
+    X(CastsShadows, "Casts shadows", "Árnyékot vet")                                                             \
+    X(AttenuationPreset, "Preset", "Előbeállítás")                                                               \
+    X(AttenuationChoose, "choose...", "válassz...")                                                              \
+    X(LightRange, "Range (0 = unlimited)", "Hatótáv (0 = korlátlan)")
 
 enum class StringId {
 #define LIGHTLAB_STRING_ID(id, en, hu) id,

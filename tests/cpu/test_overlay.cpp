@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace lightlab;
 
 namespace {
@@ -73,6 +75,28 @@ TEST(Overlay, VertexNormalsStartAtTheVertexAlongTheInverseTranspose) {
         worst = std::min(worst, glm::dot(glm::normalize(o.lines[i + 1].position_world - o.lines[i].position_world),
                                          glm::normalize(wrong.lines[i + 1].position_world - wrong.lines[i].position_world)));
     EXPECT_LT(worst, 0.95f);
+}
+
+TEST(Overlay, SpotLightIsASphereAndItsOuterCone) {
+    Scene scene;
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {0.0f, 3.0f, 0.0f};
+    spot.direction = {0.0f, -1.0f, 0.0f};
+    spot.outer_cone_degrees = 30.0f;
+    scene.lights = {spot};
+    OverlaySettings s = nothing();
+    s.lights = true;
+    OverlayGeometry o = build_overlay(scene, {}, ViewSettings{}, s, {});
+    EXPECT_EQ(o.triangles.size(), make_sphere(1.0f, 12, 6).indices.size());
+    ASSERT_EQ(o.lines.size(), 2u * 32);  // 16 sides of the cone, 16 segments of its rim
+    // Every rim point lies at the outer angle from the axis, one arrow length down.
+    float r = s.light_arrow_length * std::tan(glm::radians(30.0f));
+    for (std::size_t i = 0; i < o.lines.size(); i += 2) {
+        glm::vec3 rim = o.lines[i + 1].position_world;
+        EXPECT_NEAR(rim.y, 3.0f - s.light_arrow_length, 1e-4f);
+        EXPECT_NEAR(glm::length(glm::vec2(rim.x, rim.z)), r, 1e-4f);
+    }
 }
 
 TEST(Overlay, LightsAndArrows) {
