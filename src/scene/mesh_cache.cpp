@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '2'};  // 02: Vertex has a tangent  // bump with the layout
+constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '3'};  // 03: tangents, clean-up warnings  // bump with the layout
 constexpr std::uint32_t kMaxCount = 1u << 28;                          // sanity bound on any count
 
 struct FileCloser {
@@ -96,6 +96,11 @@ bool read_cache(const fs::path& file, const std::string& key, ObjectGeometry& ou
         for (std::uint32_t i : p.mesh.indices)
             if (i >= nv) return false;  // a damaged file must not index out of bounds
     }
+    std::uint32_t warnings = 0;
+    if (!read_u32(f.get(), warnings) || warnings > 1000) return false;
+    g.warnings.resize(warnings);
+    for (std::string& w : g.warnings)
+        if (!read_string(f.get(), w)) return false;
     if (std::fgetc(f.get()) != EOF) return false;  // trailing bytes: not ours
     out = std::move(g);
     return true;
@@ -119,6 +124,9 @@ void write_cache(const fs::path& file, const std::string& key, const ObjectGeome
                  write_u32(f.get(), std::uint32_t(p.mesh.indices.size())) &&
                  write_bytes(f.get(), p.mesh.indices.data(), p.mesh.indices.size() * sizeof(std::uint32_t));
         }
+        // The clean-up's warnings too: a cached load reports what the first one did.
+        ok = ok && write_u32(f.get(), std::uint32_t(g.warnings.size()));
+        for (const std::string& w : g.warnings) ok = ok && write_string(f.get(), w);
         ok = ok && std::fflush(f.get()) == 0;
     }
     if (ok) fs::rename(tmp, file, ec);

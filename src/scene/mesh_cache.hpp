@@ -20,8 +20,8 @@ namespace lightlab {
 // the cache answered. Throws GeometryError as load_model does; a cache that
 // cannot be written is not an error.
 // `options` that change the result (fit, crease angle) are part of the key;
-// the progress callback is called only when the file is really imported. A
-// cached load returns no clean-up warnings (they were given the first time).
+// the progress callback is called only when the file is really imported; a
+// cached load returns the clean-up warnings the import gave.
 ObjectGeometry load_model_cached(const std::string& path, const ModelOptions& options = {},
                                  bool* from_cache = nullptr);
 

@@ -136,3 +136,22 @@ TEST_F(MeshCache, OffWritesNothingAndErrorsStayLoadModels) {
         EXPECT_EQ(std::string(e.what()), missing + ": cannot open: No such file or directory");
     }
 }
+
+TEST_F(MeshCache, CachedLoadGivesTheSameCleanUpWarningsAndHonoursFit) {
+    // A quad plus one triangle with a NaN corner: the clean-up drops it and says so.
+    std::string path = (root_ / "models" / "nan.obj").string();
+    std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv nan 0 0\nf 1 2 3\nf 2 4 3\nf 1 2 5\n";
+    bool hit = true;
+    ObjectGeometry first = load_model_cached(path, {}, &hit);
+    EXPECT_FALSE(hit);
+    ASSERT_FALSE(first.warnings.empty());
+    ObjectGeometry second = load_model_cached(path, {}, &hit);
+    EXPECT_TRUE(hit);
+    EXPECT_EQ(second.warnings, first.warnings);
+    // Fit changes the result, so it is part of the key: not the cached unfitted mesh.
+    ModelOptions fit;
+    fit.fit_unit_box = true;
+    ObjectGeometry fitted = load_model_cached(path, fit, &hit);
+    EXPECT_FALSE(hit);
+    expect_same(fitted, load_model(path, fit));
+}
