@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '3'};  // 03: tangents, clean-up warnings  // bump with the layout
+constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '4'};  // 04: tangents, warnings, maps  // bump with the layout
 constexpr std::uint32_t kMaxCount = 1u << 28;                          // sanity bound on any count
 
 struct FileCloser {
@@ -51,8 +51,9 @@ bool write_string(std::FILE* f, const std::string& s) {
     return write_u32(f, std::uint32_t(s.size())) && write_bytes(f, s.data(), s.size());
 }
 bool write_material(std::FILE* f, const Material& m) {
-    const float v[10] = {m.ambient.x,  m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
-                         m.diffuse.z,  m.specular.x, m.specular.y, m.specular.z, m.shininess};
+    const float v[15] = {m.ambient.x,  m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
+                         m.diffuse.z,  m.specular.x, m.specular.y, m.specular.z, m.shininess,
+                         m.emission.x, m.emission.y, m.emission.z, m.unlit ? 1.0f : 0.0f, m.opacity};
     return write_bytes(f, v, sizeof v);
 }
 
@@ -65,12 +66,15 @@ bool read_string(std::FILE* f, std::string& s) {
     return read_bytes(f, s.data(), n);
 }
 bool read_material(std::FILE* f, Material& m) {
-    float v[10];
+    float v[15];
     if (!read_bytes(f, v, sizeof v)) return false;
     m.ambient = {v[0], v[1], v[2]};
     m.diffuse = {v[3], v[4], v[5]};
     m.specular = {v[6], v[7], v[8]};
     m.shininess = v[9];
+    m.emission = {v[10], v[11], v[12]};
+    m.unlit = v[13] != 0.0f;
+    m.opacity = v[14];
     return true;
 }
 
@@ -87,7 +91,9 @@ bool read_cache(const fs::path& file, const std::string& key, ObjectGeometry& ou
     g.parts.resize(parts);
     for (Part& p : g.parts) {
         std::uint32_t nv = 0, ni = 0;
-        if (!read_material(f.get(), p.material) || !read_string(f.get(), p.texture) || !read_u32(f.get(), nv))
+        if (!read_material(f.get(), p.material) || !read_string(f.get(), p.texture) ||
+            !read_string(f.get(), p.maps.diffuse) || !read_string(f.get(), p.maps.specular) ||
+            !read_string(f.get(), p.maps.emission) || !read_string(f.get(), p.maps.normal) || !read_u32(f.get(), nv))
             return false;
         p.mesh.vertices.resize(nv);
         if (!read_bytes(f.get(), p.mesh.vertices.data(), nv * sizeof(Vertex)) || !read_u32(f.get(), ni)) return false;
@@ -119,6 +125,8 @@ void write_cache(const fs::path& file, const std::string& key, const ObjectGeome
         for (const Part& p : g.parts) {
             if (!ok) break;
             ok = write_material(f.get(), p.material) && write_string(f.get(), p.texture) &&
+                 write_string(f.get(), p.maps.diffuse) && write_string(f.get(), p.maps.specular) &&
+                 write_string(f.get(), p.maps.emission) && write_string(f.get(), p.maps.normal) &&
                  write_u32(f.get(), std::uint32_t(p.mesh.vertices.size())) &&
                  write_bytes(f.get(), p.mesh.vertices.data(), p.mesh.vertices.size() * sizeof(Vertex)) &&
                  write_u32(f.get(), std::uint32_t(p.mesh.indices.size())) &&

@@ -212,6 +212,20 @@ Imported import_with_assimp(const std::string& path, const ModelOptions& options
             float ns = 0.0f;
             if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f && std::isfinite(ns))
                 part.material.shininess = std::min(ns, 10000.0f);  // the scene file's limit
+            part.material.emission = color_of(m, AI_MATKEY_COLOR_EMISSIVE, part.material.emission);
+            // The lighting maps (MTL map_Ks, map_Ke, bump/norm; glTF's emissive and normal textures).
+            auto map_path = [&](aiTextureType type) -> std::string {
+                aiString t;
+                if (m->GetTexture(type, 0, &t) != AI_SUCCESS || t.length == 0) return "";
+                std::string name = t.C_Str();
+                if (name[0] == '*' || ai->GetEmbeddedTexture(t.C_Str())) return "";  // embedded: not read
+                std::replace(name.begin(), name.end(), '\\', '/');
+                return (folder / name).lexically_normal().string();
+            };
+            part.maps.specular = map_path(aiTextureType_SPECULAR);
+            part.maps.emission = map_path(aiTextureType_EMISSIVE);
+            part.maps.normal = map_path(aiTextureType_NORMALS);
+            if (part.maps.normal.empty()) part.maps.normal = map_path(aiTextureType_HEIGHT);  // OBJ's map_Bump
             aiString tex;
             if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0) {
                 std::string name = tex.C_Str();
@@ -382,6 +396,8 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
             w.array(p.mesh.indices);
             w.pod(p.material);
             w.text(p.texture);
+            for (const std::string* map : {&p.maps.diffuse, &p.maps.specular, &p.maps.emission, &p.maps.normal})
+                w.text(*map);
         }
         w.pod(std::uint64_t(im.geometry.warnings.size()));
         for (const std::string& line : im.geometry.warnings) w.text(line);
@@ -476,6 +492,8 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
         p.mesh.indices = r.array<std::uint32_t>();
         p.material = r.pod<Material>();
         p.texture = r.text();
+        for (std::string* map : {&p.maps.diffuse, &p.maps.specular, &p.maps.emission, &p.maps.normal})
+            *map = r.text();
         im.geometry.parts.push_back(std::move(p));
     }
     auto lines = r.pod<std::uint64_t>();

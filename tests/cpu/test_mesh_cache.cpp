@@ -155,3 +155,28 @@ TEST_F(MeshCache, CachedLoadGivesTheSameCleanUpWarningsAndHonoursFit) {
     EXPECT_FALSE(hit);
     expect_same(fitted, load_model(path, fit));
 }
+
+TEST_F(MeshCache, MtlLightingMapsAreReadAndSurviveTheCache) {
+    // map_Ks, map_Ke and bump (assimp: specular, emissive, height) become the
+    // part's specular, emission and normal maps, paths beside the file.
+    std::ofstream(root_ / "models" / "maps.mtl") << "newmtl shiny\nKd 0.5 0.5 0.5\nKe 0.1 0.2 0.3\n"
+                                                    "map_Kd wood.png\nmap_Ks spec.png\nmap_Ke glow.png\n"
+                                                    "map_Bump bumps.png\n";
+    std::string obj = (root_ / "models" / "maps.obj").string();
+    std::ofstream(obj) << "mtllib maps.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl shiny\n"
+                          "f 1/1 2/2 3/3\n";
+    bool hit = true;
+    ObjectGeometry g = load_model_cached(obj, {}, &hit);
+    ASSERT_EQ(g.parts.size(), 1u);
+    const std::string dir = (root_ / "models").string() + "/";
+    EXPECT_EQ(g.parts[0].texture, dir + "wood.png");
+    EXPECT_EQ(g.parts[0].maps.specular, dir + "spec.png");
+    EXPECT_EQ(g.parts[0].maps.emission, dir + "glow.png");
+    EXPECT_EQ(g.parts[0].maps.normal, dir + "bumps.png");
+    EXPECT_EQ(g.parts[0].material.emission, glm::vec3(0.1f, 0.2f, 0.3f));
+    ObjectGeometry cached = load_model_cached(obj, {}, &hit);
+    EXPECT_TRUE(hit);
+    EXPECT_EQ(cached.parts[0].maps.normal, g.parts[0].maps.normal);
+    EXPECT_EQ(cached.parts[0].maps.emission, g.parts[0].maps.emission);
+    EXPECT_EQ(cached.parts[0].material.emission, g.parts[0].material.emission);
+}
