@@ -7,6 +7,7 @@
 #include "gpu/overlay_renderer.hpp"
 #include "gpu/pixel_readback.hpp"
 #include "gpu/screen_capture.hpp"
+#include "gpu/texture.hpp"
 #include "platform/sdl_window.hpp"
 #include "scene/animation.hpp"
 #include "scene/geometry.hpp"
@@ -319,6 +320,9 @@ int run_window(const RunConfig& cfg) {
     bool click_down = false;                   // a left press that may become a probe click
     int click_x = 0, click_y = 0;
     bool probe_opens_window = false;           // a probe unfolds the probe window
+    Texture shadow_view;                       // the shadow map window's image, refreshed twice a second
+    bool has_shadow_view = false;
+    auto shadow_view_time = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     double animation_seconds = 0.0;            // the scene's clock for spins (scene/animation.hpp)
     float panel_points = kPanelWidth;  // the panel strip's width last frame, in window coordinates
     int exit_code = 0;
@@ -521,6 +525,25 @@ int run_window(const RunConfig& cfg) {
                     draw_probe_panel(probe.result, probe.gpu_pixel, probe.background);
             }
             ImGui::End();
+            if (st.show_shadow_map) {
+                // Read back at most twice a second: the map is 2048x2048 floats.
+                auto now = std::chrono::steady_clock::now();
+                if (now - shadow_view_time > std::chrono::milliseconds(500)) {
+                    shadow_view_time = now;
+                    Image map = renderer.shadow_map_image();
+                    has_shadow_view = !map.empty() && scene.shadows;
+                    if (has_shadow_view) shadow_view = Texture(map);
+                }
+                ImGui::SetNextWindowSize(ImVec2(276.0f, 310.0f), ImGuiCond_FirstUseEver);
+                if (ImGui::Begin(tr(StringId::ShadowMapView), &st.show_shadow_map, ImGuiWindowFlags_NoSavedSettings)) {
+                    if (has_shadow_view)
+                        ImGui::Image(ImTextureID(std::intptr_t(shadow_view.id())), ImVec2(256.0f, 256.0f),
+                                     ImVec2(0, 1), ImVec2(1, 0));  // uploaded bottom row first
+                    else
+                        ImGui::TextWrapped("%s", tr(StringId::ShadowMapNone));
+                }
+                ImGui::End();
+            }
             if (rq.save) save();
             if (rq.load) load(st.load_path);
             if (rq.reload_shaders) reload_shaders();

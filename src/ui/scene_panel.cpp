@@ -108,6 +108,8 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     ImGui::SameLine();
     ImGui::Checkbox(L(StringId::NormalMapsOn, "normal_maps").c_str(), &scene.normal_maps);
     ImGui::SameLine();
+    ImGui::Checkbox(L(StringId::ShadowMapView, "show_shadow_map").c_str(), &st.show_shadow_map);
+    ImGui::SameLine();
     bool srgb = scene.gamma == Gamma::Srgb;
     if (ImGui::Checkbox(L(StringId::SrgbOutput, "srgb").c_str(), &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
     help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "

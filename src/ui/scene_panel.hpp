@@ -40,6 +40,7 @@ struct PanelState {
     ViewLayout layout = ViewLayout::Single;
     Pitfalls pitfalls;  // used by the views (all of them unless PitfallSplit)
     bool vsync = true;
+    bool show_shadow_map = false;  // a window with the shadow map as the light sees it
     bool auto_orbit = false;
     float auto_orbit_degrees_per_second = 20.0f;
     bool fly_mode = false;  // shown; the C key or the checkbox toggles

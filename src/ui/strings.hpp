@@ -224,7 +224,9 @@ namespace lightlab {
     X(CastsShadows, "Casts shadows", "Árnyékot vet")                                                             \
     X(AttenuationPreset, "Preset", "Előbeállítás")                                                               \
     X(AttenuationChoose, "choose...", "válassz...")                                                              \
-    X(LightRange, "Range (0 = unlimited)", "Hatótáv (0 = korlátlan)")
+    X(LightRange, "Range (0 = unlimited)", "Hatótáv (0 = korlátlan)")                                          \
+    X(ShadowMapView, "Shadow map", "Árnyéktérkép")                                                              \
+    X(ShadowMapNone, "No light casts shadows in this view.", "Ebben a nézetben egy fény sem vet árnyékot.")
 
 enum class StringId {
 #define LIGHTLAB_STRING_ID(id, en, hu) id,
