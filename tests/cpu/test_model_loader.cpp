@@ -256,7 +256,19 @@ TEST(ModelLoaderBadInput, HeadersClaimingMoreThanTheFileHolds) {
 // Inputs found by fuzz_model_import that crashed (under ASan) or leaked
 // inside assimp 5.2: refused with a message.
 TEST(ModelLoaderBadInput, FilesThatBreakAssimpAreRefused) {
-    expect_refused("broken/ply_assimp_crash.ply", "cannot read model");
+    // assimp either reports this file or crashes on it (it does under ASan):
+    // refused with one line naming the file either way.
+    try {
+        load_model(data("broken/ply_assimp_crash.ply"));
+        ADD_FAILURE() << "ply_assimp_crash.ply was accepted";
+    } catch (const GeometryError& e) {
+        std::string what = e.what();
+        EXPECT_EQ(what.rfind(data("broken/ply_assimp_crash.ply") + ": ", 0), 0u) << what;
+        EXPECT_TRUE(what.find("cannot read model") != std::string::npos ||
+                    what.find("importer crashed") != std::string::npos)
+            << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
     expect_refused("broken/stl_assimp_leak.stl", "cannot read model");
 }
 
