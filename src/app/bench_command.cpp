@@ -4,6 +4,7 @@
 #include "app/alloc_counter.hpp"
 #include "app/cli.hpp"
 #include "app/data_dir.hpp"
+#include "app/size_option.hpp"
 #include "app/render_job.hpp"
 #include "gpu/framebuffer.hpp"
 #include "platform/egl_context.hpp"
@@ -84,16 +85,7 @@ CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg) {
              "--size",
              [&cfg](const std::string& v) { std::tie(cfg.width, cfg.height) = parse_size(v); },
              "Frame size WxH (default 1280x720; the grid's whole table)")
-        ->check(CLI::Validator(
-            [](std::string& v) -> std::string {
-                try {
-                    parse_size(v);
-                    return "";
-                } catch (const std::invalid_argument& e) {
-                    return e.what();
-                }
-            },
-            "WxH"));
+        ->check(size_validator());
     bench->add_option("--frames", cfg.frames, "Frames measured after 5 warm-up frames (default 100)")
         ->check(CLI::Range(1, 100000));
     bench->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 0)")->check(CLI::Range(0, 16));

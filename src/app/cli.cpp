@@ -1,6 +1,8 @@
 // Command-line parsing (CLI11) and the headless commands.
 #include "app/cli.hpp"
 
+#include "app/size_option.hpp"
+
 #include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
 #include "app/load_progress.hpp"
@@ -79,6 +81,8 @@ CLI::Option* add_enum(CLI::App* app, const char* name, std::optional<E>& target,
         ->check(CLI::IsMember(values));
 }
 
+}  // namespace
+
 CLI::Validator size_validator() {
     return CLI::Validator(
         [](std::string& v) -> std::string {
@@ -91,8 +95,6 @@ CLI::Validator size_validator() {
         },
         "WxH");
 }
-
-}  // namespace
 
 std::pair<int, int> parse_size(const std::string& text) {
     auto x = text.find('x');
