@@ -7,12 +7,11 @@ in vec3 vs_out_color;
 in vec2 vs_out_tex;
 
 uniform sampler2D texImage;
-uniform int debug_view;  // 0: shaded; else a false colour, shown untextured (lighting.glsl)
 
 out vec4 fs_out_col;
 
 void main() {
-    vec4 texel = texture(texImage, vs_out_tex);
-    if (debug_view != 0) texel = vec4(1.0);  // the false colour alone
-    fs_out_col = output_color(vs_out_color * texel.rgb);
+    // debug_view (switches.glsl) 0: shaded; else a false colour, shown untextured.
+    vec3 texel = has_texture && debug_view == 0 ? texture(texImage, vs_out_tex).rgb : vec3(1.0);
+    fs_out_col = output_color(vs_out_color * texel);
 }

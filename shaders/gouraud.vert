@@ -8,8 +8,6 @@ layout(location = 0) in vec3 vs_in_pos;
 layout(location = 1) in vec3 vs_in_norm;
 layout(location = 2) in vec2 vs_in_tex;
 
-uniform bool pitfall_no_renormalize;
-
 out vec3 vs_out_color;
 out vec2 vs_out_tex;
 

@@ -28,21 +28,24 @@ ivec2 cluster_list(vec3 position_world) {
     return ivec2(texelFetch(cluster_lists, cluster).rg);
 }
 
-// shade() of lighting.glsl with the loop over this cluster's lights only.
+// shade() of lighting.glsl with the point lights' loop over this cluster's
+// list only. The lists hold point lights (the only kind with a range the
+// CPU culls by), as indices from light_ends.x; spot and directional lights
+// and the shadow light are looped over as in shade().
 vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
     if (material_unlit) return surface_emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
     vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
+    color += shadowed_contribution(position_world, n, to_eye);
     ivec2 list = cluster_list(position_world);
     for (int k = 0; k < list.y; ++k) {
-        int i = int(texelFetch(cluster_lights, list.x + k).r);
-        Light light = light_at(i);
-        if (light.direction_enabled.w >= 0.5) {
-            vec3 c = light_contribution(light, position_world, n, to_eye);
-            if (i == shadow_light) c *= shadow_visibility(position_world);
-            color += c;
-        }
+        int i = light_ends.x + int(texelFetch(cluster_lights, list.x + k).r);
+        color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
     }
+    for (int i = light_ends.y; i < light_ends.z; ++i)
+        color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
+    for (int i = light_ends.z; i < light_ends.w; ++i)
+        color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
     return color;
 }

@@ -34,15 +34,22 @@ struct Light {
     vec4 cone;               // spot: cos(inner angle), cos(outer angle)
 };
 
-// Specialised variants (the renderer compiles them on first use, keyed by
-// term set, specular model, light storage and, for a few lights, their
-// count) fix these switches as constants: llvmpipe runs both sides of every
-// branch, so a uniform switch costs as much as both of its cases, and a loop
-// of uniform length costs more than the same loop unrolled.
-#ifdef FIXED_LIGHT_COUNT
-#define light_count FIXED_LIGHT_COUNT
+#include "switches.glsl"
+
+// The renderer packs the enabled lights in this order (shading_order() in
+// src/lighting/lighting.hpp): the shadow-casting light, if any, in slot 0,
+// then the point, spot and directional lights, each in scene order.
+// light_ends.x, .y, .z, .w are where the shadow slot, the points, the spots
+// and the directionals end. Each kind has its own loop, so a light runs only
+// its own kind's code. The ends are a uniform: lights come and go without
+// recompiling. For a few lights the renderer also compiles a program with
+// the ends fixed, once the lights have stayed as they are for a moment:
+// llvmpipe runs a loop of constant length unrolled, about twice as fast as
+// the same loop to a uniform end (docs/performance.md).
+#ifdef FIXED_LIGHT_ENDS
+#define light_ends ivec4(FIXED_LIGHT_ENDS)
 #else
-uniform int light_count;
+uniform ivec4 light_ends;
 #endif
 #ifdef LIGHTS_IN_UNIFORM_BLOCK
 layout(std140) uniform Lights {
@@ -59,22 +66,12 @@ Light light_at(int i) {
 #endif
 
 uniform vec3 ambient_light;  // La, the scene's
-#ifdef FIXED_TERMS
-#define terms FIXED_TERMS
-#define specular_model FIXED_SPECULAR_MODEL
-#else
-uniform int terms;
-uniform int specular_model;
-#endif
-uniform bool pitfall_specular_without_gate;
-uniform int debug_view;  // DEBUG_*: also declared in the fragment stages that skip the texture
 
 uniform vec3 material_ambient;   // Ka
 uniform vec3 material_diffuse;   // Kd
 uniform vec3 material_specular;  // Ks
 uniform float material_shininess;
 uniform vec3 material_emission;  // added unlit
-uniform bool material_unlit;     // only the emission
 
 // The material at the point being shaded: the uniforms, varied by the
 // lighting maps in Phong shading (phong.frag sets these; the other modes
@@ -119,10 +116,12 @@ struct LightFactors {
     float si;
 };
 
-LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
+// `type` is LIGHT_*: a constant in shade()'s loops, so each loop keeps its
+// own kind's code only.
+LightFactors light_factors(Light light, int type, vec3 position_world, vec3 n, vec3 to_eye) {
     LightFactors f;
     vec3 to_light;
-    if (int(light.position_type.w) == LIGHT_DIRECTIONAL) {
+    if (type == LIGHT_DIRECTIONAL) {
         to_light = -normalize(light.direction_enabled.xyz);  // direction is where the light travels
         f.attenuation = 1.0;  // the Sun is not attenuated
     } else {  // point and spot
@@ -131,7 +130,7 @@ LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye
         to_light = d / distance;
         vec3 k = light.attenuation.xyz;
         f.attenuation = range_window(distance, light.attenuation.w) / (k.x + k.y * distance + k.z * distance * distance);
-        if (int(light.position_type.w) == LIGHT_SPOT)
+        if (type == LIGHT_SPOT)
             f.attenuation *= spot_cone(to_light, normalize(light.direction_enabled.xyz), light.cone.x, light.cone.y);
     }
     f.di = clamp(dot(to_light, n), 0.0, 1.0);
@@ -155,19 +154,17 @@ LightFactors light_factors(Light light, vec3 position_world, vec3 n, vec3 to_eye
 }
 
 // One light's diffuse + specular at a surface point; n and to_eye unit.
-vec3 light_contribution(Light light, vec3 position_world, vec3 n, vec3 to_eye) {
+vec3 light_contribution(Light light, int type, vec3 position_world, vec3 n, vec3 to_eye) {
     if (terms == TERMS_A) return vec3(0.0);
-    LightFactors f = light_factors(light, position_world, n, to_eye);
+    LightFactors f = light_factors(light, type, position_world, n, to_eye);
     vec3 diffuse = light.diffuse.rgb * surface_diffuse * f.di * f.attenuation;
     if (terms == TERMS_AD) return diffuse;
     vec3 specular = light.specular.rgb * surface_specular * f.si * f.attenuation;
     return diffuse + specular;
 }
 
-// ambient + sum over the enabled lights, before the texture.
 // Shadows (src/scene/shadows.hpp): one light per view casts them through a
 // depth map rendered from it; 3x3 percentage-closer filtering.
-uniform int shadow_light;             // index of that light, -1: none
 uniform mat4 shadow_matrix;           // world -> shadow map [0,1]^3
 uniform sampler2DShadow shadow_map;
 uniform float shadow_texel;           // 1 / shadow map size
@@ -182,20 +179,26 @@ float shadow_visibility(vec3 position_world) {
     return lit / 9.0;
 }
 
+// The shadow light's share (slot 0), if one casts shadows in this view.
+vec3 shadowed_contribution(vec3 position_world, vec3 n, vec3 to_eye) {
+    if (shadow_type < 0) return vec3(0.0);  // then light_ends.x is 0
+    return light_contribution(light_at(0), shadow_type, position_world, n, to_eye) * shadow_visibility(position_world);
+}
+
+// ambient + emission + the sum over the enabled lights, before the texture,
+// in the packed order (the CPU sums in the same order).
 vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     if (material_unlit) return surface_emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
     vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
-    for (int i = 0; i < light_count; ++i) {
-        Light light = light_at(i);
-        // An `if`, not `continue`: llvmpipe cannot unroll a loop with a continue.
-        if (light.direction_enabled.w >= 0.5) {
-            vec3 c = light_contribution(light, position_world, n, to_eye);
-            if (i == shadow_light) c *= shadow_visibility(position_world);
-            color += c;
-        }
-    }
+    color += shadowed_contribution(position_world, n, to_eye);
+    for (int i = light_ends.x; i < light_ends.y; ++i)
+        color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
+    for (int i = light_ends.y; i < light_ends.z; ++i)
+        color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
+    for (int i = light_ends.z; i < light_ends.w; ++i)
+        color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
     return color;
 }
 
@@ -209,12 +212,10 @@ vec3 shade_view(vec3 position_world, vec3 n, vec3 eye_world) {
     if (debug_view == DEBUG_NORMAL) return n * 0.5 + 0.5;
     vec3 to_eye = normalize(eye_world - position_world);
     float strongest = 0.0;
-    for (int i = 0; i < light_count; ++i) {
+    for (int i = 0; i < light_ends.w; ++i) {  // every packed light is enabled
         Light light = light_at(i);
-        if (light.direction_enabled.w >= 0.5) {
-            LightFactors f = light_factors(light, position_world, n, to_eye);
-            strongest = max(strongest, debug_view == DEBUG_DI ? f.di : f.si);
-        }
+        LightFactors f = light_factors(light, int(light.position_type.w), position_world, n, to_eye);
+        strongest = max(strongest, debug_view == DEBUG_DI ? f.di : f.si);
     }
     return vec3(strongest);
 }

@@ -3,7 +3,8 @@
 // linear by GL's sRGB texture formats). Keep in sync with linear_to_srgb()
 // in src/lighting/lighting.cpp and the end of the CPU rasterizer.
 
-uniform bool srgb_output;
+#include "switches.glsl"
+
 uniform float material_opacity;  // alpha for blending translucent surfaces
 
 vec3 linear_to_srgb(vec3 c) {

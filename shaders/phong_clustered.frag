@@ -20,8 +20,9 @@ uniform sampler2D diffuse_map;
 uniform sampler2D specular_map;
 uniform sampler2D emission_map;
 uniform sampler2D normal_map;
-uniform bool has_normal_map;  // this part has one and the view uses them
-uniform bool pitfall_no_renormalize;  // interpolated normals are shorter than 1
+// has_normal_map, has_diffuse_map, ...: switches.glsl (this part has the
+// map, and for normal maps the view uses them); pitfall_no_renormalize:
+// interpolated normals are shorter than 1.
 
 out vec4 fs_out_col;
 
@@ -34,10 +35,12 @@ void main() {
         vec3 m = texture(normal_map, vs_out_tex).xyz * 2.0 - 1.0;
         n = normalize(t * m.x + b * m.y + n * m.z);
     }
-    surface_diffuse = material_diffuse * texture(diffuse_map, vs_out_tex).rgb;
-    surface_specular = material_specular * texture(specular_map, vs_out_tex).rgb;
-    surface_emission = material_emission + texture(emission_map, vs_out_tex).rgb;
+    // An absent map is white (emission: black), so skipping it changes nothing.
+    surface_from_material();
+    if (has_diffuse_map) surface_diffuse *= texture(diffuse_map, vs_out_tex).rgb;
+    if (has_specular_map) surface_specular *= texture(specular_map, vs_out_tex).rgb;
+    if (has_emission_map) surface_emission += texture(emission_map, vs_out_tex).rgb;
     vec3 color = shade_clustered(vs_out_pos, n, eye_world);
-    vec4 texel = texture(texImage, vs_out_tex);
-        fs_out_col = output_color(color * texel.rgb);
+    vec3 texel = has_texture ? texture(texImage, vs_out_tex).rgb : vec3(1.0);
+    fs_out_col = output_color(color * texel);
 }

@@ -7,8 +7,9 @@ uniform mat4 MVP;      // proj * view * world
 uniform mat4 world;
 uniform mat4 worldIT;  // inverse transpose of world, computed with GLM on the CPU
 uniform vec3 eye_world;
-uniform bool pitfall_normal_with_world;  // world instead of its inverse transpose
-uniform bool pitfall_normal_w1;          // homogeneous coordinate of the normal left at 1
+// pitfall_normal_with_world: world instead of its inverse transpose;
+// pitfall_normal_w1: the homogeneous coordinate of the normal left at 1.
+#include "switches.glsl"
 
 vec3 normal_to_world(vec3 n) {
     mat4 m = pitfall_normal_with_world ? world : worldIT;

@@ -271,6 +271,9 @@ int run_window(const RunConfig& cfg) {
     if (!window.set_vsync(st.vsync) && st.vsync) st.vsync = window.vsync();
     install_gl_debug_output(false);
     Renderer renderer(shader_dir());
+    // Adding, removing or retyping a light never waits for a compile: the
+    // faster fixed-count program is built once the lights are left alone.
+    renderer.set_specialisation_delay(std::chrono::milliseconds(500));
     OverlayRenderer overlays(shader_dir());
     GeometryCache geometry;
     OverlaySettings overlay_settings;

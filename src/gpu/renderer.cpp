@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
+#include <chrono>
 #include <cstring>
 
 namespace lightlab {
@@ -32,6 +33,74 @@ std::vector<ShaderSource> pass_sources(int pass) {
         case kPhong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
         default: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}};
     }
+}
+
+// A specialised program's switches (shaders/switches.glsl), packed in bits.
+enum KeyBit : int {
+    kKeyPass = 0,           // 2 bits, Pass
+    kKeyTerms = 2,          // 2 bits, TermSet
+    kKeyModel = 4,          // 2 bits, SpecularModel
+    kKeyDebug = 6,          // 2 bits, DebugView
+    kKeySrgb = 8,
+    kKeyPitfallGate = 9,
+    kKeyPitfallWorld = 10,
+    kKeyPitfallW1 = 11,
+    kKeyPitfallRenormalize = 12,
+    kKeyShadow = 13,        // 2 bits, the shadow light's LightType + 1; 0 none
+    kKeyUniformBlock = 15,  // lights in the uniform block, else the texture buffer
+    kKeyTexture = 16,
+    kKeyDiffuseMap = 17,
+    kKeySpecularMap = 18,
+    kKeyEmissionMap = 19,
+    kKeyNormalMap = 20,
+    kKeyUnlit = 21,
+    kKeyFixedEnds = 22,     // light_ends fixed: the next four 4-bit fields
+    kKeyEnds = 23,
+};
+
+std::uint32_t key_field(std::uint64_t key, KeyBit bit, int width = 1) {
+    return std::uint32_t((key >> bit) & ((std::uint64_t(1) << width) - 1u));
+}
+
+// The #defines that fix every switch to the key's values.
+std::string program_defines(std::uint64_t key) {
+    std::string d = "#define FIXED_SWITCHES\n";
+    auto define = [&d](const char* name, int value) {
+        d += "#define ";
+        d += name;
+        d += ' ';
+        d += std::to_string(value);
+        d += '\n';
+    };
+    auto define_bool = [&d](const char* name, std::uint32_t value) {  // GLSL has no int -> bool conversion
+        d += "#define ";
+        d += name;
+        d += value ? " true\n" : " false\n";
+    };
+    define("FIXED_TERMS", int(key_field(key, kKeyTerms, 2)));
+    define("FIXED_SPECULAR_MODEL", int(key_field(key, kKeyModel, 2)));
+    define("FIXED_DEBUG_VIEW", int(key_field(key, kKeyDebug, 2)));
+    define_bool("FIXED_SRGB_OUTPUT", key_field(key, kKeySrgb));
+    define("FIXED_SHADOW_TYPE", int(key_field(key, kKeyShadow, 2)) - 1);
+    define_bool("FIXED_PITFALL_GATE", key_field(key, kKeyPitfallGate));
+    define_bool("FIXED_PITFALL_WORLD", key_field(key, kKeyPitfallWorld));
+    define_bool("FIXED_PITFALL_W1", key_field(key, kKeyPitfallW1));
+    define_bool("FIXED_PITFALL_RENORMALIZE", key_field(key, kKeyPitfallRenormalize));
+    define_bool("FIXED_UNLIT", key_field(key, kKeyUnlit));
+    define_bool("FIXED_HAS_TEXTURE", key_field(key, kKeyTexture));
+    define_bool("FIXED_HAS_DIFFUSE_MAP", key_field(key, kKeyDiffuseMap));
+    define_bool("FIXED_HAS_SPECULAR_MAP", key_field(key, kKeySpecularMap));
+    define_bool("FIXED_HAS_EMISSION_MAP", key_field(key, kKeyEmissionMap));
+    define_bool("FIXED_HAS_NORMAL_MAP", key_field(key, kKeyNormalMap));
+    if (key_field(key, kKeyUniformBlock)) d += "#define LIGHTS_IN_UNIFORM_BLOCK\n";
+    if (key_field(key, kKeyFixedEnds)) {
+        d += "#define FIXED_LIGHT_ENDS ";
+        for (int k = 0; k < 4; ++k) {
+            d += std::to_string(key_field(key, KeyBit(kKeyEnds + 4 * k), 4));
+            d += k < 3 ? ", " : "\n";
+        }
+    }
+    return d;
 }
 
 ShaderProgram build(const std::string& dir, std::vector<ShaderSource> sources, const std::string& defines = "") {
@@ -107,6 +176,9 @@ Renderer::Renderer(std::string shader_dir)
     Image black(1, 1, 4);
     black.pixels = {0, 0, 0, 255};
     textures_.emplace(kBlack, std::make_pair(Texture(black), Texture(black, true)));
+    white_ = &textures_.find("")->second.first;
+    black_ = &textures_.find(kBlack)->second.first;
+    point_lights_.resize(kMaxLights);
 
     // The shadow map: depth compared in the sampler (sampler2DShadow), no
     // filtering (the shader does 3x3 PCF), lit beyond its border.
@@ -219,7 +291,7 @@ Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
     u.world = at("world");
     u.worldIT = at("worldIT");
     u.eye_world = at("eye_world");
-    u.light_count = at("light_count");
+    u.light_ends = at("light_ends");
     u.ambient_light = at("ambient_light");
     u.terms = at("terms");
     u.specular_model = at("specular_model");
@@ -237,7 +309,7 @@ Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
     u.has_normal_map = at("has_normal_map");
     u.srgb_output = at("srgb_output");
     u.debug_view = at("debug_view");
-    u.shadow_light = at("shadow_light");
+    u.shadow_type = at("shadow_type");
     u.shadow_matrix = at("shadow_matrix");
     u.shadow_texel = at("shadow_texel");
     u.cluster_viewport_origin = at("cluster_viewport_origin");
@@ -270,8 +342,7 @@ bool Renderer::reload_shaders(std::string* error) {
     try {
         auto fresh = std::make_unique<Programs>(build_programs());
         programs_ = std::move(fresh);
-        for (auto& v : variants_) v.reset();  // recompiled from the new files on first use
-        variant_failed_.fill(false);
+        variants_.clear();  // recompiled from the new files on first use
         return true;
     } catch (const ShaderError& e) {
         if (error) *error = e.what();
@@ -279,26 +350,18 @@ bool Renderer::reload_shaders(std::string* error) {
     }
 }
 
-Renderer::Variant* Renderer::variant(int pass, TermSet terms, SpecularModel model, int storage) {
-    const int i = ((pass * 3 + int(terms)) * 3 + int(model)) * kStorages + storage;
-    if (variant_failed_[i]) return nullptr;
-    if (!variants_[i]) {
-        char defines[200];
-        int n = std::snprintf(defines, sizeof defines, "#define FIXED_TERMS %d\n#define FIXED_SPECULAR_MODEL %d\n",
-                              int(terms), int(model));
-        if (storage >= 1) n += std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define LIGHTS_IN_UNIFORM_BLOCK\n");
-        if (storage >= 2) std::snprintf(defines + n, sizeof defines - std::size_t(n), "#define FIXED_LIGHT_COUNT %d\n", storage - 2);
-        try {
-            auto v = std::make_unique<Variant>();
-            v->program = build(shader_dir_, pass_sources(pass), defines);
-            v->u = Uniforms::of(v->program.id());
-            variants_[i] = std::move(v);
-        } catch (const ShaderError&) {
-            variant_failed_[i] = true;  // the generic program still draws it
-            return nullptr;
-        }
+Renderer::Variant* Renderer::variant(std::uint64_t key) {
+    auto it = variants_.find(key);
+    if (it != variants_.end()) return it->second.get();
+    std::unique_ptr<Variant> v;
+    try {
+        v = std::make_unique<Variant>();
+        v->program = build(shader_dir_, pass_sources(int(key_field(key, kKeyPass, 2))), program_defines(key));
+        v->u = Uniforms::of(v->program.id());
+    } catch (const ShaderError&) {
+        v.reset();  // the generic program still draws it
     }
-    return variants_[i].get();
+    return variants_.emplace(key, std::move(v)).first->second.get();
 }
 
 std::vector<std::string> Renderer::shader_files() const {
@@ -418,7 +481,7 @@ std::size_t Renderer::triangle_count() const {
     return n;
 }
 
-bool Renderer::upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection,
+bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::mat4& projection,
                                const Viewport& vp) {
     ClusterView cv;
     cv.view = scene.camera.view();
@@ -427,7 +490,7 @@ bool Renderer::upload_clusters(const Scene& scene, int light_count, const glm::m
     cv.far_plane = scene.camera.far_plane;
     cv.width = vp.width;
     cv.height = vp.height;
-    if (!clusters_.build(std::span<const Light>(scene.lights.data(), std::size_t(light_count)), cv)) return false;
+    if (!clusters_.build(std::span<const Light>(point_lights_.data(), std::size_t(point_count)), cv)) return false;
 
     glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
     glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.lists().size() * sizeof(std::uint32_t)),
@@ -467,31 +530,48 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // planes are seen from both sides, as in the lab
 
-    // --- Lights: packed, six vec4 each (uniform block or texture buffer) ---
-    int count = 0;
-    for (const Light& l : scene.lights) {
-        if (count == kMaxLights) break;
-        PackedLight& p = packed_[count++];
+    // --- Lights: the enabled ones, six vec4 each, in shading order ---
+    // (lighting/lighting.hpp: the shadow light, points, spots, directionals;
+    // light_ends marks where each kind ends.)
+    const std::span<const Light> lights(scene.lights.data(), std::min(scene.lights.size(), std::size_t(kMaxLights)));
+    int count = 0, points = 0;
+    int ends[4] = {0, 0, 0, 0};
+    int shadow_type = -1;
+    for_each_in_shading_order(lights, shadow_light, [&](std::size_t i) {
+        const Light& l = lights[i];
+        if (int(i) == shadow_light) shadow_type = int(l.type);
+        PackedLight& p = packed_[std::size_t(count++)];
         const bool positional = l.type != LightType::Directional;
         copy3(p.position_type, l.position, float(int(l.type)));  // = LIGHT_* in lighting.glsl
-        copy3(p.direction_enabled, l.direction, l.enabled ? 1.0f : 0.0f);
+        copy3(p.direction_enabled, l.direction, 1.0f);
         copy3(p.diffuse, l.diffuse, 1.0f);
         copy3(p.specular, l.specular, 1.0f);
         copy3(p.attenuation, l.attenuation, positional ? l.range : 0.0f);
         // The same expressions as spot_cone() in src/lighting/lighting.cpp, so both get the same floats.
         copy3(p.cone, {std::cos(glm::radians(l.inner_cone_degrees)), std::cos(glm::radians(l.outer_cone_degrees)), 0.0f},
               0.0f);
-    }
+        if (int(i) == shadow_light) {
+            ends[0] = count;
+        } else if (l.type == LightType::Point) {
+            point_lights_[std::size_t(points++)] = l;
+            ends[1] = count;
+        } else if (l.type == LightType::Spot) {
+            ends[2] = count;
+        }
+        ends[3] = count;
+    });
+    ends[1] = std::max(ends[1], ends[0]);  // an empty kind ends where the one before it does
+    ends[2] = std::max(ends[2], ends[1]);
 
-    // --- Program: the specialised variant, else the generic one ---
+    // --- Which pass; the clusters if it culls ---
     const glm::mat4 projection = scene.camera.projection(float(vp.width) / float(vp.height));
     const glm::mat4 view_proj = projection * scene.camera.view();
     const bool phong = view.shading == ShadingMode::Phong;
     // (The false-colour views are phong.frag's alone: no culling there.)
     const bool cull = phong && view.terms != TermSet::A && view.debug_view == DebugView::Shaded &&
                       (culling_ == LightCulling::On ||
-                       (culling_ == LightCulling::Auto && count >= kCullingMinLights));
-    last_draw_culled_ = cull && upload_clusters(scene, count, projection, vp);
+                       (culling_ == LightCulling::Auto && points >= kCullingMinLights));
+    last_draw_culled_ = cull && upload_clusters(scene, points, projection, vp);
     const int pass = view.shading == ShadingMode::Flat ? kFlat
                      : !phong                         ? kGouraud
                      : last_draw_culled_              ? kPhongClustered
@@ -499,60 +579,85 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     // The clustered pass reads lights by an index from its list: a texture
     // buffer is faster for that on llvmpipe than a uniform block (measured).
     const bool uniform_block = pass != kPhongClustered && count <= kMaxUniformLights;
-    const int storage = !uniform_block ? 0 : count <= kMaxFixedLightCount ? 2 + count : 1;
-    Variant* special = variant(pass, view.terms, view.specular_model, storage);
-    ShaderProgram& prog = special               ? special->program
-                          : pass == kFlat       ? programs_->flat
-                          : pass == kGouraud    ? programs_->gouraud
-                          : pass == kPhong      ? programs_->phong
-                                                : programs_->phong_clustered;
-    const Uniforms& u = special               ? special->u
-                        : pass == kFlat       ? programs_->flat_u
-                        : pass == kGouraud    ? programs_->gouraud_u
-                        : pass == kPhong      ? programs_->phong_u
-                                              : programs_->phong_clustered_u;
+    std::uint64_t view_key =
+        std::uint32_t(pass) << kKeyPass | std::uint32_t(view.terms) << kKeyTerms |
+        std::uint32_t(view.specular_model) << kKeyModel | std::uint32_t(view.debug_view) << kKeyDebug |
+        std::uint32_t(view.gamma == Gamma::Srgb) << kKeySrgb |
+        std::uint32_t(view.pitfalls.specular_without_gate) << kKeyPitfallGate |
+        std::uint32_t(view.pitfalls.normal_with_world) << kKeyPitfallWorld |
+        std::uint32_t(view.pitfalls.normal_w1) << kKeyPitfallW1 |
+        std::uint32_t(view.pitfalls.no_renormalize) << kKeyPitfallRenormalize |
+        std::uint32_t(shadow_type + 1) << kKeyShadow | std::uint32_t(uniform_block) << kKeyUniformBlock;
+    // A few lights: light_ends fixed too, unless they changed a moment ago
+    // and specialisation is deferred (set_specialisation_delay()).
+    const auto now = std::chrono::steady_clock::now();
+    if (!std::equal(ends, ends + 4, last_ends_.begin())) {
+        std::copy(ends, ends + 4, last_ends_.begin());
+        ends_changed_at_ = now;
+    }
+    std::uint64_t fixed_ends = 0;
+    if (specialised_ && count <= kMaxFixedLights && now - ends_changed_at_ >= specialisation_delay_) {
+        fixed_ends = std::uint64_t(1) << kKeyFixedEnds;
+        for (int k = 0; k < 4; ++k) fixed_ends |= std::uint64_t(ends[k]) << (kKeyEnds + 4 * k);
+    }
+    last_draw_fixed_ends_ = fixed_ends != 0;
 
-    // --- Light data where this program reads it ---
+    // --- Light data where the programs read it ---
     const GLsizeiptr light_bytes = GLsizeiptr(count * sizeof(PackedLight));
-    if (special && uniform_block) {
+    if (uniform_block) {
         glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lights_ubo_);
         if (count > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, light_bytes, packed_.data());
-    } else {
-        glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
-        if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, light_bytes, packed_.data());
-        glBindBuffer(GL_TEXTURE_BUFFER, 0);
-        bind_texture_buffer(kUnitLights, lights_texture_);
     }
-
-    prog.use();
-    glUniform1i(u.light_count, count);
-    uniform3(u.ambient_light, scene.ambient);
-    glUniform1i(u.terms, int(view.terms));
-    glUniform1i(u.specular_model, int(view.specular_model));
-    uniform3(u.eye_world, scene.camera.eye);
-    glUniform1i(u.pitfall_specular_without_gate, view.pitfalls.specular_without_gate);
-    glUniform1i(u.pitfall_normal_with_world, view.pitfalls.normal_with_world);
-    glUniform1i(u.pitfall_normal_w1, view.pitfalls.normal_w1);
-    glUniform1i(u.pitfall_no_renormalize, view.pitfalls.no_renormalize);
-    glUniform1i(u.srgb_output, srgb);
-    glUniform1i(u.debug_view, int(view.debug_view));
-    glUniform1i(u.shadow_light, shadow_light);
-    uniform_matrix(u.shadow_matrix, shadow_matrix);
-    glUniform1f(u.shadow_texel, 1.0f / float(kShadowMapSize));
+    // The generic programs read the texture buffer: filled too, so a failed
+    // variant's fallback sees the lights.
+    glBindBuffer(GL_TEXTURE_BUFFER, lights_buffer_);
+    if (count > 0) glBufferSubData(GL_TEXTURE_BUFFER, 0, light_bytes, packed_.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    bind_texture_buffer(kUnitLights, lights_texture_);
     glActiveTexture(GLenum(GL_TEXTURE0 + kUnitShadowMap));
     glBindTexture(GL_TEXTURE_2D, shadow_depth_);  // always a depth texture on the shadow sampler
     glActiveTexture(GL_TEXTURE0);
-    if (last_draw_culled_) {
-        const glm::mat4 v = scene.camera.view();
-        glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));
-        glUniform2f(u.cluster_tile_size, clusters_.tile_size().x, clusters_.tile_size().y);
-        glUniform4f(u.cluster_view_z, v[0][2], v[1][2], v[2][2], v[3][2]);  // row 2 (GLM is column-major)
-        glUniform2f(u.cluster_depth, clusters_.near_plane(), clusters_.depth_scale());
-    }
+
+    // The uniforms one draw shares, set once per program per draw.
+    ++draw_count_;
+    auto set_draw_uniforms = [&](const Uniforms& u) {
+        glUniform4i(u.light_ends, ends[0], ends[1], ends[2], ends[3]);
+        uniform3(u.ambient_light, scene.ambient);
+        glUniform1i(u.terms, int(view.terms));
+        glUniform1i(u.specular_model, int(view.specular_model));
+        uniform3(u.eye_world, scene.camera.eye);
+        glUniform1i(u.pitfall_specular_without_gate, view.pitfalls.specular_without_gate);
+        glUniform1i(u.pitfall_normal_with_world, view.pitfalls.normal_with_world);
+        glUniform1i(u.pitfall_normal_w1, view.pitfalls.normal_w1);
+        glUniform1i(u.pitfall_no_renormalize, view.pitfalls.no_renormalize);
+        glUniform1i(u.srgb_output, srgb);
+        glUniform1i(u.debug_view, int(view.debug_view));
+        glUniform1i(u.shadow_type, shadow_type);
+        uniform_matrix(u.shadow_matrix, shadow_matrix);
+        glUniform1f(u.shadow_texel, 1.0f / float(kShadowMapSize));
+        if (last_draw_culled_) {
+            const glm::mat4 v = scene.camera.view();
+            glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));
+            glUniform2f(u.cluster_tile_size, clusters_.tile_size().x, clusters_.tile_size().y);
+            glUniform4f(u.cluster_view_z, v[0][2], v[1][2], v[2][2], v[3][2]);  // row 2 (GLM is column-major)
+            glUniform2f(u.cluster_depth, clusters_.near_plane(), clusters_.depth_scale());
+        }
+    };
+    ShaderProgram& generic = pass == kFlat      ? programs_->flat
+                             : pass == kGouraud ? programs_->gouraud
+                             : pass == kPhong   ? programs_->phong
+                                                : programs_->phong_clustered;
+    const Uniforms& generic_u = pass == kFlat      ? programs_->flat_u
+                                : pass == kGouraud ? programs_->gouraud_u
+                                : pass == kPhong   ? programs_->phong_u
+                                                   : programs_->phong_clustered_u;
+    bool generic_set = false;
 
     // --- Surfaces: opaque first, then translucent back to front (scene/draw_order.hpp) ---
     draw_order(scene, centres_, opacity_, order_);
     std::size_t current_object = std::size_t(-1);
+    GLuint current_program = 0;
+    const Uniforms* u = nullptr;
     bool blending = false;
     for (const DrawItem& item : order_) {
         if (item.translucent && !blending) {
@@ -561,28 +666,56 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
             glDepthMask(GL_FALSE);  // see what is behind, whatever the order inside one part
             blending = true;
         }
+        const GpuPart& part = objects_[item.object].parts[item.part];
+        const bool normal_mapped = part.normal_map && view.normal_maps && phong;
+        // The part's switches; the maps only matter in Phong shading.
+        const std::uint64_t key =
+            view_key | std::uint32_t(part.texture != white_) << kKeyTexture |
+            std::uint32_t(phong && part.diffuse_map.first != white_) << kKeyDiffuseMap |
+            std::uint32_t(phong && part.specular_map != white_) << kKeySpecularMap |
+            std::uint32_t(phong && part.emission_map.first != black_) << kKeyEmissionMap |
+            std::uint32_t(normal_mapped) << kKeyNormalMap | std::uint32_t(part.material.unlit) << kKeyUnlit;
+        // Deferring: the program with the ends a uniform is always ready,
+        // for the moment the lights change.
+        Variant* special = nullptr;
+        if (specialised_) {
+            if (specialisation_delay_.count() > 0 || !fixed_ends) special = variant(key);
+            if (fixed_ends) special = variant(key | fixed_ends);
+        }
+        ShaderProgram& prog = special ? special->program : generic;
+        if (prog.id() != current_program) {
+            current_program = prog.id();
+            prog.use();
+            u = special ? &special->u : &generic_u;
+            if (special ? special->frame_uniforms_set != draw_count_ : !generic_set) {
+                set_draw_uniforms(*u);
+                if (special)
+                    special->frame_uniforms_set = draw_count_;
+                else
+                    generic_set = true;
+            }
+            current_object = std::size_t(-1);  // matrices are per program
+        }
         if (item.object != current_object) {
             current_object = item.object;
             const glm::mat4 world = scene.objects[item.object].transform.world();
-            uniform_matrix(u.MVP, view_proj * world);
-            uniform_matrix(u.world, world);
-            uniform_matrix(u.worldIT, normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
+            uniform_matrix(u->MVP, view_proj * world);
+            uniform_matrix(u->world, world);
+            uniform_matrix(u->worldIT, normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
         }
-        const GpuPart& part = objects_[item.object].parts[item.part];
-        uniform3(u.material_ambient, part.material.ambient);
-        uniform3(u.material_diffuse, part.material.diffuse);
-        uniform3(u.material_specular, part.material.specular);
-        glUniform1f(u.material_shininess, part.material.shininess);
-        uniform3(u.material_emission, part.material.emission);
-        glUniform1i(u.material_unlit, part.material.unlit);
-        glUniform1f(u.material_opacity, part.material.opacity);
+        uniform3(u->material_ambient, part.material.ambient);
+        uniform3(u->material_diffuse, part.material.diffuse);
+        uniform3(u->material_specular, part.material.specular);
+        glUniform1f(u->material_shininess, part.material.shininess);
+        uniform3(u->material_emission, part.material.emission);
+        glUniform1i(u->material_unlit, part.material.unlit);
+        glUniform1f(u->material_opacity, part.material.opacity);
         (srgb ? part.texture_srgb : part.texture)->bind(0);
         (srgb ? part.diffuse_map.second : part.diffuse_map.first)->bind(kUnitDiffuseMap);
         part.specular_map->bind(kUnitSpecularMap);
         (srgb ? part.emission_map.second : part.emission_map.first)->bind(kUnitEmissionMap);
-        const bool normal_mapped = part.normal_map && view.normal_maps;
         if (normal_mapped) part.normal_map->bind(kUnitNormalMap);
-        glUniform1i(u.has_normal_map, normal_mapped);
+        glUniform1i(u->has_normal_map, normal_mapped);
         part.mesh.draw();
     }
     if (blending) {

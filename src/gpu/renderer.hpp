@@ -12,8 +12,10 @@
 #include "scene/scene.hpp"
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <memory>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,23 @@ public:
     std::size_t triangle_count() const;
 
     void set_light_culling(LightCulling mode) { culling_ = mode; }
+
+    // Programs are specialised (shaders/switches.glsl), and for up to
+    // kMaxFixedLights lights also to how many of each kind there are: a
+    // compile on first use. With a delay, a change in the lights never waits
+    // for one: the draw uses the program that reads the counts from a
+    // uniform (always compiled beside the other), and the fixed-count one is
+    // compiled only once the lights have stayed as they are for `delay`.
+    // 0 (the default, for headless renders): compile at once.
+    void set_specialisation_delay(std::chrono::milliseconds delay) { specialisation_delay_ = delay; }
+    // Whether the last draw() used a program with the light counts fixed.
+    bool last_draw_fixed_light_counts() const { return last_draw_fixed_ends_; }
+    static constexpr int kMaxFixedLights = 8;
+    // Off: every draw uses the generic programs (all switches uniforms), for
+    // comparing them with the specialised ones (tests).
+    void set_specialised_programs(bool on) { specialised_ = on; }
+    // Specialised programs compiled so far (failed ones included).
+    std::size_t compiled_programs() const { return variants_.size(); }
     // Whether the last draw() looped over cluster lists (false: over all lights).
     bool last_draw_culled() const { return last_draw_culled_; }
 
@@ -91,11 +110,11 @@ private:
     // string and looks nothing up (-1: not in this program; GL ignores it).
     struct Uniforms {
         GLint MVP, world, worldIT, eye_world;
-        GLint light_count, ambient_light, terms, specular_model;
+        GLint light_ends, ambient_light, terms, specular_model;
         GLint pitfall_specular_without_gate, pitfall_normal_with_world, pitfall_normal_w1, pitfall_no_renormalize;
         GLint material_ambient, material_diffuse, material_specular, material_shininess;
         GLint material_emission, material_unlit, material_opacity, has_normal_map;
-        GLint srgb_output, debug_view, shadow_light, shadow_matrix, shadow_texel;
+        GLint srgb_output, debug_view, shadow_type, shadow_matrix, shadow_texel;
         GLint cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
         static Uniforms of(GLuint program);
     };
@@ -106,23 +125,21 @@ private:
         GLint shadow_light_MVP = -1;
     };
 
-    // A specialised program: terms, specular model and light storage fixed
-    // at compile time (shaders/lighting.glsl), compiled on first use. If one
-    // fails to compile (a shader file broken since the last good build) the
-    // generic program above draws instead.
+    // A specialised program: every switch of shaders/switches.glsl fixed at
+    // compile time for one combination of view and part (the KeyBit key in
+    // renderer.cpp), compiled on first use and kept. If one fails to compile
+    // (a shader file broken since the last good build) the generic program
+    // draws instead. The light count is not part of it.
     struct Variant {
         ShaderProgram program;
         Uniforms u{};
+        std::uint64_t frame_uniforms_set = 0;  // draw_count_ when the per-draw uniforms were last set
     };
-    // Light storage: 0 texture buffer, 1 uniform block, 2 + n uniform block
-    // with exactly n lights (n <= kMaxFixedLightCount; the loop unrolled).
-    static constexpr int kMaxFixedLightCount = 8;
-    static constexpr int kStorages = 3 + kMaxFixedLightCount;
-    static constexpr int kVariants = 4 * 3 * 3 * kStorages;  // pass x terms x specular model x storage
-    Variant* variant(int pass, TermSet terms, SpecularModel model, int storage);
+    Variant* variant(std::uint64_t key);  // null: failed to compile
 
     Programs build_programs() const;
-    bool upload_clusters(const Scene& scene, int light_count, const glm::mat4& projection, const Viewport& vp);
+    // Clusters of the packed point lights (point_lights_), uploaded; false: too many to list.
+    bool upload_clusters(const Scene& scene, int point_count, const glm::mat4& projection, const Viewport& vp);
     // Both variants of a texture (linear, sRGB-decoded), loaded once.
     std::pair<const Texture*, const Texture*> textures_for(const std::string& path,
                                                            std::vector<std::string>& warnings);
@@ -132,8 +149,15 @@ private:
 
     std::string shader_dir_;
     std::unique_ptr<Programs> programs_;
-    std::array<std::unique_ptr<Variant>, kVariants> variants_;
-    std::array<bool, kVariants> variant_failed_{};
+    std::unordered_map<std::uint64_t, std::unique_ptr<Variant>> variants_;  // null: failed
+    std::array<int, 4> last_ends_{-1, -1, -1, -1};  // light_ends of the last draw
+    std::chrono::steady_clock::time_point ends_changed_at_{};
+    std::chrono::milliseconds specialisation_delay_{0};
+    bool last_draw_fixed_ends_ = false;
+    bool specialised_ = true;
+    std::uint64_t draw_count_ = 0;
+    const Texture* white_ = nullptr;  // the texture and map of parts without one
+    const Texture* black_ = nullptr;  // the emission map of parts without one
     std::vector<GpuObject> objects_;
     std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
@@ -164,7 +188,8 @@ private:
         float attenuation[4];  // w: range, 0 = unlimited
         float cone[4];         // spot: cos(inner), cos(outer)
     };
-    std::array<PackedLight, kMaxLights> packed_{};  // reused: no allocation per frame
+    std::array<PackedLight, kMaxLights> packed_{};  // in shading order; reused: no allocation per frame
+    std::vector<Light> point_lights_;                // the packed point lights, for the clusters (reused)
 };
 
 }  // namespace lightlab

@@ -99,14 +99,14 @@ vec3 shade(const LightingInputs& in, const Material& material, const vec3& posit
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
     vec3 color = ambient_term(in.ambient_light, material) + material.emission;
     if (in.terms == TermSet::A) return color;
-    for (std::size_t i = 0; i < in.lights.size(); ++i) {
-        const Light& light = in.lights[i];
-        if (!light.enabled) continue;
-        LightContribution c = light_contribution(light, material, position_world, normal, to_eye,
+    for_each_in_shading_order(in.lights, in.shadow_light, [&](std::size_t i) {
+        LightContribution c = light_contribution(in.lights[i], material, position_world, normal, to_eye,
                                                  in.terms, in.specular_model, in.pitfalls);
-        float visible = int(i) == in.shadow_light ? in.shadow_visibility : 1.0f;
-        color += (c.diffuse + c.specular) * visible;
-    }
+        if (int(i) == in.shadow_light)
+            color += (c.diffuse + c.specular) * in.shadow_visibility;
+        else
+            color += c.diffuse + c.specular;
+    });
     return color;
 }
 

@@ -118,8 +118,26 @@ LightContribution light_contribution(const Light& light, const Material& materia
                                      const glm::vec3& to_eye, TermSet terms,
                                      SpecularModel specular_model, Pitfalls pitfalls = {});
 
+// The order in which lights are summed, here and on the GPU (the renderer
+// packs the enabled lights so, src/gpu/renderer.cpp; shaders/lighting.glsl
+// loops over each kind on its own): the shadow-casting light (if
+// `shadow_light` >= 0 names an enabled light), then the point, the spot and
+// the directional lights, each kind in scene order. Disabled lights are
+// skipped. Calls f(index) for each. Summing in one order on both sides keeps
+// the GPU's floats the CPU's.
+template <class F>
+void for_each_in_shading_order(std::span<const Light> lights, int shadow_light, F&& f) {
+    const bool has_shadow =
+        shadow_light >= 0 && std::size_t(shadow_light) < lights.size() && lights[std::size_t(shadow_light)].enabled;
+    if (has_shadow) f(std::size_t(shadow_light));
+    for (LightType type : {LightType::Point, LightType::Spot, LightType::Directional})
+        for (std::size_t i = 0; i < lights.size(); ++i)
+            if (lights[i].enabled && lights[i].type == type && !(has_shadow && int(i) == shadow_light)) f(i);
+}
+
 // ambient + sum over enabled lights of (diffuse + specular), unclamped and
-// before the texture: the sheet's `(ambient + diffuse + specular)`.
+// before the texture: the sheet's `(ambient + diffuse + specular)`, summed
+// in the shading order above.
 glm::vec3 shade(const LightingInputs& in, const Material& material, const glm::vec3& position_world,
                 const glm::vec3& normal, const glm::vec3& eye_world);
 

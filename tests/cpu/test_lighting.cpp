@@ -205,3 +205,24 @@ TEST(Lighting, NormalizedBlinnScalesByEnergyFactorAndCosine) {
     auto norm = light_contribution(l, m, {0, 0, 0}, {0, 1, 0}, to_eye, TermSet::ADS, SpecularModel::BlinnNormalized);
     EXPECT_NEAR(norm.si, plain.si * (32.0f + 8.0f) / (8.0f * glm::pi<float>()) * plain.di, 1e-6f);
 }
+
+// The order both sides sum in (the renderer packs lights so): the shadow
+// light, then points, spots and directionals, each in scene order; lights
+// that are off are not visited.
+TEST(Lighting, ShadingOrderIsShadowLightThenPointsSpotsDirectionals) {
+    std::vector<Light> lights(7);
+    const LightType types[] = {LightType::Directional, LightType::Point, LightType::Spot, LightType::Point,
+                               LightType::Directional, LightType::Spot, LightType::Point};
+    for (std::size_t i = 0; i < lights.size(); ++i) lights[i].type = types[i];
+    lights[3].enabled = false;
+    std::vector<std::size_t> order;
+    for_each_in_shading_order(lights, 5, [&](std::size_t i) { order.push_back(i); });
+    EXPECT_EQ(order, (std::vector<std::size_t>{5, 1, 6, 2, 0, 4}));
+    order.clear();
+    for_each_in_shading_order(lights, -1, [&](std::size_t i) { order.push_back(i); });
+    EXPECT_EQ(order, (std::vector<std::size_t>{1, 6, 2, 5, 0, 4}));
+    order.clear();
+    lights[5].enabled = false;  // a shadow light that is off is no shadow light
+    for_each_in_shading_order(lights, 5, [&](std::size_t i) { order.push_back(i); });
+    EXPECT_EQ(order, (std::vector<std::size_t>{1, 6, 2, 0, 4}));
+}
