@@ -45,11 +45,22 @@ struct Light {
 // recompiling. For a few lights the renderer also compiles a program with
 // the ends fixed, once the lights have stayed as they are for a moment:
 // llvmpipe runs a loop of constant length unrolled, about twice as fast as
-// the same loop to a uniform end (docs/performance.md).
+// the same loop to a uniform end (docs/performance.md). For more lights,
+// which kinds are present is fixed instead: llvmpipe runs a loop's body at
+// least once, so an empty loop costs as much as one light.
 #ifdef FIXED_LIGHT_ENDS
 #define light_ends ivec4(FIXED_LIGHT_ENDS)
 #else
 uniform ivec4 light_ends;
+#endif
+#ifdef FIXED_LIGHT_KINDS
+#define has_point_lights FIXED_HAS_POINT_LIGHTS
+#define has_spot_lights FIXED_HAS_SPOT_LIGHTS
+#define has_directional_lights FIXED_HAS_DIRECTIONAL_LIGHTS
+#else
+#define has_point_lights true
+#define has_spot_lights true
+#define has_directional_lights true
 #endif
 #ifdef LIGHTS_IN_UNIFORM_BLOCK
 layout(std140) uniform Lights {
@@ -185,6 +196,17 @@ vec3 shadowed_contribution(vec3 position_world, vec3 n, vec3 to_eye) {
     return light_contribution(light_at(0), shadow_type, position_world, n, to_eye) * shadow_visibility(position_world);
 }
 
+// Adds the spot and the directional lights, one by one in packed order (the
+// CPU's order of additions), to `color`; the clustered pass uses it too.
+void add_spot_and_directional(inout vec3 color, vec3 position_world, vec3 n, vec3 to_eye) {
+    if (has_spot_lights)
+        for (int i = light_ends.y; i < light_ends.z; ++i)
+            color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
+    if (has_directional_lights)
+        for (int i = light_ends.z; i < light_ends.w; ++i)
+            color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
+}
+
 // ambient + emission + the sum over the enabled lights, before the texture,
 // in the packed order (the CPU sums in the same order).
 vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
@@ -193,12 +215,10 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
     color += shadowed_contribution(position_world, n, to_eye);
-    for (int i = light_ends.x; i < light_ends.y; ++i)
-        color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
-    for (int i = light_ends.y; i < light_ends.z; ++i)
-        color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
-    for (int i = light_ends.z; i < light_ends.w; ++i)
-        color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
+    if (has_point_lights)
+        for (int i = light_ends.x; i < light_ends.y; ++i)
+            color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
+    add_spot_and_directional(color, position_world, n, to_eye);
     return color;
 }
 

@@ -54,8 +54,12 @@ enum KeyBit : int {
     kKeyEmissionMap = 19,
     kKeyNormalMap = 20,
     kKeyUnlit = 21,
-    kKeyFixedEnds = 22,     // light_ends fixed: the next four 4-bit fields
-    kKeyEnds = 23,
+    kKeyFixedKinds = 22,    // which kinds of light are present fixed: the next three bits
+    kKeyPoints = 23,
+    kKeySpots = 24,
+    kKeyDirectionals = 25,
+    kKeyFixedEnds = 26,     // light_ends fixed too: the next four 4-bit fields
+    kKeyEnds = 27,
 };
 
 std::uint32_t key_field(std::uint64_t key, KeyBit bit, int width = 1) {
@@ -93,6 +97,12 @@ std::string program_defines(std::uint64_t key) {
     define_bool("FIXED_HAS_EMISSION_MAP", key_field(key, kKeyEmissionMap));
     define_bool("FIXED_HAS_NORMAL_MAP", key_field(key, kKeyNormalMap));
     if (key_field(key, kKeyUniformBlock)) d += "#define LIGHTS_IN_UNIFORM_BLOCK\n";
+    if (key_field(key, kKeyFixedKinds)) {
+        d += "#define FIXED_LIGHT_KINDS\n";
+        define_bool("FIXED_HAS_POINT_LIGHTS", key_field(key, kKeyPoints));
+        define_bool("FIXED_HAS_SPOT_LIGHTS", key_field(key, kKeySpots));
+        define_bool("FIXED_HAS_DIRECTIONAL_LIGHTS", key_field(key, kKeyDirectionals));
+    }
     if (key_field(key, kKeyFixedEnds)) {
         d += "#define FIXED_LIGHT_ENDS ";
         for (int k = 0; k < 4; ++k) {
@@ -588,19 +598,24 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         std::uint32_t(view.pitfalls.normal_w1) << kKeyPitfallW1 |
         std::uint32_t(view.pitfalls.no_renormalize) << kKeyPitfallRenormalize |
         std::uint32_t(shadow_type + 1) << kKeyShadow | std::uint32_t(uniform_block) << kKeyUniformBlock;
-    // A few lights: light_ends fixed too, unless they changed a moment ago
-    // and specialisation is deferred (set_specialisation_delay()).
+    // The lights' layout: which kinds are present and, for a few lights,
+    // light_ends too; unless they changed a moment ago and specialisation
+    // is deferred (set_specialisation_delay()).
     const auto now = std::chrono::steady_clock::now();
     if (!std::equal(ends, ends + 4, last_ends_.begin())) {
         std::copy(ends, ends + 4, last_ends_.begin());
         ends_changed_at_ = now;
     }
-    std::uint64_t fixed_ends = 0;
-    if (specialised_ && count <= kMaxFixedLights && now - ends_changed_at_ >= specialisation_delay_) {
-        fixed_ends = std::uint64_t(1) << kKeyFixedEnds;
-        for (int k = 0; k < 4; ++k) fixed_ends |= std::uint64_t(ends[k]) << (kKeyEnds + 4 * k);
+    std::uint64_t layout = 0;
+    if (specialised_ && now - ends_changed_at_ >= specialisation_delay_) {
+        layout = std::uint64_t(1) << kKeyFixedKinds | std::uint64_t(ends[1] > ends[0]) << kKeyPoints |
+                 std::uint64_t(ends[2] > ends[1]) << kKeySpots | std::uint64_t(ends[3] > ends[2]) << kKeyDirectionals;
+        if (count <= kMaxFixedLights) {
+            layout |= std::uint64_t(1) << kKeyFixedEnds;
+            for (int k = 0; k < 4; ++k) layout |= std::uint64_t(ends[k]) << (kKeyEnds + 4 * k);
+        }
     }
-    last_draw_fixed_ends_ = fixed_ends != 0;
+    last_draw_fixed_ends_ = (layout >> kKeyFixedEnds) & 1u;
 
     // --- Light data where the programs read it ---
     const GLsizeiptr light_bytes = GLsizeiptr(count * sizeof(PackedLight));
@@ -679,8 +694,8 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         // for the moment the lights change.
         Variant* special = nullptr;
         if (specialised_) {
-            if (specialisation_delay_.count() > 0 || !fixed_ends) special = variant(key);
-            if (fixed_ends) special = variant(key | fixed_ends);
+            if (specialisation_delay_.count() > 0 || !layout) special = variant(key);
+            if (layout) special = variant(key | layout);
         }
         ShaderProgram& prog = special ? special->program : generic;
         if (prog.id() != current_program) {

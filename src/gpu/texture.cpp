@@ -1,6 +1,8 @@
 // Texture upload.
 #include "gpu/texture.hpp"
 
+#include <stb_image_resize.h>
+
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -20,7 +22,24 @@ Texture::Texture(const Image& image, bool srgb) {
     GLint internal = image.channels == 4 ? (srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : (srgb ? GL_SRGB8 : GL_RGB8);
     glTexImage2D(GL_TEXTURE_2D, 0, internal, image.width, image.height, 0, format,
                  GL_UNSIGNED_BYTE, flipped.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
+    // The mipmap chain on the CPU, each level a 2x2 box average of the one
+    // above (in linear light for sRGB images), as glGenerateMipmap would:
+    // llvmpipe compiles a blit shader for glGenerateMipmap on first use,
+    // about 100 ms of a render's start-up (docs/performance.md).
+    std::vector<std::uint8_t> level = std::move(flipped), next;
+    const int alpha = image.channels == 4 ? 3 : STBIR_ALPHA_CHANNEL_NONE;
+    int w = image.width, h = image.height;
+    for (int l = 1; w > 1 || h > 1; ++l) {
+        const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+        next.resize(std::size_t(nw) * std::size_t(nh) * std::size_t(image.channels));
+        stbir_resize_uint8_generic(level.data(), w, h, 0, next.data(), nw, nh, 0, image.channels, alpha, 0,
+                                   STBIR_EDGE_CLAMP, STBIR_FILTER_BOX,
+                                   srgb ? STBIR_COLORSPACE_SRGB : STBIR_COLORSPACE_LINEAR, nullptr);
+        glTexImage2D(GL_TEXTURE_2D, l, internal, nw, nh, 0, format, GL_UNSIGNED_BYTE, next.data());
+        std::swap(level, next);
+        w = nw;
+        h = nh;
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // trilinear

@@ -55,6 +55,9 @@ void write_png(const Image& image, const std::string& path) {
     if (!std::filesystem::is_directory(dir, ec))
         throw ImageError(path + ": cannot write: folder " + dir.string() + " does not exist");
     std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()))).string();
+    // Level 2 instead of stb's 8: about 3x faster on a render, 10-20% larger
+    // (measured in docs/performance.md); the PNG stays lossless.
+    stbi_write_png_compression_level = 2;
     int ok = stbi_write_png(tmp.c_str(), image.width, image.height, image.channels, image.pixels.data(),
                             image.width * image.channels);
     if (!ok) {
