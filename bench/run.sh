@@ -100,7 +100,30 @@ say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra"
 "$BUILD/load_bench" --obj "$OUT/sphere-1m.obj" --write-sphere 1024 512 >"$OUT/load.json"
 say "OBJ $(jq -r .triangles "$OUT/load.json") triangles: assimp $(jq -r .assimp_ms "$OUT/load.json") ms, load_model $(jq -r .load_model_ms "$OUT/load.json") ms (ratio $(jq -r .load_over_assimp "$OUT/load.json"), target <= 1.5); cached: first $(jq -r .cached_first_ms "$OUT/load.json") ms, second $(jq -r .cached_second_ms "$OUT/load.json") ms ($(jq -r .first_over_second "$OUT/load.json")x, target >= 5)"
 
-# --- 7. The CPU side, and the plot ---
+# --- 7. The window's UI: panel shown against hidden, and against headless ---
+# Under Xvfb (a display of our own); frame times from `lightlab --timing`.
+if command -v Xvfb >/dev/null; then
+  exec {dispfd}>"$OUT/display.txt"
+  Xvfb -displayfd "$dispfd" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
+  XVFB=$!
+  for _ in $(seq 100); do [[ -s "$OUT/display.txt" ]] && break; sleep 0.05; done
+  D=":$(head -1 "$OUT/display.txt")"
+  : >"$OUT/ui.on"; : >"$OUT/ui.off"; : >"$OUT/ui.headless"
+  for ((r = 0; r < ROUNDS; ++r)); do
+    DISPLAY=$D "$LL" --scene "$SCENES/default-1light.json" --window-size 1280x720 --no-vsync --frames 150 --timing \
+      2>/dev/null | tail -1 | jq -r .fps >>"$OUT/ui.on"
+    DISPLAY=$D "$LL" --scene "$SCENES/default-1light.json" --window-size 1280x720 --no-vsync --frames 150 --timing \
+      --no-panel 2>/dev/null | tail -1 | jq -r .fps >>"$OUT/ui.off"
+    "$LL" bench --scene "$SCENES/default-1light.json" --size 1280x720 --frames 100 | jq -r .fps >>"$OUT/ui.headless"
+  done
+  kill "$XVFB"; wait "$XVFB" 2>/dev/null || true
+  on=$(median <"$OUT/ui.on"); off=$(median <"$OUT/ui.off"); hl=$(median <"$OUT/ui.headless")
+  say "window 1280x720, default-1light: panel shown $on fps, hidden $off fps (UI overhead $(ratio "$off" "$on")x frame time, target <= 1.10); headless bench $hl fps (window with panel / headless $(ratio "$on" "$hl"))"
+else
+  say "window UI overhead: skipped (no Xvfb)"
+fi
+
+# --- 8. The CPU side, and the plot ---
 if [[ -x "$BUILD/cpu_bench" ]]; then "$BUILD/cpu_bench" --benchmark_min_time=0.2 | tee -a "$RESULTS"; fi
 "$BUILD/bench_plot" "$PLOT" "$ROOT/docs/performance.png"
 say "plot: docs/performance.png; results: $RESULTS"

@@ -164,6 +164,9 @@ int run_cli(int argc, char** argv) {
         ->check(CLI::IsMember({"en", "hu"}));
     app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");
     app.add_flag_callback("--no-panel", [&cfg] { cfg.window.panel = false; }, "Start with the panel hidden (Tab shows it)");
+    app.add_flag("--timing", cfg.window.timing,
+                 "At exit, print one JSON object of frame times (median, p95 ms; panel shown or not) on stdout "
+                 "(docs/performance.md: the UI's overhead)");
     app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");
     const std::map<std::string, bool Pitfalls::*> pitfall_names{
         {"normal_with_world", &Pitfalls::normal_with_world},

@@ -22,6 +22,7 @@ struct WindowOptions {
     Pitfalls pitfalls;               // --pitfall NAME (repeatable): switched on at start
     double frame_time_ms = 0.0;      // --frame-time MS: animations step this much per frame; 0 = the clock
     bool hungarian = false;          // --language hu: the UI in Hungarian (the course's language)
+    bool timing = false;             // --timing: at exit, one JSON line of frame times on stdout
 };
 
 // One configuration for interactive and headless runs.

@@ -41,6 +41,22 @@ namespace lightlab {
 
 namespace {
 
+// --timing: frames before this are not timed (first-use compiles, the
+// delayed fixed-count program, ImGui's font atlas).
+constexpr int kTimingWarmupFrames = 30;
+
+void print_timing(std::vector<double> ms, bool panel, WindowSize drawable) {
+    if (ms.empty()) {
+        std::printf("{\"frames\":0}\n");
+        return;
+    }
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2], p95 = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    std::printf("{\"frames\":%zu,\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.2f,\"panel\":%s,\"size\":\"%dx%d\"}\n",
+                ms.size(), median, p95, 1000.0 / median, panel ? "true" : "false", drawable.width, drawable.height);
+    std::fflush(stdout);
+}
+
 namespace fs = std::filesystem;
 
 constexpr float kPanelWidth = 400.0f;        // points
@@ -318,6 +334,8 @@ int run_window(const RunConfig& cfg) {
     double last_poll = 0.0, last_frame = 0.0;
     bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
     int frame = 0;
+    std::vector<double> frame_times;  // --timing: ms between frames after the warm-up
+    if (cfg.window.timing) frame_times.reserve(std::size_t(cfg.window.frames > 0 ? cfg.window.frames : 100000));
     Viewport area{0, 0, 1, 1};
     std::vector<SDL_Event> deferred_key_ups;  // see "Events" below
     bool click_down = false;                   // a left press that may become a probe click
@@ -480,6 +498,8 @@ int run_window(const RunConfig& cfg) {
         const double now = seconds_since(start);
         const double real_ms = (now - last_frame) * 1000.0;
         if (frame > 0) st.frame_ms = st.frame_ms == 0.0 ? real_ms : st.frame_ms * 0.9 + real_ms * 0.1;  // smoothed
+        if (cfg.window.timing && frame > kTimingWarmupFrames && frame_times.size() < frame_times.capacity())
+            frame_times.push_back(real_ms);  // reserved: no allocation per frame
         float dt = float(std::min(now - last_frame, 0.25));  // a stall must not throw the camera away
         if (cfg.window.frame_time_ms > 0.0) dt = float(cfg.window.frame_time_ms / 1000.0);  // --frame-time: reproducible
         last_frame = now;
@@ -661,6 +681,7 @@ int run_window(const RunConfig& cfg) {
         window.swap();
     }
 
+    if (cfg.window.timing) print_timing(frame_times, panel_visible, window.drawable_size());
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplSDL2_Shutdown();
     ImGui::DestroyContext();
