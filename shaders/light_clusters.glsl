@@ -39,13 +39,11 @@ vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
     if (terms == TERMS_A) return color;
     color += shadowed_contribution(position_world, n, to_eye);
     ivec2 list = cluster_list(position_world);
-    for (int k = 0; k < list.y; ++k) {
-        int i = light_ends.x + int(texelFetch(cluster_lights, list.x + k).r);
-        color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
-    }
-    for (int i = light_ends.y; i < light_ends.z; ++i)
-        color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
-    for (int i = light_ends.z; i < light_ends.w; ++i)
-        color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
+    if (has_point_lights)
+        for (int k = 0; k < list.y; ++k) {
+            int i = light_ends.x + int(texelFetch(cluster_lights, list.x + k).r);
+            color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
+        }
+    add_spot_and_directional(color, position_world, n, to_eye);
     return color;
 }
