@@ -6,9 +6,9 @@
 // lighting.glsl), so the result equals shade()'s loop over every light.
 // Include after lighting.glsl. Keep in sync with LightClusters::cluster_of().
 
-#define CLUSTER_TILES_X 32  // = LightClusters::kTilesX
-#define CLUSTER_TILES_Y 18  // = LightClusters::kTilesY
-#define CLUSTER_SLICES 32   // = LightClusters::kSlices
+#define CLUSTER_TILES_X 64  // = LightClusters::kTilesX
+#define CLUSTER_TILES_Y 36  // = LightClusters::kTilesY
+#define CLUSTER_SLICES 64   // = LightClusters::kSlices
 
 uniform usamplerBuffer cluster_lists;   // per cluster: offset, count into cluster_lights
 uniform usamplerBuffer cluster_lights;  // light indices

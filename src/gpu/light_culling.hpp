@@ -42,9 +42,9 @@ struct ClusterView {
 
 class LightClusters {
 public:
-    static constexpr int kTilesX = 32;  // = CLUSTER_TILES_X in shaders/light_clusters.glsl
-    static constexpr int kTilesY = 18;  // = CLUSTER_TILES_Y
-    static constexpr int kSlices = 32;  // = CLUSTER_SLICES; exponential in depth from near to far
+    static constexpr int kTilesX = 64;  // = CLUSTER_TILES_X in shaders/light_clusters.glsl
+    static constexpr int kTilesY = 36;  // = CLUSTER_TILES_Y
+    static constexpr int kSlices = 64;  // = CLUSTER_SLICES; exponential in depth from near to far
     static constexpr int kClusters = kTilesX * kTilesY * kSlices;
 
     // `max_lights` bounds the lights looked at; `max_indices` bounds the
