@@ -123,7 +123,8 @@ int run_cli(int argc, char** argv) {
         {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
     const std::map<std::string, TermSet> term_sets{{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
     const std::map<std::string, SpecularModel> models{{"phong", SpecularModel::Phong},
-                                                      {"blinn", SpecularModel::Blinn}};
+                                                      {"blinn", SpecularModel::Blinn},
+                                                      {"blinn_normalized", SpecularModel::BlinnNormalized}};
     std::string size_text, cell_text;
 
     CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL, no display) to a PNG");
@@ -135,7 +136,7 @@ int run_cli(int argc, char** argv) {
     render->add_option("--size", size_text, "Image size WxH (default 800x600)")->check(size_validator());
     add_enum(render, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
     add_enum(render, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
-    add_enum(render, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    add_enum(render, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
     render->add_option("--msaa", cfg.msaa, "Samples per pixel for antialiasing; 0 = exactly one (default 4)")
         ->check(CLI::Range(0, 16));
 
@@ -145,7 +146,7 @@ int run_cli(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     grid->add_option("--out", cfg.out_path, "Output PNG")->required();
     grid->add_option("--cell", cell_text, "Size of each cell WxH (default 320x240)")->check(size_validator());
-    add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
     grid->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 4)")->check(CLI::Range(0, 16));
     // The window's options (top level); scriptable for tests.
     app.add_option("--window-size", window_size_text, "Window size WxH (default 1280x800)")->check(size_validator());
@@ -183,7 +184,7 @@ int run_cli(int argc, char** argv) {
         ->check(CLI::IsMember(pitfall_names));
     add_enum(&app, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
     add_enum(&app, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
-    add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong or blinn");
+    add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     app.require_subcommand(0, 1);

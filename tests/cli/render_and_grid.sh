@@ -12,7 +12,8 @@ rm -f "$OUT/r.png"
 "$BIN" render --out "$OUT/flat.png" --size 160x120 --shading flat --msaa 0 >/dev/null
 "$BIN" render --out "$OUT/ambient.png" --size 160x120 --terms a --msaa 0 >/dev/null
 "$BIN" render --out "$OUT/blinn.png" --size 160x120 --specular-model blinn --msaa 0 >/dev/null
-for f in flat ambient blinn; do
+"$BIN" render --out "$OUT/blinn_normalized.png" --size 160x120 --specular-model blinn_normalized --msaa 0 >/dev/null
+for f in flat ambient blinn blinn_normalized; do
   diff=$(compare -metric AE "$OUT/r.png" "$OUT/$f.png" null: 2>&1 || true)
   [[ "${diff%% *}" -gt 50 ]] || fail "--$f override changes the image (differing pixels: $diff)"
 done
