@@ -53,6 +53,8 @@ add_library(lightlab_core STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/mesh_cache.cpp
+  src/scene/embedded_texture.cpp
+  src/scene/geometry_job.cpp
   src/scene/mesh_repair.cpp
   src/scene/image.cpp
   src/scene/orbit_camera.cpp
@@ -65,7 +67,7 @@ add_library(lightlab_core STATIC
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
-target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::ASSIMP)
+target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::ASSIMP Threads::Threads)
 
 # --- lightlab_gpu: the only code that calls GL, plus the platform contexts ---
 add_library(lightlab_gpu STATIC

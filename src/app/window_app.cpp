@@ -3,6 +3,7 @@
 
 #include "app/camera_input.hpp"
 #include "app/data_dir.hpp"
+#include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "gpu/pixel_readback.hpp"
@@ -11,6 +12,8 @@
 #include "platform/sdl_window.hpp"
 #include "scene/animation.hpp"
 #include "scene/geometry.hpp"
+#include "scene/geometry_job.hpp"
+#include "scene/model_loader.hpp"
 #include "scene/orbit_camera.hpp"
 #include "scene/scene_file.hpp"
 #include "ui/overlay.hpp"
@@ -32,7 +35,9 @@
 #include <ctime>
 #include <filesystem>
 #include <cstdlib>
+#include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <system_error>
 #include <vector>
@@ -47,6 +52,9 @@ constexpr float kPanelWidth = 400.0f;        // points
 constexpr double kShaderPollSeconds = 0.5;   // how often shader files' mtimes are checked
 constexpr float kGridGapPoints = 4.0f;
 constexpr float kGapGrey = 32.0f / 255.0f;   // the grid PNG's margin colour
+// While a model loads in the background, frames come at most this often, so
+// the loader gets the CPU the drawing (llvmpipe's threads) would take.
+constexpr double kLoadingFrameSeconds = 0.1;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -204,10 +212,12 @@ public:
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             keys[i] = geometry_key(scene, scene.objects[i]);
             if (i >= keys_.size() || keys_[i] != keys[i]) {
-                fresh[i] = build_geometry(scene, scene.objects[i]);
+                auto given = provided_.find(keys[i]);
+                fresh[i] = given != provided_.end() ? given->second : build_geometry(scene, scene.objects[i]);
                 rebuilt[i] = true;
             }
         }
+        provided_.clear();
         geometry_.resize(scene.objects.size());
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Object& o = scene.objects[i];
@@ -222,8 +232,13 @@ public:
         return geometry_;
     }
     const std::vector<ObjectGeometry>& geometry() const { return geometry_; }
+    // The geometry keys of the objects last updated: what needs no loading.
+    const std::vector<std::string>& keys() const { return keys_; }
+    // Built elsewhere (a background load): the next update() takes it for `key`.
+    void provide(const std::string& key, const ObjectGeometry& g) { provided_[key] = g; }
 
 private:
+    std::map<std::string, ObjectGeometry> provided_;
     std::vector<std::string> keys_;
     std::vector<ObjectGeometry> geometry_;
 };
@@ -244,6 +259,37 @@ struct ProbeState {
     int cell = -1;             // the view it was taken in
     bool read_pending = false;
 };
+
+// A request that needs model files loaded first (scene/geometry_job.hpp).
+// The window keeps drawing the current scene while the front of the queue
+// loads; a scene load replaces everything queued before it (they would be
+// lost with the scene anyway), models added are loaded one after another.
+struct PendingLoad {
+    bool scene_load = false;
+    SceneLoadResult loaded;  // scene_load: the new scene and its file's warnings
+    std::string path;        // scene_load: its file
+    std::vector<Object> added;  // otherwise: objects to append once their models are in
+    std::unique_ptr<GeometryJob> job;  // running while this is the queue's front
+};
+
+// The progress bar over the scene area while a model loads: the file's
+// name and how far the whole load is.
+void draw_load_progress(const GeometryJob::Progress& p, std::size_t queued, float left, float top, float width) {
+    ImGui::SetNextWindowPos(ImVec2(left + 8, top), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(std::max(120.0f, std::min(width - 16, 420.0f)), 0), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("##loading", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoInputs);
+    const std::string name = p.path.empty() ? std::string("...") : fs::path(p.path).filename().string();
+    ImGui::Text("%s %s", tr(StringId::LoadingModel), name.c_str());
+    char overlay[32];
+    std::snprintf(overlay, sizeof overlay, "%d%%", int(p.fraction * 100.0f));
+    ImGui::ProgressBar(p.fraction, ImVec2(-1.0f, 0.0f), overlay);
+    if (p.total > 1) ImGui::Text(tr(StringId::LoadingFiles), p.done, p.total);
+    if (queued > 0) ImGui::Text(tr(StringId::LoadingQueued), int(queued));
+    ImGui::End();
+}
 
 }  // namespace
 
@@ -266,6 +312,15 @@ int run_window(const RunConfig& cfg) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
     }
+    // The first scene's model files, before the window opens (so no window
+    // stands frozen meanwhile; progress on stderr as in the command line).
+    // A model that does not load is a bad scene: GeometryError, exit 2.
+    std::map<std::string, ObjectGeometry> first_models;
+    {
+        StderrLoadProgress progress;
+        for (const Object& o : objects_to_load(scene, {}))
+            first_models.emplace(geometry_key(scene, o), build_geometry(scene, o, std::ref(progress)));
+    }
 
     SdlWindow window("LightLab: " + fs::path(first_path).filename().string(), cfg.window.width, cfg.window.height);
     if (!window.set_vsync(st.vsync) && st.vsync) st.vsync = window.vsync();
@@ -278,6 +333,11 @@ int run_window(const RunConfig& cfg) {
     ProbeRequest probe_request;
     ProbeState probe;
     TextureCache probe_textures;  // decoded once across probes (keyed by path)
+    for (auto& [key, g] : first_models) {
+        renderer.provide_geometry(key, g);
+        geometry.provide(key, g);
+    }
+    first_models.clear();
     for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
@@ -357,10 +417,17 @@ int run_window(const RunConfig& cfg) {
             message_error(e.what());
         }
     };
-    auto load = [&](const std::string& path) {
+    // --- Loads: model files on a background thread, applied here when done ---
+    std::deque<PendingLoad> loads;  // the front one's job runs; destroyed (cancelled, joined) before the window
+    std::vector<std::unique_ptr<GeometryJob>> cancelled;  // told to stop; dropped once they have
+    auto give_geometry = [&](std::map<std::string, ObjectGeometry>& built) {
+        for (auto& [key, g] : built) {
+            renderer.provide_geometry(key, g);
+            geometry.provide(key, g);
+        }
+    };
+    auto apply_scene = [&](SceneLoadResult r, const std::string& path) {
         try {
-            SceneLoadResult r = load_scene_file(path);
-            r.scene.light_animations.resize(r.scene.lights.size());
             std::vector<std::string> warnings = renderer.sync(r.scene);  // throws before changing anything
             geometry.update(r.scene);
             scene = std::move(r.scene);
@@ -375,6 +442,91 @@ int run_window(const RunConfig& cfg) {
             for (const std::string& w : warnings) message_error(w);
             message_info("loaded " + path);
         } catch (const std::exception& e) {  // SceneError, GeometryError: the current scene stays
+            message_error(e.what());
+        }
+    };
+    // The front request, its models provided (or none needed): applied and dropped.
+    auto apply_front = [&] {
+        PendingLoad done = std::move(loads.front());
+        loads.pop_front();
+        if (done.scene_load) apply_scene(std::move(done.loaded), done.path);
+        else {
+            Scene before = scene;
+            for (Object& o : done.added) {
+                // Held relative to the scene's folder when it can be, as scene files write it.
+                std::error_code ec;
+                std::string relative = fs::proximate(o.params.mesh, scene.base_dir, ec).string();
+                if (!scene.base_dir.empty() && !ec && scene.resolve(relative) == o.params.mesh)
+                    o.params.mesh = relative;
+                scene.objects.push_back(o);
+            }
+            try {
+                for (const std::string& w : renderer.sync(scene)) message_error(w);
+                geometry.update(scene);
+                st.selected_object = int(scene.objects.size()) - 1;
+                for (const Object& o : done.added) message_info("loaded " + o.params.mesh);
+            } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
+                message_error(ex.what());
+                scene = std::move(before);
+            }
+        }
+    };
+    // Start the front request's job, or apply it at once when its models are
+    // already in (loaded by a request before it, or none needed).
+    auto start_front = [&] {
+        while (!loads.empty() && !loads.front().job) {
+            PendingLoad& front = loads.front();
+            std::vector<Object> needed;
+            if (front.scene_load) needed = objects_to_load(front.loaded.scene, geometry.keys());
+            else {
+                Scene with = scene;
+                with.objects = front.added;
+                needed = objects_to_load(with, geometry.keys());
+            }
+            if (!needed.empty()) {
+                front.job = std::make_unique<GeometryJob>(front.scene_load ? front.loaded.scene : scene, needed);
+                return;
+            }
+            apply_front();
+        }
+    };
+    // Each frame: when the front job is done, hand its geometry over and apply its request.
+    auto poll_loads = [&] {
+        cancelled.erase(std::remove_if(cancelled.begin(), cancelled.end(), [](const auto& j) { return j->done(); }),
+                        cancelled.end());
+        if (loads.empty() || !loads.front().job || !loads.front().job->done()) return;
+        PendingLoad& front = loads.front();
+        try {
+            std::map<std::string, ObjectGeometry> built = front.job->take();
+            give_geometry(built);
+            apply_front();
+            start_front();  // the next one in the queue
+        } catch (const std::exception& e) {  // GeometryError (LoadCancelled): this request is dropped
+            message_error(e.what());
+            loads.pop_front();
+            start_front();
+        }
+    };
+    auto load = [&](const std::string& path) {
+        try {
+            SceneLoadResult r = load_scene_file(path);
+            r.scene.light_animations.resize(r.scene.lights.size());
+            // A scene load replaces whatever was waiting: those belong to the scene it replaces.
+            for (PendingLoad& p : loads)
+                if (p.job) {
+                    message_info((p.scene_load ? p.path : p.job->progress().path) + ": loading cancelled");
+                    p.job->cancel();
+                    cancelled.push_back(std::move(p.job));  // joined once it has stopped, not now
+                }
+            loads.clear();
+            PendingLoad p;
+            p.scene_load = true;
+            p.loaded = std::move(r);
+            p.path = path;
+            loads.push_back(std::move(p));
+            start_front();
+            if (!loads.empty()) message_info("loading " + path);
+        } catch (const std::exception& e) {  // SceneError: the current scene stays
             message_error(e.what());
         }
     };
@@ -505,6 +657,7 @@ int run_window(const RunConfig& cfg) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
+        poll_loads();  // a finished background load is applied before this frame's edits
         Scene before = scene;  // restored if an edit cannot be built (a model that does not load)
         if (panel_visible) {
             st.fly_mode = camera.mode() == CameraMode::Fly;
@@ -556,15 +709,17 @@ int run_window(const RunConfig& cfg) {
                 st.vsync = window.vsync();
             }
             if (rq.add_model && !st.new_model_path.empty()) {
+                // Added once its model is loaded (in the background): queued behind other loads.
                 Object o;
                 o.shape = ShapeKind::Mesh;
                 std::error_code ec;
-                fs::path p = fs::absolute(st.new_model_path, ec);
-                // Held relative to the scene's folder when it can be, as scene files write it.
-                o.params.mesh = scene.base_dir.empty() ? p.string() : fs::proximate(p, scene.base_dir, ec).string();
+                fs::path p = fs::absolute(st.new_model_path, ec).lexically_normal();
+                o.params.mesh = p.string();  // absolute while queued: the scene's folder may change meanwhile
                 o.name = p.stem().string();
-                scene.objects.push_back(o);
-                st.selected_object = int(scene.objects.size()) - 1;
+                PendingLoad add;
+                add.added.push_back(o);
+                loads.push_back(std::move(add));
+                if (loads.size() == 1) start_front();
             }
         }
         // Labels and messages stay when the panel is hidden (Tab, --no-panel).
@@ -573,6 +728,9 @@ int run_window(const RunConfig& cfg) {
                 draw_view_label(c.viewport.x / pixel_scale,
                                 (drawable.height - c.viewport.y - c.viewport.height) / pixel_scale, c.label.c_str());
         draw_messages(st, now, area.x / pixel_scale, float(win.height), area.width / pixel_scale);
+        if (!loads.empty() && loads.front().job)
+            draw_load_progress(loads.front().job->progress(), loads.size() - 1, area.x / pixel_scale, 32.0f,
+                               area.width / pixel_scale);
         try {
             for (const std::string& w : renderer.sync(scene)) message_error(w);
             geometry.update(scene);
@@ -656,6 +814,10 @@ int run_window(const RunConfig& cfg) {
             }
         }
         window.swap();
+        if (!loads.empty() || !cancelled.empty()) {  // a load runs: leave it the CPU
+            const double spare = kLoadingFrameSeconds - (seconds_since(start) - now);
+            if (spare > 0.0) SDL_Delay(Uint32(spare * 1000.0));
+        }
     }
 
     ImGui_ImplOpenGL3_Shutdown();

@@ -339,8 +339,12 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         keys[i] = geometry_key(scene, scene.objects[i]);
         bool same = i < objects_.size() && objects_[i].key == keys[i];
-        if (!same) fresh[i] = std::make_unique<ObjectGeometry>(build_geometry(scene, scene.objects[i], progress));
+        if (same) continue;
+        auto given = provided_.find(keys[i]);
+        fresh[i] = std::make_unique<ObjectGeometry>(
+            given != provided_.end() ? given->second : build_geometry(scene, scene.objects[i], progress));
     }
+    provided_.clear();
     objects_.resize(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         GpuObject& o = objects_[i];

@@ -45,6 +45,10 @@ public:
     // `progress` hears about model files while they load. Textures no object
     // uses any more are freed.
     std::vector<std::string> sync(const Scene& scene, const GeometryProgress& progress = {});
+    // Geometry built elsewhere (the window's background load,
+    // scene/geometry_job.hpp) for objects whose geometry_key is `key`: the
+    // next sync() uses it instead of building it. sync() forgets what it was given.
+    void provide_geometry(const std::string& key, ObjectGeometry geometry) { provided_[key] = std::move(geometry); }
 
     // Clear the viewport to the background and draw the scene into the
     // bound framebuffer. sync() must have seen this scene's objects.
@@ -135,6 +139,7 @@ private:
     std::array<std::unique_ptr<Variant>, kVariants> variants_;
     std::array<bool, kVariants> variant_failed_{};
     std::vector<GpuObject> objects_;
+    std::map<std::string, ObjectGeometry> provided_;  // provide_geometry(), until the next sync()
     std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
     bool shadow_drawn_ = false;

@@ -15,13 +15,15 @@ MaterialMaps resolve_maps(const Scene& scene, const MaterialMaps& m) {
 }
 }  // namespace
 
-ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress) {
+ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress,
+                              const std::atomic<bool>* cancel) {
     const ShapeParams& p = object.params;
     ObjectGeometry g;
     if (object.shape == ShapeKind::Mesh) {
         ModelOptions options;
         options.fit_unit_box = p.fit;
         options.progress = progress;
+        options.cancel = cancel;
         g = load_model_cached(scene.resolve(p.mesh), options);  // load_model, cached by file (mesh_cache.hpp)
         if (object.has_material)
             for (Part& part : g.parts) {

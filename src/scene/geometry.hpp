@@ -6,6 +6,7 @@
 #include "scene/mesh.hpp"
 #include "scene/scene.hpp"
 
+#include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -35,8 +36,11 @@ using GeometryProgress = std::function<void(const std::string& path, float fract
 
 // Build an object's meshes. A material given in the scene overrides a
 // model file's. Throws GeometryError naming the file and the problem (and
-// nothing else). `progress`, when set, hears about model files as they load.
-ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress = {});
+// nothing else). `progress`, when set, hears about model files as they load;
+// `cancel`, when set to true from another thread, stops a model file's load
+// (LoadCancelled, scene/model_loader.hpp).
+ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress = {},
+                              const std::atomic<bool>* cancel = nullptr);
 
 // A key that changes whenever build_geometry's result would: the shape and
 // its parameters, the model path and its fit option. Renderers cache meshes by it.

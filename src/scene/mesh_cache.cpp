@@ -1,6 +1,7 @@
 // The processed-mesh cache (see mesh_cache.hpp).
 #include "scene/mesh_cache.hpp"
 
+#include "scene/embedded_texture.hpp"
 #include "scene/model_loader.hpp"
 
 #include <sys/stat.h>
@@ -20,7 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '4'};  // 04: tangents, warnings, maps  // bump with the layout
+// 04: tangents, warnings, maps; 05: embedded textures as files (older files
+// have them missing). Bump with the layout or the meaning of a field.
+constexpr char kMagic[8] = {'L', 'L', 'M', 'E', 'S', 'H', '0', '5'};
 constexpr std::uint32_t kMaxCount = 1u << 28;                          // sanity bound on any count
 
 struct FileCloser {
@@ -141,6 +144,17 @@ void write_cache(const fs::path& file, const std::string& key, const ObjectGeome
     if (!ok || ec) fs::remove(tmp, ec);
 }
 
+// The files a cached model's embedded textures were written to
+// (embedded_texture.hpp) may have been cleaned away since: then import again.
+bool embedded_textures_present(const ObjectGeometry& g) {
+    for (const Part& p : g.parts)
+        for (const std::string* t : {&p.texture, &p.maps.diffuse, &p.maps.specular, &p.maps.emission, &p.maps.normal}) {
+            std::error_code ec;
+            if (is_embedded_texture_path(*t) && !fs::is_regular_file(*t, ec)) return false;
+        }
+    return true;
+}
+
 }  // namespace
 
 std::string mesh_cache_dir() {
@@ -160,7 +174,7 @@ ObjectGeometry load_model_cached(const std::string& path, const ModelOptions& op
     key += "|fit=" + std::to_string(int(options.fit_unit_box)) + "|crease=" + std::to_string(options.crease_angle_degrees);
     const fs::path file = cache_file_for(dir, key);
     ObjectGeometry g;
-    if (read_cache(file, key, g)) {
+    if (read_cache(file, key, g) && embedded_textures_present(g)) {
         if (from_cache) *from_cache = true;
         return g;
     }

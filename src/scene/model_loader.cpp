@@ -1,6 +1,7 @@
 // Model loading through assimp, then our own clean-up (scene/mesh_repair.hpp).
 #include "scene/model_loader.hpp"
 
+#include "scene/embedded_texture.hpp"
 #include "scene/mesh_repair.hpp"
 
 #include <assimp/Importer.hpp>
@@ -8,6 +9,7 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/texture.h>
 
 #include <poll.h>
 #include <signal.h>
@@ -16,12 +18,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <new>
 #include <system_error>
 
@@ -50,8 +55,10 @@ std::string one_line(std::string s) {
 // clean-up takes the rest.
 class ProgressForwarder : public Assimp::ProgressHandler {
 public:
-    ProgressForwarder(const LoadProgress& progress, const std::string& path) : progress_(progress), path_(path) {}
+    ProgressForwarder(const LoadProgress& progress, const std::string& path, const std::atomic<bool>* cancel)
+        : progress_(progress), path_(path), cancel_(cancel) {}
     bool Update(float percentage) override {
+        if (cancel_ && cancel_->load()) return false;  // assimp stops reading
         if (progress_ && percentage >= 0.0f) {
             float f = 0.9f * std::min(percentage, 1.0f);
             if (f > last_) {
@@ -59,14 +66,52 @@ public:
                 progress_(path_, f);
             }
         }
-        return true;  // never cancel
+        return true;
     }
 
 private:
     const LoadProgress& progress_;
     std::string path_;
+    const std::atomic<bool>* cancel_;
     float last_ = -1.0f;
 };
+
+void throw_if_cancelled(const std::string& path, const ModelOptions& options) {
+    if (options.cancel && options.cancel->load()) throw LoadCancelled(path + ": loading cancelled");
+}
+
+// An embedded texture (assimp's "*N" names, or a file name matched to one)
+// as a file the texture path can read (scene/embedded_texture.hpp).
+// Compressed ones (mHeight 0: PNG/JPEG bytes) are written as they are, so
+// the usual header limits and decoding apply when they are read; raw texels
+// are checked against the same limits and written as PNG. A failure is a
+// warning, and the part is drawn without that map.
+std::string embedded_texture_path(const std::string& model_path, const aiTexture* t,
+                                  std::vector<std::string>& warnings) {
+    try {
+        if (!t->pcData) throw EmbeddedTextureError("embedded texture has no data");
+        if (t->mHeight == 0) {
+            if (t->mWidth > kMaxModelFileBytes) throw EmbeddedTextureError("embedded texture larger than the model limit");
+            return save_embedded_texture(reinterpret_cast<const std::uint8_t*>(t->pcData), t->mWidth, t->achFormatHint);
+        }
+        if (t->mWidth > unsigned(kMaxImageSide) || t->mHeight > unsigned(kMaxImageSide) ||
+            (long long)t->mWidth * t->mHeight > kMaxImagePixels)
+            throw EmbeddedTextureError("embedded texture of " + std::to_string(t->mWidth) + "x" +
+                                       std::to_string(t->mHeight) + " is over the limit of " +
+                                       std::to_string(kMaxImageSide) + " pixels a side / " +
+                                       std::to_string(kMaxImagePixels >> 20) + " Mpx");
+        Image img(int(t->mWidth), int(t->mHeight), 4);
+        for (std::size_t i = 0; i < std::size_t(t->mWidth) * t->mHeight; ++i) {
+            const aiTexel& px = t->pcData[i];  // BGRA, top row first
+            std::uint8_t* out = &img.pixels[i * 4];
+            out[0] = px.r, out[1] = px.g, out[2] = px.b, out[3] = px.a;
+        }
+        return save_embedded_texture(img);
+    } catch (const std::exception& e) {  // EmbeddedTextureError, bad_alloc
+        warnings.push_back(model_path + ": " + e.what() + " (drawn without it)");
+        return "";
+    }
+}
 
 void check_file(const std::string& path) {
     namespace fs = std::filesystem;
@@ -134,7 +179,7 @@ Imported import_with_assimp(const std::string& path, const ModelOptions& options
     ModelStats stats;
     // --- Import: triangulated (quads, n-gons), node transforms applied ---
     Assimp::Importer importer;
-    importer.SetProgressHandler(new ProgressForwarder(options.progress, path));  // the importer owns it
+    importer.SetProgressHandler(new ProgressForwarder(options.progress, path, options.cancel));  // the importer owns it
     // Degenerates are dropped by our own relative test (mesh_repair), which
     // also catches near-collinear triangles; assimp only marks them.
     const aiScene* ai = importer.ReadFile(
@@ -142,6 +187,7 @@ Imported import_with_assimp(const std::string& path, const ModelOptions& options
                   aiProcess_SortByPType | aiProcess_ValidateDataStructure);
     // (No aiProcess_FindInvalidData: it drops a whole mesh for one NaN
     // vertex; we drop only the triangles that use it, with a message.)
+    throw_if_cancelled(path, options);  // assimp stopped early (ProgressForwarder)
     if (!ai || !ai->mRootNode) {
         std::string why = one_line(importer.GetErrorString());
         if (why.find("mNumMeshes is 0") != std::string::npos) why = "no meshes found";
@@ -169,7 +215,7 @@ Imported import_with_assimp(const std::string& path, const ModelOptions& options
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     ObjectGeometry out;
     std::vector<std::uint8_t> had_normals;
-    bool embedded_warned = false;
+    std::map<const aiTexture*, std::string> embedded;  // written once per texture, shared by parts
     for (unsigned mi = 0; mi < ai->mNumMeshes; ++mi) {
         const aiMesh* am = ai->mMeshes[mi];
         if (!am->mVertices) continue;
@@ -218,27 +264,23 @@ Imported import_with_assimp(const std::string& path, const ModelOptions& options
                 aiString t;
                 if (m->GetTexture(type, 0, &t) != AI_SUCCESS || t.length == 0) return "";
                 std::string name = t.C_Str();
-                if (name[0] == '*' || ai->GetEmbeddedTexture(t.C_Str())) return "";  // embedded: not read
-                std::replace(name.begin(), name.end(), '\\', '/');
+                if (const aiTexture* e = ai->GetEmbeddedTexture(t.C_Str())) {  // inside the file (.glb, data URI)
+                    auto it = embedded.find(e);
+                    if (it == embedded.end()) it = embedded.emplace(e, embedded_texture_path(path, e, out.warnings)).first;
+                    return it->second;
+                }
+                if (name[0] == '*') {  // names an embedded texture the file does not have
+                    out.warnings.push_back(path + ": texture " + name + " is not in the file (drawn without it)");
+                    return "";
+                }
+                std::replace(name.begin(), name.end(), '\\', '/');  // paths written on Windows
                 return (folder / name).lexically_normal().string();
             };
             part.maps.specular = map_path(aiTextureType_SPECULAR);
             part.maps.emission = map_path(aiTextureType_EMISSIVE);
             part.maps.normal = map_path(aiTextureType_NORMALS);
             if (part.maps.normal.empty()) part.maps.normal = map_path(aiTextureType_HEIGHT);  // OBJ's map_Bump
-            aiString tex;
-            if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0) {
-                std::string name = tex.C_Str();
-                if (name[0] == '*' || ai->GetEmbeddedTexture(tex.C_Str())) {
-                    // Inside the file (.glb, embedded glTF images): not read yet.
-                    if (!embedded_warned)
-                        out.warnings.push_back(path + ": embedded textures are not supported (drawn untextured)");
-                    embedded_warned = true;
-                } else {
-                    std::replace(name.begin(), name.end(), '\\', '/');  // paths written on Windows
-                    part.texture = (folder / name).lexically_normal().string();
-                }
-            }
+            part.texture = map_path(aiTextureType_DIFFUSE);  // glTF: the base colour texture
         }
         had_normals.push_back(normals_ok);
         out.parts.push_back(std::move(part));
@@ -262,6 +304,7 @@ ObjectGeometry clean_up(const std::string& path, const ModelOptions& options, Im
     // --- Clean-up: bad triangles, winding, normals ---
     std::vector<Part> kept;
     for (std::size_t i = 0; i < out.parts.size(); ++i) {
+        throw_if_cancelled(path, options);
         Part& part = out.parts[i];
         DropCounts dropped = drop_bad_triangles(part.mesh);
         stats.non_finite_dropped += dropped.non_finite;
@@ -269,6 +312,7 @@ ObjectGeometry clean_up(const std::string& path, const ModelOptions& options, Im
         stats.out_of_range_dropped += dropped.out_of_range;
         if (part.mesh.indices.empty()) continue;
         stats.winding_repaired += orient_consistently(part.mesh, had_normals[i]);
+        throw_if_cancelled(path, options);
         if (!had_normals[i]) {
             generate_smooth_normals(part.mesh, options.crease_angle_degrees);
             ++stats.normals_generated;
@@ -295,6 +339,7 @@ ObjectGeometry clean_up(const std::string& path, const ModelOptions& options, Im
         fit_unit_box(meshes);
     }
     stats.meshes = out.parts.size();
+    throw_if_cancelled(path, options);
     if (options.progress) options.progress(path, 1.0f);
     return out;
 }
@@ -382,6 +427,7 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
     if (options.crash_importer_for_test) raise(SIGSEGV);
     ModelOptions child = options;
+    child.cancel = nullptr;  // the parent's flag is not shared with this process: the parent kills us instead
     if (options.progress)
         child.progress = [fd](const std::string&, float f) {
             char tag = 'P';
@@ -428,16 +474,29 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     // --- Read messages until the child closes the pipe ---
     std::vector<std::uint8_t> buffer, result, error;
     bool got_result = false, got_error = false, timed_out = false;
+    bool cancelled = false;
     std::uint8_t chunk[65536];
+    // Waits in short slices so a cancelled load (ModelOptions::cancel) ends
+    // the child within a tenth of a second; silence is counted across slices.
+    using Clock = std::chrono::steady_clock;
+    const auto silence_limit = std::chrono::seconds(std::max(1, options.importer_timeout_seconds));
+    auto last_heard = Clock::now();
     for (;;) {
+        if (options.cancel && options.cancel->load()) {
+            cancelled = true;
+            kill(pid, SIGKILL);
+            break;
+        }
         pollfd pfd{fds[0], POLLIN, 0};
-        int ready = poll(&pfd, 1, std::max(1, options.importer_timeout_seconds) * 1000);
-        if (ready == 0) {  // silent for too long: a loop inside the importer
-            timed_out = true;
+        int ready = poll(&pfd, 1, options.cancel ? 100 : int(silence_limit.count() * 1000));
+        if (ready == 0) {
+            if (Clock::now() - last_heard < silence_limit) continue;
+            timed_out = true;  // silent for too long: a loop inside the importer
             kill(pid, SIGKILL);
             break;
         }
         if (ready < 0 && errno == EINTR) continue;
+        last_heard = Clock::now();
         ssize_t n = read(fds[0], chunk, sizeof chunk);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) break;
@@ -471,6 +530,7 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
 
+    if (cancelled) throw LoadCancelled(path + ": loading cancelled");
     if (timed_out)
         throw GeometryError(path + ": the model importer stopped responding for " +
                             std::to_string(std::max(1, options.importer_timeout_seconds)) +
@@ -512,6 +572,7 @@ ObjectGeometry load_model(const std::string& path, const ModelOptions& options, 
     s = {};
     // The documented contract: a GeometryError naming the file, whatever went wrong.
     try {
+        throw_if_cancelled(path, options);
         check_file(path);
         check_declared_counts(path);
         Imported imported = options.isolate_importer ? import_isolated(path, options)

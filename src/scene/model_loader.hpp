@@ -4,6 +4,7 @@
 
 #include "scene/geometry.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -21,6 +22,11 @@ constexpr std::size_t kMaxModelMeshes = 65'536;
 // (ModelOptions::importer_timeout_seconds).
 constexpr int kImporterSilenceSeconds = 60;
 
+// A load stopped through ModelOptions::cancel ("<path>: loading cancelled").
+struct LoadCancelled : GeometryError {
+    using GeometryError::GeometryError;
+};
+
 // Progress of one load: `fraction` grows from 0 to 1 (1 is sent once, at
 // the end). Called on the loading thread.
 using LoadProgress = std::function<void(const std::string& path, float fraction)>;
@@ -33,6 +39,10 @@ struct ModelOptions {
     // assimp is refused with a message instead of taking us down.
     bool isolate_importer = true;
     int importer_timeout_seconds = kImporterSilenceSeconds;  // silence before it is killed
+    // Set from another thread to stop the load: the importer process is
+    // killed (within about 0.1 s) and load_model throws LoadCancelled; the
+    // clean-up checks it between its steps. May be null.
+    const std::atomic<bool>* cancel = nullptr;
     // Tests only: the importer process kills itself with SIGSEGV, to prove
     // the caller survives an importer crash.
     bool crash_importer_for_test = false;
@@ -51,9 +61,11 @@ struct ModelStats {
 };
 
 // Load every mesh of the file with node transforms applied and the file's
-// materials (Ka, Kd, Ks, Ns, diffuse texture). Bad triangles are dropped,
-// winding repaired, missing normals generated. Warnings (dropped triangles,
-// repaired winding, an embedded texture) go to the result's `warnings`.
+// materials (Ka, Kd, Ks, Ns, diffuse texture and the lighting maps; textures
+// inside the file become files in embedded_texture_dir(), see
+// scene/embedded_texture.hpp). Bad triangles are dropped, winding repaired,
+// missing normals generated. Warnings (dropped triangles, repaired winding,
+// an embedded texture that cannot be used) go to the result's `warnings`.
 // Throws GeometryError "<path>: <problem>" and nothing else.
 ObjectGeometry load_model(const std::string& path, const ModelOptions& options = {}, ModelStats* stats = nullptr);
 

@@ -226,7 +226,11 @@ namespace lightlab {
     X(AttenuationChoose, "choose...", "válassz...")                                                              \
     X(LightRange, "Range (0 = unlimited)", "Hatótáv (0 = korlátlan)")                                          \
     X(ShadowMapView, "Shadow map", "Árnyéktérkép")                                                              \
-    X(ShadowMapNone, "No light casts shadows in this view.", "Ebben a nézetben egy fény sem vet árnyékot.")
+    X(ShadowMapNone, "No light casts shadows in this view.", "Ebben a nézetben egy fény sem vet árnyékot.")   \
+    /* --- background model loading (the window's progress bar; %d: counts) --- */                              \
+    X(LoadingModel, "Loading", "Betöltés:")                                                                      \
+    X(LoadingFiles, "file %d of %d done", "%d. fájl kész (összesen %d)")                                        \
+    X(LoadingQueued, "%d more waiting", "még %d vár")
 
 enum class StringId {
 #define LIGHTLAB_STRING_ID(id, en, hu) id,

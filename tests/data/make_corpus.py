@@ -185,6 +185,62 @@ glb = (struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(js) + 8 + len(bin_chunk))
        + struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(bin_chunk), 0x004E4942) + bin_chunk)
 write(os.path.join(M, "two_triangles.glb"), glb, mode="wb")
 
+
+# glTF with an embedded base colour texture: a unit quad facing +z (UVs 0..1)
+# whose material's baseColorTexture is the red/white checker (textures/
+# checker.png's bytes): in a .glb as a bufferView image, in a .gltf as a
+# data URI. The same PNG also as the emissive texture of the .glb, so the
+# lighting maps are read from embedded images too.
+def textured_quad_doc(image):
+    pos = struct.pack("<12f", -0.5, -0.5, 0, 0.5, -0.5, 0, 0.5, 0.5, 0, -0.5, 0.5, 0)
+    nrm = struct.pack("<12f", *([0, 0, 1] * 4))
+    uv = struct.pack("<8f", 0, 1, 1, 1, 1, 0, 0, 0)  # glTF's v points down the image
+    idx = struct.pack("<6H", 0, 1, 2, 0, 2, 3) + b"\x00\x00"
+    blob = pos + nrm + uv + idx
+    doc = {
+        "asset": {"version": "2.0", "generator": "lightlab make_corpus.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                                    "indices": 3, "material": 0}]}],
+        "materials": [{"name": "checker", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0, "sampler": 0}],
+        "samplers": [{"magFilter": 9729, "minFilter": 9729}],
+        "buffers": [{"byteLength": len(blob)}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48, "target": 34962},
+                        {"buffer": 0, "byteOffset": 48, "byteLength": 48, "target": 34962},
+                        {"buffer": 0, "byteOffset": 96, "byteLength": 32, "target": 34962},
+                        {"buffer": 0, "byteOffset": 128, "byteLength": 12, "target": 34963}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                       "min": [-0.5, -0.5, 0], "max": [0.5, 0.5, 0]},
+                      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                      {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                      {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    }
+    return doc, blob
+
+
+checker_png = open(os.path.join(T, "checker.png"), "rb").read()
+doc, blob = textured_quad_doc(checker_png)
+doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
+doc["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(checker_png).decode()}]
+write(os.path.join(M, "textured_quad_data_uri.gltf"), json.dumps(doc, indent=1) + "\n")
+doc, blob = textured_quad_doc(checker_png)
+blob += b"\x00" * (-len(blob) % 4)
+doc["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(checker_png)})
+doc["images"] = [{"bufferView": 4, "mimeType": "image/png"}]
+doc["materials"][0]["emissiveTexture"] = {"index": 0}
+doc["materials"][0]["emissiveFactor"] = [0.25, 0.25, 0.25]
+blob += checker_png
+blob += b"\x00" * (-len(blob) % 4)
+doc["buffers"][0]["byteLength"] = len(blob)
+js = json.dumps(doc).encode()
+js += b" " * (-len(js) % 4)
+write(os.path.join(M, "textured_quad.glb"),
+      struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(js) + 8 + len(blob))
+      + struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(blob), 0x004E4942) + blob, mode="wb")
+
 # PLY: a tetrahedron, ASCII and binary little-endian.
 TV = [(1, 1, 1), (-1, -1, 1), (-1, 1, -1), (1, -1, -1)]
 TF = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]  # counter-clockwise seen from outside
