@@ -1,6 +1,8 @@
 // The processed-mesh cache (scene/mesh_cache.hpp): a second load comes from
 // the cache and equals the first; editing the model invalidates it; a
 // damaged cache file is ignored; with the cache off nothing is written.
+#include "scene/embedded_texture.hpp"
+#include "scene/image.hpp"
 #include "scene/mesh_cache.hpp"
 #include "scene/model_loader.hpp"
 
@@ -179,4 +181,51 @@ TEST_F(MeshCache, MtlLightingMapsAreReadAndSurviveTheCache) {
     EXPECT_EQ(cached.parts[0].maps.normal, g.parts[0].maps.normal);
     EXPECT_EQ(cached.parts[0].maps.emission, g.parts[0].maps.emission);
     EXPECT_EQ(cached.parts[0].material.emission, g.parts[0].material.emission);
+}
+
+// Textures inside glTF files (scene/embedded_texture.hpp): the .glb's
+// bufferView image and the .gltf's data URI (both the corpus's checker.png,
+// tests/data/make_corpus.py) become one content-named PNG in the cache
+// folder, with the checker's pixels; the .glb's emissive texture is the same
+// image. A cached model whose texture file was cleaned away is imported again.
+TEST_F(MeshCache, EmbeddedTexturesBecomeFilesInTheCacheFolder) {
+    const std::string data_dir = LIGHTLAB_TEST_DATA;
+    const Image checker = load_image(data_dir + "/textures/checker.png");
+    bool hit = true;
+    ObjectGeometry glb = load_model_cached(data_dir + "/models/textured_quad.glb", {}, &hit);
+    EXPECT_FALSE(hit);
+    ASSERT_EQ(glb.parts.size(), 1u);
+    EXPECT_TRUE(glb.warnings.empty()) << glb.warnings[0];
+    const std::string tex = glb.parts[0].texture;
+    EXPECT_EQ(fs::path(tex).parent_path(), root_ / "cache" / "lightlab" / "textures");
+    EXPECT_TRUE(is_embedded_texture_path(tex));
+    Image img = load_image(tex);
+    ASSERT_EQ(img.width, checker.width);
+    ASSERT_EQ(img.height, checker.height);
+    EXPECT_EQ(img.pixels, checker.pixels);
+    EXPECT_EQ(glb.parts[0].maps.emission, tex);
+    EXPECT_EQ(glb.parts[0].mesh.vertices.size(), 4u);
+
+    ObjectGeometry uri = load_model_cached(data_dir + "/models/textured_quad_data_uri.gltf", {}, &hit);
+    ASSERT_EQ(uri.parts.size(), 1u);
+    EXPECT_EQ(uri.parts[0].texture, tex) << "the same bytes, the same file";
+    EXPECT_TRUE(uri.parts[0].maps.emission.empty());
+
+    ObjectGeometry cached = load_model_cached(data_dir + "/models/textured_quad.glb", {}, &hit);
+    EXPECT_TRUE(hit);
+    EXPECT_EQ(cached.parts[0].texture, tex);
+    fs::remove(tex);
+    ObjectGeometry again = load_model_cached(data_dir + "/models/textured_quad.glb", {}, &hit);
+    EXPECT_FALSE(hit) << "the texture file is gone: imported again";
+    EXPECT_EQ(again.parts[0].texture, tex);
+    EXPECT_TRUE(fs::is_regular_file(tex));
+}
+
+TEST_F(MeshCache, EmbeddedTexturesWithTheCacheOffGoToATemporaryFolder) {
+    setenv("LIGHTLAB_MESH_CACHE", "off", 1);
+    ObjectGeometry g = load_model(std::string(LIGHTLAB_TEST_DATA) + "/models/textured_quad.glb");
+    ASSERT_EQ(g.parts.size(), 1u);
+    EXPECT_EQ(fs::path(g.parts[0].texture).parent_path(), fs::path(embedded_texture_dir()));
+    EXPECT_EQ(load_image(g.parts[0].texture).width, 16);
+    EXPECT_TRUE(cache_files().empty()) << "nothing in the mesh cache";
 }

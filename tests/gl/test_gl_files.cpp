@@ -6,6 +6,7 @@
 #include "gl_test_support.hpp"
 
 #include "app/load_progress.hpp"
+#include "scene/model_loader.hpp"
 
 #include <epoxy/gl.h>
 
@@ -81,6 +82,46 @@ TEST_F(GlFiles, TexturedObjCubeMatchesTheReference) {
     // the base level; mipmaps would differ).
     Rendered r = render_both(s, ViewSettings::from_scene(s), 240, 180);
     expect_matches_reference(r, test_name(), kTextured);
+}
+
+// A .glb whose base colour (and emissive) texture is a PNG inside the file,
+// and a .gltf with it as a data URI (tests/data/make_corpus.py): the quad
+// shows the red/white checker as the CPU reference draws it (the reference
+// reads the same extracted file), with no warning.
+TEST_F(GlFiles, EmbeddedGltfTexturesMatchTheReference) {
+    for (const char* rel : {"models/textured_quad.glb", "models/textured_quad_data_uri.gltf"}) {
+        SCOPED_TRACE(rel);
+        Scene s = model_scene(data(rel));
+        s.objects[0].transform.rotate_degrees = 20.0f;
+        std::vector<std::string> warnings = renderer().sync(s);
+        EXPECT_TRUE(warnings.empty()) << warnings[0];
+        // Magnified, as the other textured tests (the reference samples the base level).
+        Rendered r = render_both(s, ViewSettings::from_scene(s), 240, 180);
+        expect_matches_reference(r, test_name() + "-" + std::filesystem::path(rel).extension().string().substr(1),
+                                 kTextured);
+        int red = 0, white = 0;  // the checker's two colours, lit: strongly red pixels and grey-white ones
+        for (int y = 0; y < r.gpu.height; ++y)
+            for (int x = 0; x < r.gpu.width; ++x) {
+                const std::uint8_t* p = r.gpu.at(x, y);
+                if (p[0] > 120 && p[0] > 2 * p[1] && p[0] > 2 * p[2]) ++red;
+                else if (p[0] > 120 && std::abs(p[0] - p[1]) < 12 && std::abs(p[1] - p[2]) < 12) ++white;
+            }
+        EXPECT_GT(red, 500) << "the checker's red squares are drawn";
+        EXPECT_GT(white, 500) << "and its white ones";
+    }
+}
+
+// The window's background load hands its geometry over (scene/geometry_job.hpp):
+// sync() uses what it was given for that key instead of reading the file
+// (here one that does not exist), once.
+TEST_F(GlFiles, ProvidedGeometryIsUsedInsteadOfLoadingTheFile) {
+    Scene s = model_scene(data("models/nosuch.obj"), false);
+    renderer().provide_geometry(geometry_key(s, s.objects[0]), load_model(data("models/cube.obj")));
+    EXPECT_NO_THROW(renderer().sync(s));
+    EXPECT_EQ(renderer().triangle_count(), 12u);
+    s.objects[0].params.fit = true;  // another key: nothing given for it, so the file is read (and missing)
+    EXPECT_THROW(renderer().sync(s), GeometryError);
+    EXPECT_EQ(renderer().triangle_count(), 12u) << "the previous state stays";
 }
 
 TEST_F(GlFiles, TexturesOfEveryFormatAndKind) {

@@ -51,9 +51,10 @@ quit_window
 [[ $QUIT_RC -eq 0 ]] || fail "exit $QUIT_RC after the load"
 # The model is drawn: the centre of the scene area is not the big scene's green background.
 px=$(convert "$OUT/after.png" -format '%[pixel:p{600,225}]' info:)
-[[ $px != "srgb(26,77,26)" && $px != "rgb(26,77,26)" ]] || fail "the model is not drawn after loading (centre $px)"
+green='^s?rgb\(2[5-7],7[6-8],2[5-7]\)$'  # the background (0.1, 0.3, 0.1), give or take a rounding
+[[ ! $px =~ $green ]] || fail "the model is not drawn after loading (centre $px)"
 bg=$(convert "$OUT/after.png" -format '%[pixel:p{790,60}]' info:)
-[[ $bg == "srgb(26,77,26)" || $bg == "rgb(26,77,26)" ]] || fail "the big scene is not shown after loading (corner $bg)"
+[[ $bg =~ $green ]] || fail "the big scene is not shown after loading (corner $bg)"
 
 # --- quitting while it loads: no hang, the importer process is gone ---
 start_window "$OUT/quit.log" --no-vsync --window-size ${W}x$H || finish
