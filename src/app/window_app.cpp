@@ -269,6 +269,7 @@ struct PendingLoad {
     SceneLoadResult loaded;  // scene_load: the new scene and its file's warnings
     std::string path;        // scene_load: its file
     std::vector<Object> added;  // otherwise: objects to append once their models are in
+    std::vector<std::pair<std::size_t, Object>> replaced;  // and edited objects (by index) to put in place
     std::unique_ptr<GeometryJob> job;  // running while this is the queue's front
 };
 
@@ -452,6 +453,8 @@ int run_window(const RunConfig& cfg) {
         if (done.scene_load) apply_scene(std::move(done.loaded), done.path);
         else {
             Scene before = scene;
+            for (auto& [i, o] : done.replaced)
+                if (i < scene.objects.size()) scene.objects[i] = std::move(o);  // gone meanwhile: dropped
             for (Object& o : done.added) {
                 // Held relative to the scene's folder when it can be, as scene files write it.
                 std::error_code ec;
@@ -463,8 +466,9 @@ int run_window(const RunConfig& cfg) {
             try {
                 for (const std::string& w : renderer.sync(scene)) message_error(w);
                 geometry.update(scene);
-                st.selected_object = int(scene.objects.size()) - 1;
+                if (!done.added.empty()) st.selected_object = int(scene.objects.size()) - 1;
                 for (const Object& o : done.added) message_info("loaded " + o.params.mesh);
+                for (const auto& [i, o] : done.replaced) message_info("loaded " + o.params.mesh);
             } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
                 message_error(ex.what());
                 scene = std::move(before);
@@ -481,6 +485,7 @@ int run_window(const RunConfig& cfg) {
             else {
                 Scene with = scene;
                 with.objects = front.added;
+                for (const auto& [i, o] : front.replaced) with.objects.push_back(o);
                 needed = objects_to_load(with, geometry.keys());
             }
             if (!needed.empty()) {
@@ -719,6 +724,24 @@ int run_window(const RunConfig& cfg) {
                 PendingLoad add;
                 add.added.push_back(o);
                 loads.push_back(std::move(add));
+                if (loads.size() == 1) start_front();
+            }
+        }
+        // An edit that needs a model file processed again (a normal map asks for
+        // tangents; a changed path): the object keeps its current geometry and
+        // edit until the background load has the new one (then applied as queued).
+        if (scene.objects.size() == before.objects.size()) {
+            PendingLoad edit;
+            for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+                const Object& o = scene.objects[i];
+                if (o.shape != ShapeKind::Mesh) continue;
+                const std::string key = geometry_key(scene, o);
+                if (std::find(geometry.keys().begin(), geometry.keys().end(), key) != geometry.keys().end()) continue;
+                edit.replaced.emplace_back(i, o);
+                scene.objects[i] = before.objects[i];
+            }
+            if (!edit.replaced.empty()) {
+                loads.push_back(std::move(edit));
                 if (loads.size() == 1) start_front();
             }
         }
