@@ -4,7 +4,10 @@
 // it. Any input must give geometry or a GeometryError / ImageError naming
 // the file; anything else is a bug (ours, or assimp's/stb's reached
 // through us). Seeds: tests/fuzz/corpus/model_import/ (made from
-// tests/data by tests/fuzz/make_seeds.sh).
+// tests/data by tests/fuzz/make_seeds.sh). Textures embedded in a model
+// (scene/embedded_texture.hpp) are written under the same folder (the cache
+// folder points there), decoded as a texture would be, and removed.
+#include "scene/embedded_texture.hpp"
 #include "scene/image.hpp"
 #include "scene/model_loader.hpp"
 
@@ -13,9 +16,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 namespace {
 
@@ -26,6 +31,7 @@ const std::filesystem::path& work_dir() {
     static const std::filesystem::path dir = [] {
         auto d = std::filesystem::temp_directory_path() / ("lightlab-fuzz-" + std::to_string(getpid()));
         std::filesystem::create_directories(d);
+        setenv("XDG_CACHE_HOME", d.c_str(), 1);  // embedded textures land here, not in the user's cache
         return d;
     }();
     return dir;
@@ -51,7 +57,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             // Below libFuzzer's -timeout, so a file that hangs assimp is the
             // refusal we promise, not a fuzzer timeout.
             options.importer_timeout_seconds = 2;
-            lightlab::load_model(path, options);
+            lightlab::ObjectGeometry g = lightlab::load_model(path, options);
+            for (const lightlab::Part& part : g.parts)
+                for (const std::string* t : {&part.texture, &part.maps.diffuse, &part.maps.specular,
+                                             &part.maps.emission, &part.maps.normal})
+                    if (lightlab::is_embedded_texture_path(*t)) {
+                        try {
+                            lightlab::load_image(*t);
+                        } catch (const lightlab::ImageError&) {
+                        }
+                        std::error_code ec;
+                        std::filesystem::remove(*t, ec);
+                    }
         }
     } catch (const lightlab::GeometryError&) {
     } catch (const lightlab::ImageError&) {
