@@ -179,9 +179,13 @@ ViewLayout parse_layout(const std::string& s) {
 
 // The whole scene's bounds (F with nothing selected): the sphere around the
 // objects' spheres, centred on the box that holds them.
-BoundingSphere scene_bounds(const Scene& scene) {
+// `geometry`: the objects' meshes as built (the window's GeometryCache), or
+// empty to build them here.
+BoundingSphere scene_bounds(const Scene& scene, const std::vector<ObjectGeometry>& geometry) {
     std::vector<BoundingSphere> spheres;
-    for (const Object& o : scene.objects) spheres.push_back(object_bounds(scene, o));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        spheres.push_back(i < geometry.size() ? object_bounds(scene.objects[i], geometry[i])
+                                              : object_bounds(scene, scene.objects[i]));
     if (spheres.empty()) return {};
     glm::vec3 lo = spheres[0].centre - spheres[0].radius, hi = spheres[0].centre + spheres[0].radius;
     for (const BoundingSphere& b : spheres) {
@@ -537,9 +541,16 @@ int run_window(const RunConfig& cfg) {
     };
     auto frame_selection = [&] {
         try {
-            BoundingSphere b = st.selected_object >= 0 && st.selected_object < int(scene.objects.size())
-                                   ? object_bounds(scene, scene.objects[st.selected_object])
-                                   : scene_bounds(scene);
+            // From the meshes already built, when they are in step with the scene (an
+            // object added or removed this frame is not yet): no model loaded again.
+            static const std::vector<ObjectGeometry> none;
+            const std::vector<ObjectGeometry>& built =
+                geometry.geometry().size() == scene.objects.size() ? geometry.geometry() : none;
+            const int sel = st.selected_object;
+            BoundingSphere b = sel >= 0 && sel < int(scene.objects.size())
+                                   ? (sel < int(built.size()) ? object_bounds(scene.objects[sel], built[sel])
+                                                              : object_bounds(scene, scene.objects[sel]))
+                                   : scene_bounds(scene, built);
             camera.frame(b, float(area.width) / float(std::max(1, area.height)));
         } catch (const std::exception& e) {
             message_error(e.what());

@@ -149,9 +149,13 @@ BoundingSphere bounding_sphere(const std::vector<glm::vec3>& points) {
 }
 
 BoundingSphere object_bounds(const Scene& scene, const Object& object) {
+    return object_bounds(object, build_geometry(scene, object));
+}
+
+BoundingSphere object_bounds(const Object& object, const ObjectGeometry& geometry) {
     const glm::mat4 world = object.transform.world();
     std::vector<glm::vec3> points;
-    for (const Part& part : build_geometry(scene, object).parts)
+    for (const Part& part : geometry.parts)
         for (const Vertex& v : part.mesh.vertices) points.push_back(glm::vec3(world * glm::vec4(v.position, 1.0f)));
     return bounding_sphere(points);
 }

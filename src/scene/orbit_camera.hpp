@@ -6,6 +6,7 @@
 // tests/cpu/test_orbit_camera.cpp.
 #pragma once
 
+#include "scene/geometry.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/glm.hpp>
@@ -94,5 +95,8 @@ BoundingSphere bounding_sphere(const std::vector<glm::vec3>& positions_world);
 // The bounding sphere of a scene object in world space, from the meshes
 // build_geometry makes of it. Throws GeometryError (a model file that cannot be read).
 BoundingSphere object_bounds(const Scene& scene, const Object& object);
+// The same from geometry already built for the object (the window's copy:
+// framing a big model must not load it again).
+BoundingSphere object_bounds(const Object& object, const ObjectGeometry& geometry);
 
 }  // namespace lightlab

@@ -195,6 +195,10 @@ TEST(Bounds, SphereOfAScaledObject) {
     BoundingSphere b = object_bounds(scene, o);
     expect_near(b.centre, {1.0f, 2.0f, 3.0f}, 1e-3f);
     EXPECT_NEAR(b.radius, 2.0f, 1e-3f);  // the ellipsoid's long half-axis
+    // From geometry built earlier (the window's copy): the same sphere.
+    BoundingSphere from_built = object_bounds(o, build_geometry(scene, o));
+    expect_near(from_built.centre, b.centre);
+    EXPECT_FLOAT_EQ(from_built.radius, b.radius);
 
     EXPECT_FLOAT_EQ(bounding_sphere({}).radius, 1.0f);
     BoundingSphere point = bounding_sphere({{5.0f, 5.0f, 5.0f}});
