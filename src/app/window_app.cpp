@@ -471,8 +471,8 @@ int run_window(const RunConfig& cfg) {
                 for (const std::string& w : renderer.sync(scene)) message_error(w);
                 geometry.update(scene);
                 if (!done.added.empty()) st.selected_object = int(scene.objects.size()) - 1;
-                for (const Object& o : done.added) message_info("loaded " + o.params.mesh);
-                for (const auto& [i, o] : done.replaced) message_info("loaded " + o.params.mesh);
+                for (const Object& o : done.added) message_info("loaded " + scene.resolve(o.params.mesh));
+                for (const auto& [i, o] : done.replaced) message_info("loaded " + scene.resolve(o.params.mesh));
             } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
                 message_error(ex.what());
                 scene = std::move(before);

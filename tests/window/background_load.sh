@@ -1,7 +1,8 @@
 # Loading a big model never freezes the window: while a scene with a
 # 1.2M-triangle OBJ loads (Ctrl+O), frames keep coming (F12 screenshots are
 # taken, and show the progress bar, before the load reports "loaded"), and
-# the model is drawn afterwards. Quitting while a model loads exits at once,
+# the model is drawn afterwards; the same for the model added from the
+# panel. Quitting while a model loads exits at once,
 # with the importer process gone. No timings are asserted: the model only
 # has to take longer to load than two key presses (seconds on any machine).
 source "$(dirname "$0")/window_lib.bash"
@@ -55,6 +56,25 @@ green='^s?rgb\(2[5-7],7[6-8],2[5-7]\)$'  # the background (0.1, 0.3, 0.1), give 
 [[ ! $px =~ $green ]] || fail "the model is not drawn after loading (centre $px)"
 bg=$(convert "$OUT/after.png" -format '%[pixel:p{790,60}]' info:)
 [[ $bg =~ $green ]] || fail "the big scene is not shown after loading (corner $bg)"
+
+# --- a model added from the panel loads the same way, then joins the scene ---
+# (the panel's model field and its button, at this window size and the
+# default scene's panel layout)
+start_window "$OUT/add.log" --no-vsync --window-size 1200x800 --screenshot "$OUT/added.png" || finish
+xdotool mousemove --window "$WID" 110 727 click 1; wait_frames 2
+xdotool type --delay 20 "$OUT/big.obj"; wait_frames 2
+xdotool mousemove --window "$WID" 278 727 click 1; wait_frames 2
+xdotool mousemove --window "$WID" 107 133 click 1  # the panel's Screenshot button (the keys go to the text field)
+wait_for_line "$OUT/add.log" "^loaded .*big\.obj" 300 || fail "the added model did not load: $(cat "$OUT/add.log")"
+shot=$(line_of "$OUT/add.log" "^screenshot "); loaded=$(line_of "$OUT/add.log" "^loaded ")
+[[ -n "$shot" ]] && (( shot < loaded )) || fail "no frame while the added model loaded: $(cat "$OUT/add.log")"
+xdotool mousemove --window "$WID" 1190 790; wait_frames 3
+quit_window
+[[ $QUIT_RC -eq 0 ]] || fail "exit $QUIT_RC after adding a model"
+"$BIN" --no-vsync --window-size 1200x800 --frames 3 --screenshot "$OUT/default-1200.png" 2>/dev/null
+convert "$OUT/added.png" -crop 300x120+700+400 +repage "$OUT/a.png"  # between the sphere and the teapot
+convert "$OUT/default-1200.png" -crop 300x120+700+400 +repage "$OUT/b.png"
+(( $(differing "$OUT/a.png" "$OUT/b.png" 2%) > 300 )) || fail "the added model is not drawn"
 
 # --- quitting while it loads: no hang, the importer process is gone ---
 start_window "$OUT/quit.log" --no-vsync --window-size ${W}x$H || finish
