@@ -239,7 +239,7 @@ public:
     // The geometry keys of the objects last updated: what needs no loading.
     const std::vector<std::string>& keys() const { return keys_; }
     // Built elsewhere (a background load): the next update() takes it for `key`.
-    void provide(const std::string& key, const ObjectGeometry& g) { provided_[key] = g; }
+    void provide(const std::string& key, ObjectGeometry g) { provided_[key] = std::move(g); }
 
 private:
     std::map<std::string, ObjectGeometry> provided_;
@@ -340,7 +340,7 @@ int run_window(const RunConfig& cfg) {
     TextureCache probe_textures;  // decoded once across probes (keyed by path)
     for (auto& [key, g] : first_models) {
         renderer.provide_geometry(key, g);
-        geometry.provide(key, g);
+        geometry.provide(key, std::move(g));
     }
     first_models.clear();
     for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
@@ -428,7 +428,7 @@ int run_window(const RunConfig& cfg) {
     auto give_geometry = [&](std::map<std::string, ObjectGeometry>& built) {
         for (auto& [key, g] : built) {
             renderer.provide_geometry(key, g);
-            geometry.provide(key, g);
+            geometry.provide(key, std::move(g));
         }
     };
     auto apply_scene = [&](SceneLoadResult r, const std::string& path) {
