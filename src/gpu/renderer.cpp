@@ -191,11 +191,13 @@ Renderer::Renderer(std::string shader_dir)
     point_lights_.resize(kMaxLights);
 
     // The shadow map: depth compared in the sampler (sampler2DShadow), no
-    // filtering (the shader does 3x3 PCF), lit beyond its border.
+    // filtering (the shader does 3x3 PCF), lit beyond its border. 1x1 until
+    // a light casts shadows (draw_shadow_map() gives it its size): the
+    // sampler always has a depth texture, and scenes without shadows do not
+    // pay its memory.
     glGenTextures(1, &shadow_depth_);
     glBindTexture(GL_TEXTURE_2D, shadow_depth_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
-                 GL_UNSIGNED_INT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, kShadowDepthFormat, 1, 1, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -247,6 +249,13 @@ glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
         shadow_worlds_[i] = scene.objects[i].transform.world();
     shadow_valid_ = true;
 
+    if (!shadow_allocated_) {
+        glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+        glTexImage2D(GL_TEXTURE_2D, 0, kShadowDepthFormat, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
+                     GL_UNSIGNED_SHORT, nullptr);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        shadow_allocated_ = true;
+    }
     GLint previous_fbo = 0, previous_viewport[4];
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
     glGetIntegerv(GL_VIEWPORT, previous_viewport);

@@ -91,6 +91,10 @@ public:
     // the lab's view of what the light sees. Empty if none was drawn.
     Image shadow_map_image();
     static constexpr int kShadowMapSize = 2048;
+    // 16-bit depth: 8 MiB instead of 16 for the 2048x2048 map; over the
+    // scene's bounding sphere that is still far finer than the slope-scaled
+    // bias (tests/gl/test_gl_shadows.cpp).
+    static constexpr GLenum kShadowDepthFormat = GL_DEPTH_COMPONENT16;
 
 private:
     struct GpuPart {
@@ -167,6 +171,7 @@ private:
     std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
     bool shadow_drawn_ = false;
+    bool shadow_allocated_ = false;  // the map has its full size
     // What the shadow map was last drawn for: redrawn only when the light's
     // matrix or an object's world matrix changes, or after sync() (the grid's
     // nine views and still scenes draw it once).
