@@ -825,6 +825,14 @@ int run_window(const RunConfig& cfg) {
         glViewport(0, 0, drawable.width, drawable.height);
         glClearColor(kGapGrey, kGapGrey, kGapGrey, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (panel_px > 0) {  // the panel's background (scene_panel.hpp)
+            const glm::vec3 bg = panel_background(glm::vec3(kGapGrey));
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, 0, panel_px, drawable.height);
+            glClearColor(bg.r, bg.g, bg.b, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glDisable(GL_SCISSOR_TEST);
+        }
         for (int i = 0; i < int(cells.size()); ++i) {
             const ViewCell& c = cells[i];
             renderer.draw(drawn, c.view, c.viewport);

@@ -447,13 +447,21 @@ Object make_object(ShapeKind kind, int serial) {
     return o;
 }
 
+glm::vec3 panel_background(const glm::vec3& behind) {
+    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    return glm::vec3(bg.x, bg.y, bg.z) * bg.w + behind * (1.0f - bg.w);  // as blending would give
+}
+
 PanelRequests draw_scene_panel(Scene& scene, PanelState& st, float width, float height) {
     PanelRequests rq;
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(width, height));
+    // No background of its own: the window clears the panel's strip to the
+    // same colour (panel_background()), which llvmpipe does far faster than
+    // it blends a panel-sized quad (about a third of the UI's cost).
     ImGui::Begin(L(StringId::AppTitle, "panel").c_str(), nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoSavedSettings);
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader(L(StringId::PanelScene, "h_file").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) files_section(st, rq);
     if (ImGui::CollapsingHeader(L(StringId::PanelView, "h_view").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) view_section(scene, st, rq);

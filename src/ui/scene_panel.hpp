@@ -81,6 +81,9 @@ struct PanelRequests {
 
 // The panel, docked on the left, `width` points wide and the window's
 // height tall. Edits apply to `scene` at once.
+// The panel draws no background: the caller clears its strip to this
+// colour first (the style's window background over `behind`, blended).
+glm::vec3 panel_background(const glm::vec3& behind);
 PanelRequests draw_scene_panel(Scene& scene, PanelState& state, float width, float height);
 
 // Messages and the shader error over the scene area (bottom left of it),
