@@ -25,6 +25,8 @@ LightClusters::LightClusters(int max_lights, std::size_t max_indices)
     slice_depth_.resize(kSlices + 1);
     lists_.resize(2 * std::size_t(kClusters));
     cursor_.resize(std::size_t(kClusters));
+    plane_x_.resize(kTilesX + 1);
+    plane_y_.resize(kTilesY + 1);
 }
 
 float LightClusters::slice_of(float depth) const { return std::log(depth / near_) * depth_scale_; }
@@ -101,11 +103,12 @@ bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
     // The box of a long cell is much larger than the cell: also the four
     // side planes through the eye. A sphere meeting the cell has its centre
     // at most r outside each of them (a point of the cell is inside all).
+    // The planes' unit normals depend on the tile only (plane_x_, plane_y_).
     const float r = s.w + slack;
-    auto outside = [&](float nx, float nz) { return (nx * c.x + nz * c.z) / std::sqrt(nx * nx + nz * nz) < -r; };
-    auto outside_y = [&](float ny, float nz) { return (ny * c.y + nz * c.z) / std::sqrt(ny * ny + nz * nz) < -r; };
-    if (outside(1.0f, nx0 * ax) || outside(-1.0f, -nx1 * ax)) return false;   // x >= nx0 ax depth, x <= nx1 ax depth
-    if (outside_y(1.0f, ny0 * ay) || outside_y(-1.0f, -ny1 * ay)) return false;
+    const glm::vec2 lx = plane_x_[std::size_t(x)], hx = plane_x_[std::size_t(x) + 1];
+    const glm::vec2 ly = plane_y_[std::size_t(y)], hy = plane_y_[std::size_t(y) + 1];
+    if (lx.x * c.x + lx.y * c.z < -r || -(hx.x * c.x + hx.y * c.z) < -r) return false;  // x >= nx0 ax depth, x <= nx1 ax depth
+    if (ly.x * c.y + ly.y * c.z < -r || -(hy.x * c.y + hy.y * c.z) < -r) return false;
     return true;
 }
 
@@ -120,6 +123,16 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
     slice_depth_[0] = 0.0f;
     slice_depth_[kSlices] = 1.0e30f;
     ndc_to_view_ = {1.0f / view.projection[0][0], 1.0f / view.projection[1][1]};
+    // The side planes through the eye at each tile edge, x = ndc * ax * depth
+    // (view space, depth = -z): unit normals of (1, ndc * ax) in (x, z).
+    for (int k = 0; k <= kTilesX; ++k) {
+        const float n = 2.0f * float(k) / kTilesX - 1.0f, nz = n * ndc_to_view_.x;
+        plane_x_[std::size_t(k)] = glm::vec2(1.0f, nz) / std::sqrt(1.0f + nz * nz);
+    }
+    for (int k = 0; k <= kTilesY; ++k) {
+        const float n = 2.0f * float(k) / kTilesY - 1.0f, nz = n * ndc_to_view_.y;
+        plane_y_[std::size_t(k)] = glm::vec2(1.0f, nz) / std::sqrt(1.0f + nz * nz);
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const Light& l = lights[i];
         const bool limited = l.type == LightType::Point && l.range > 0.0f;
@@ -127,7 +140,8 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
                                 limited ? l.range * (1.0f + kRangeMargin) : 0.0f);
     }
 
-    // --- Pass 1: each light's cluster box, and the count per cluster ---
+    // --- Pass 1: each light's cluster box, the clusters it touches (kept,
+    // so the sphere tests run once), and the count per cluster ---
     std::fill(cursor_.begin(), cursor_.end(), 0u);
     std::size_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -138,8 +152,10 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
             for (int y = b.y0; y <= b.y1; ++y)
                 for (int x = b.x0; x <= b.x1; ++x)
                     if (touches(i, x, y, z)) {
-                        ++cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)];
-                        ++total;
+                        const std::uint32_t k = std::uint32_t((z * kTilesY + y) * kTilesX + x);
+                        if (total == touched_.size()) touched_.resize(std::max<std::size_t>(1024, 2 * total));  // grows only
+                        touched_[total++] = {std::uint32_t(i), k};
+                        ++cursor_[k];
                     }
         if (total > max_indices_) {
             index_count_ = 0;
@@ -158,16 +174,8 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
     index_count_ = offset;
     if (indices_.size() < index_count_) indices_.resize(index_count_);  // grows only
 
-    // --- Pass 2: fill, lights in scene order so each list is ascending ---
-    for (std::size_t i = 0; i < n; ++i) {
-        const Box& b = boxes_[i];
-        if (b.x0 > b.x1 || b.y0 > b.y1 || b.z0 > b.z1) continue;
-        for (int z = b.z0; z <= b.z1; ++z)
-            for (int y = b.y0; y <= b.y1; ++y)
-                for (int x = b.x0; x <= b.x1; ++x)
-                    if (touches(i, x, y, z))
-                        indices_[cursor_[std::size_t((z * kTilesY + y) * kTilesX + x)]++] = std::uint32_t(i);
-    }
+    // --- Pass 2: fill; lights were visited in scene order, so each list ascends ---
+    for (std::size_t t = 0; t < total; ++t) indices_[cursor_[touched_[t].cluster]++] = touched_[t].light;
     return true;
 }
 

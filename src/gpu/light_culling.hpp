@@ -90,8 +90,13 @@ private:
     std::vector<glm::vec4> spheres_;      // per light: view-space centre, radius (0: unlimited)
     std::vector<float> slice_depth_;      // kSlices + 1 slice boundaries (view depth)
     glm::vec2 ndc_to_view_{1.0f};         // view x = ndc x * depth * this.x (y likewise)
+    std::vector<glm::vec2> plane_x_, plane_y_;  // per tile edge: the side plane's unit normal, (x or y, z)
     std::vector<std::uint32_t> lists_;    // 2 * kClusters
     std::vector<std::uint32_t> cursor_;   // kClusters, the fill position
+    struct Touch {
+        std::uint32_t light, cluster;
+    };
+    std::vector<Touch> touched_;          // pass 1's (light, cluster) pairs, reused
     std::vector<std::uint32_t> indices_;
     std::size_t index_count_ = 0;
     glm::vec2 tile_size_{1.0f};
