@@ -189,6 +189,7 @@ Renderer::Renderer(std::string shader_dir)
     white_ = &textures_.find("")->second.first;
     black_ = &textures_.find(kBlack)->second.first;
     point_lights_.resize(kMaxLights);
+    clustered_lights_.resize(kMaxLights);
 
     // The shadow map: depth compared in the sampler (sampler2DShadow), no
     // filtering (the shader does 3x3 PCF), lit beyond its border. 1x1 until
@@ -513,6 +514,23 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
     cv.far_plane = scene.camera.far_plane;
     cv.width = vp.width;
     cv.height = vp.height;
+    // The lists of the last build still stand if neither the view nor a
+    // point light (position, range, on or off: what the lists depend on)
+    // changed: a still scene builds and uploads them once.
+    const bool same = clusters_valid_ && cv.view == clusters_view_.view && cv.projection == clusters_view_.projection &&
+                      cv.near_plane == clusters_view_.near_plane && cv.far_plane == clusters_view_.far_plane &&
+                      cv.width == clusters_view_.width && cv.height == clusters_view_.height &&
+                      point_count == clusters_points_ &&
+                      std::equal(point_lights_.begin(), point_lights_.begin() + point_count, clustered_lights_.begin(),
+                                 [](const Light& a, const Light& b) {
+                                     return a.position == b.position && a.range == b.range && a.enabled == b.enabled;
+                                 });
+    if (same) {
+        bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
+        bind_texture_buffer(kUnitClusterLights, cluster_lights_texture_);
+        return true;
+    }
+    clusters_valid_ = false;
     if (!clusters_.build(std::span<const Light>(point_lights_.data(), std::size_t(point_count)), cv)) return false;
 
     glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
@@ -530,6 +548,10 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
     bind_texture_buffer(kUnitClusterLights, cluster_lights_texture_);
+    clusters_valid_ = true;
+    clusters_view_ = cv;
+    clusters_points_ = point_count;
+    std::copy(point_lights_.begin(), point_lights_.begin() + point_count, clustered_lights_.begin());
     return true;
 }
 

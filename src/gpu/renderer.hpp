@@ -200,6 +200,11 @@ private:
     };
     std::array<PackedLight, kMaxLights> packed_{};  // in shading order; reused: no allocation per frame
     std::vector<Light> point_lights_;                // the packed point lights, for the clusters (reused)
+    // What the cluster lists on the GPU were built for (reused when nothing changed).
+    bool clusters_valid_ = false;
+    ClusterView clusters_view_;
+    int clusters_points_ = 0;
+    std::vector<Light> clustered_lights_;
 };
 
 }  // namespace lightlab

@@ -138,3 +138,20 @@ TEST_F(GlManyLights, OffsetViewportFindsItsClusters) {
     DiffStats d = diff_images(quarter, alone, {});
     EXPECT_LE(d.max, 1);
 }
+
+// The cluster lists are rebuilt only when the view or a point light moves:
+// a light moved, switched off or given another range between two draws of
+// the same view is seen in the second.
+TEST_F(GlManyLights, ListsFollowALightThatMoves) {
+    renderer().set_light_culling(LightCulling::On);
+    Scene scene = many_lights_scene(64);
+    const ViewSettings view = ViewSettings::from_scene(scene);
+    expect_matches_reference(render_both(scene, view, 160, 90), "before");
+    scene.lights[10].position.x += 1.5f;
+    expect_matches_reference(render_both(scene, view, 160, 90), "moved");
+    scene.lights[11].range *= 2.0f;
+    expect_matches_reference(render_both(scene, view, 160, 90), "range");
+    scene.lights[12].enabled = false;
+    expect_matches_reference(render_both(scene, view, 160, 90), "off");
+    EXPECT_TRUE(renderer().last_draw_culled());
+}
