@@ -37,17 +37,21 @@ bench: build
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 # (LeakSanitizer on), in its own build folder. tests/lsan.supp silences
 # leaks inside Mesa and LLVM only (docs/files.md). Mesa's shader disk cache
-# is off there: its writer thread, still busy at exit, crashes LeakSanitizer's
-# tracer ("Tracer caught signal 11") after a passing test. A failed test also
-# gets a second run; a real leak or error fails both.
+# is off for the GL and CLI tests: its writer thread, still busy at exit,
+# crashes LeakSanitizer's tracer ("Tracer caught signal 11") after a passing
+# test. (The window tests keep it: without it the background-load test is
+# too slow under ASan.) A failed test also gets a second run; a real leak or
+# error fails both.
 ASAN_BUILD ?= build-asan
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_SANITIZE=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
-	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MESA_SHADER_CACHE_DISABLE=true \
-	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --repeat until-pass:2
+	$(ASAN_ENV) MESA_SHADER_CACHE_DISABLE=true \
+	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --repeat until-pass:2 -R '^(gl|cli)\.'
+	$(ASAN_ENV) ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --repeat until-pass:2 -E '^(gl|cli)\.'
 
 # libFuzzer targets (clang), each run for FUZZ_SECONDS from the seed corpus
 # in tests/fuzz/corpus/ (copied, so the repository's seeds stay as they are).
