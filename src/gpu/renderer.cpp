@@ -515,7 +515,8 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
     cv.width = vp.width;
     cv.height = vp.height;
     // The lists of the last build still stand if neither the view nor a
-    // point light (position, range, on or off: what the lists depend on)
+    // point light (position, range: what the lists depend on; the packed
+    // lights are the enabled ones, so switching one changes the count)
     // changed: a still scene builds and uploads them once.
     const bool same = clusters_valid_ && cv.view == clusters_view_.view && cv.projection == clusters_view_.projection &&
                       cv.near_plane == clusters_view_.near_plane && cv.far_plane == clusters_view_.far_plane &&
@@ -523,7 +524,7 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
                       point_count == clusters_points_ &&
                       std::equal(point_lights_.begin(), point_lights_.begin() + point_count, clustered_lights_.begin(),
                                  [](const Light& a, const Light& b) {
-                                     return a.position == b.position && a.range == b.range && a.enabled == b.enabled;
+                                     return a.position == b.position && a.range == b.range;
                                  });
     if (same) {
         bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
