@@ -72,6 +72,7 @@ target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json
 # --- lightlab_gpu: the only code that calls GL, plus the platform contexts ---
 add_library(lightlab_gpu STATIC
   src/platform/egl_context.cpp
+  src/platform/driver_pin.cpp
   src/gpu/shader_program.cpp
   src/gpu/mesh_buffer.cpp
   src/gpu/texture.cpp
@@ -82,7 +83,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2)
+target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 
 # --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
 add_library(lightlab_ui STATIC

@@ -36,12 +36,14 @@ bench: build
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 # (LeakSanitizer on), in its own build folder. tests/lsan.supp silences
-# leaks inside Mesa and LLVM only (docs/files.md). Mesa's shader disk cache
-# is off for the GL and CLI tests: its writer thread, still busy at exit,
-# crashes LeakSanitizer's tracer ("Tracer caught signal 11") after a passing
-# test. (The window tests keep it: without it the background-load test is
-# too slow under ASan.) A failed test also gets a second run; a real leak or
-# error fails both.
+# leaks inside Mesa and LLVM only (docs/files.md). LeakSanitizer's tracer
+# crashed at exit after passing tests ("Tracer caught signal 11") while
+# Mesa's threads were still alive; the contexts are now torn down fully,
+# joining them, with the driver pinned (src/platform/driver_pin.hpp).
+# Mesa's shader disk cache stays off for the GL and CLI tests as well (its
+# writer thread was the first suspect; the window tests keep it: without it
+# the background-load test is too slow under ASan). A failed test gets a
+# second run; a real leak or error fails both.
 ASAN_BUILD ?= build-asan
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \

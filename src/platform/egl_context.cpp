@@ -1,6 +1,8 @@
 // Headless EGL context (surfaceless Mesa platform) and GL debug output.
 #include "platform/egl_context.hpp"
 
+#include "platform/driver_pin.hpp"
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
@@ -36,6 +38,9 @@ HeadlessContext::HeadlessContext() {
     if (!eglInitialize(dpy, &major, &minor))
         throw ContextError("EGL: eglInitialize failed (" + egl_error_name(eglGetError()) + ")");
     display_ = dpy;
+#ifdef LIGHTLAB_LEAK_CHECKED
+    pin_gl_driver();  // so that the destructor can terminate the display (driver_pin.hpp)
+#endif
     if (!eglBindAPI(EGL_OPENGL_API)) throw ContextError("EGL: no desktop OpenGL API");
 
     const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
@@ -57,14 +62,10 @@ HeadlessContext::~HeadlessContext() {
     if (display_) {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_) eglDestroyContext(display_, context_);
-#ifndef LIGHTLAB_LEAK_CHECKED
+        // Joins the driver's worker threads (sanitizer builds too: the
+        // driver is pinned there, see driver_pin.hpp).
         eglTerminate(display_);
-#else
-        // Sanitizer builds: eglTerminate unloads Mesa's driver, and its
-        // allocations kept until exit would then be reported at addresses
-        // of no library, which tests/lsan.supp cannot name. Left loaded,
-        // they are attributed to Mesa and suppressed as third-party.
-#endif
+        eglReleaseThread();
     }
 }
 

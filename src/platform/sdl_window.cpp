@@ -1,6 +1,8 @@
 // SDL2 window + OpenGL 3.3 core context.
 #include "platform/sdl_window.hpp"
 
+#include "platform/driver_pin.hpp"
+
 #include <SDL.h>
 #include <epoxy/gl.h>
 
@@ -30,21 +32,19 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) {
         throw ContextError("SDL: cannot create an OpenGL 3.3 core context: " + e);
     }
     SDL_GL_MakeCurrent(window_, context_);
+#ifdef LIGHTLAB_LEAK_CHECKED
+    pin_gl_driver();
+#endif
     set_vsync(true);
 }
 
 SdlWindow::~SdlWindow() {
-#ifndef LIGHTLAB_LEAK_CHECKED
+    // The full teardown joins the driver's threads before exit; in sanitizer
+    // builds the driver stays mapped (pinned in the constructor, see
+    // driver_pin.hpp), so its allocations are still attributed to Mesa.
     if (context_) SDL_GL_DeleteContext(context_);
     if (window_) SDL_DestroyWindow(window_);
     SDL_Quit();
-#else
-    // Sanitizer builds: SDL_Quit unloads the GL driver, whose allocations kept
-    // until exit are then reported at addresses of no library, which
-    // tests/lsan.supp cannot name (as in egl_context.cpp). Left loaded, they
-    // are attributed to Mesa and suppressed as third-party.
-    if (context_) SDL_GL_MakeCurrent(window_, nullptr);
-#endif
 }
 
 std::string SdlWindow::renderer() const {
