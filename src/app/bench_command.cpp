@@ -119,7 +119,7 @@ int run_bench(const BenchConfig& cfg) {
     if (cfg.lights) scene.lights = grid_of_lights(scene, *cfg.lights);
 
     HeadlessContext context;
-    Renderer renderer(shader_dir());
+    Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);
     renderer.set_light_culling(cfg.culling);
     for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     Framebuffer target(cfg.width, cfg.height, cfg.msaa);

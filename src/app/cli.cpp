@@ -52,7 +52,7 @@ int run_headless(const RunConfig& cfg) {
     const char* gl_debug = std::getenv("LIGHTLAB_GL_DEBUG");
     const bool gl_fatal = gl_debug && std::string(gl_debug) == "fatal";
     if (gl_fatal) install_gl_debug_output(true);
-    Renderer renderer(shader_dir());
+    Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);  // one frame: build only what it uses
     StderrLoadProgress progress;
     for (const std::string& w : renderer.sync(scene, std::ref(progress)))
         std::fprintf(stderr, "warning: %s\n", w.c_str());

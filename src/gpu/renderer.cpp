@@ -167,27 +167,25 @@ void copy3(float* dst, const glm::vec3& v, float w) {
 
 }  // namespace
 
-Renderer::Renderer(std::string shader_dir)
-    : shader_dir_(std::move(shader_dir)), clusters_(kMaxLights, max_cluster_indices()) {
-    programs_ = std::make_unique<Programs>(build_programs());
+Renderer::Renderer(std::string shader_dir, GenericPrograms generics)
+    : shader_dir_(std::move(shader_dir)) {
+    programs_ = std::make_unique<Programs>(generics == GenericPrograms::AtStart ? build_programs() : Programs{});
     glGenBuffers(1, &lights_ubo_);
     glBindBuffer(GL_UNIFORM_BUFFER, lights_ubo_);
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kMaxUniformLights * sizeof(PackedLight)), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     make_texture_buffer(lights_buffer_, lights_texture_, GL_RGBA32F, sizeof(packed_));
-    make_texture_buffer(cluster_lists_buffer_, cluster_lists_texture_, GL_RG32UI,
-                        clusters_.lists().size() * sizeof(std::uint32_t));
-    cluster_lights_capacity_ = 1 << 16;
-    make_texture_buffer(cluster_lights_buffer_, cluster_lights_texture_, GL_R32UI,
-                        cluster_lights_capacity_ * sizeof(std::uint32_t));
+    // Empty until the first culled draw (upload_clusters) sizes them.
+    make_texture_buffer(cluster_lists_buffer_, cluster_lists_texture_, GL_RG32UI, 0);
+    make_texture_buffer(cluster_lights_buffer_, cluster_lights_texture_, GL_R32UI, 0);
     Image white(1, 1, 4);
     std::fill(white.pixels.begin(), white.pixels.end(), 255);
-    textures_.emplace("", std::make_pair(Texture(white), Texture(white, true)));
+    textures_.emplace("", TexturePair(white));
     Image black(1, 1, 4);
     black.pixels = {0, 0, 0, 255};
-    textures_.emplace(kBlack, std::make_pair(Texture(black), Texture(black, true)));
-    white_ = &textures_.find("")->second.first;
-    black_ = &textures_.find(kBlack)->second.first;
+    textures_.emplace(kBlack, TexturePair(black));
+    white_ = &textures_.find("")->second;
+    black_ = &textures_.find(kBlack)->second;
     point_lights_.resize(kMaxLights);
     clustered_lights_.resize(kMaxLights);
 
@@ -269,7 +267,7 @@ glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);  // slope-scaled bias against shadow acne
-    programs_->shadow_depth.use();
+    shadow_program().use();
     for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
         uniform_matrix(programs_->shadow_light_MVP, light_vp * scene.objects[i].transform.world());
         for (const GpuPart& part : objects_[i].parts)
@@ -339,23 +337,47 @@ Renderer::Uniforms Renderer::Uniforms::of(GLuint program) {
     return u;
 }
 
+namespace {
+const std::vector<ShaderSource> kShadowSources{{GL_VERTEX_SHADER, "shadow_depth.vert"},
+                                               {GL_FRAGMENT_SHADER, "shadow_depth.frag"}};
+}  // namespace
+
 Renderer::Programs Renderer::build_programs() const {
     Programs p;
-    p.flat = build(shader_dir_, {{GL_VERTEX_SHADER, "flat.vert"},
-                                 {GL_GEOMETRY_SHADER, "flat.geom"},
-                                 {GL_FRAGMENT_SHADER, "flat.frag"}});
-    p.gouraud = build(shader_dir_, {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}});
-    p.phong = build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}});
-    p.flat_u = Uniforms::of(p.flat.id());
-    p.gouraud_u = Uniforms::of(p.gouraud.id());
-    p.phong_clustered =
-        build(shader_dir_, {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}});
-    p.phong_u = Uniforms::of(p.phong.id());
-    p.phong_clustered_u = Uniforms::of(p.phong_clustered.id());
-    p.shadow_depth = ShaderProgram(shader_dir_, {{GL_VERTEX_SHADER, "shadow_depth.vert"},
-                                                 {GL_FRAGMENT_SHADER, "shadow_depth.frag"}});
-    p.shadow_light_MVP = glGetUniformLocation(p.shadow_depth.id(), "light_MVP");
+    for (int pass = kFlat; pass <= kPhongClustered; ++pass) {
+        auto g = std::make_unique<Generic>();
+        g->program = build(shader_dir_, pass_sources(pass));
+        g->u = Uniforms::of(g->program.id());
+        p.pass[std::size_t(pass)] = std::move(g);
+    }
+    p.shadow_depth = std::make_unique<ShaderProgram>(shader_dir_, kShadowSources);
+    p.shadow_light_MVP = glGetUniformLocation(p.shadow_depth->id(), "light_MVP");
     return p;
+}
+
+Renderer::Generic& Renderer::generic(int pass) {
+    std::unique_ptr<Generic>& slot = programs_->pass[std::size_t(pass)];
+    if (!slot) {
+        auto g = std::make_unique<Generic>();
+        g->program = build(shader_dir_, pass_sources(pass));
+        g->u = Uniforms::of(g->program.id());
+        slot = std::move(g);
+    }
+    return *slot;
+}
+
+std::size_t Renderer::generic_programs_built() const {
+    return std::size_t(std::count_if(programs_->pass.begin(), programs_->pass.end(),
+                                     [](const auto& g) { return g != nullptr; })) +
+           (programs_->shadow_depth ? 1 : 0);
+}
+
+ShaderProgram& Renderer::shadow_program() {
+    if (!programs_->shadow_depth) {
+        programs_->shadow_depth = std::make_unique<ShaderProgram>(shader_dir_, kShadowSources);
+        programs_->shadow_light_MVP = glGetUniformLocation(programs_->shadow_depth->id(), "light_MVP");
+    }
+    return *programs_->shadow_depth;
 }
 
 bool Renderer::reload_shaders(std::string* error) {
@@ -385,17 +407,28 @@ Renderer::Variant* Renderer::variant(std::uint64_t key) {
 }
 
 std::vector<std::string> Renderer::shader_files() const {
+    // From the sources, not the built programs: with OnDemand some are not
+    // built, and a file that cannot be read now is still one to watch.
     std::vector<std::string> all;
-    for (const ShaderProgram* p : {&programs_->flat, &programs_->gouraud, &programs_->phong, &programs_->phong_clustered})
-        for (const std::string& f : p->files())
+    std::vector<ShaderSource> sources = kShadowSources;
+    for (int pass = kFlat; pass <= kPhongClustered; ++pass)
+        for (const ShaderSource& s : pass_sources(pass)) sources.push_back(s);
+    for (const ShaderSource& s : sources) {
+        std::vector<std::string> files;
+        try {
+            expand_includes(shader_dir_, s.path, files);
+        } catch (const ShaderError&) {
+            files = {s.path};  // the include it names is missing: the file itself still counts
+        }
+        for (const std::string& f : files)
             if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
+    }
     return all;
 }
 
-std::pair<const Texture*, const Texture*> Renderer::textures_for(const std::string& path,
-                                                                 std::vector<std::string>& warnings) {
+const TexturePair* Renderer::textures_for(const std::string& path, std::vector<std::string>& warnings) {
     auto it = textures_.find(path);
-    if (it != textures_.end()) return {&it->second.first, &it->second.second};
+    if (it != textures_.end()) return &it->second;
     Image img;
     try {
         img = load_image(path);
@@ -409,8 +442,7 @@ std::pair<const Texture*, const Texture*> Renderer::textures_for(const std::stri
                            " is larger than this GPU's limit of " + std::to_string(limit) + " (scaled down)");
         img = resize_to_fit(img, limit);
     }
-    auto& pair = textures_.emplace(path, std::make_pair(Texture(img), Texture(img, true))).first->second;
-    return {&pair.first, &pair.second};
+    return &textures_.emplace(path, TexturePair(img)).first->second;
 }
 
 std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgress& progress) {
@@ -448,7 +480,7 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
                 GpuPart gp;
                 gp.mesh = MeshBuffer(part.mesh);
                 gp.material = part.material;
-                std::tie(gp.texture, gp.texture_srgb) = textures_for(part.texture, warnings);
+                gp.texture = textures_for(part.texture, warnings);
                 assign_maps(gp, part.maps, warnings);
                 o.parts.push_back(std::move(gp));
             }
@@ -456,8 +488,7 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
             // Same geometry; the material may have been edited.
             for (GpuPart& gp : o.parts) {
                 gp.material = scene.objects[i].material.lighting;
-                std::tie(gp.texture, gp.texture_srgb) =
-                    textures_for(scene.resolve(scene.objects[i].material.texture), warnings);
+                gp.texture = textures_for(scene.resolve(scene.objects[i].material.texture), warnings);
                 const MaterialMaps& m = scene.objects[i].material.maps;
                 assign_maps(gp, {scene.resolve(m.diffuse), scene.resolve(m.specular), scene.resolve(m.emission),
                                  scene.resolve(m.normal)},
@@ -476,11 +507,11 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
     // Free textures nothing draws with any more (the white and black ones stay).
     for (auto it = textures_.begin(); it != textures_.end();) {
         bool used = it->first.empty() || it->first == kBlack;
-        const Texture* t = &it->second.first;
+        const TexturePair* t = &it->second;
         for (const GpuObject& o : objects_)
             for (const GpuPart& p : o.parts)
-                used = used || p.texture == t || p.diffuse_map.first == t || p.specular_map == t ||
-                       p.emission_map.first == t || p.normal_map == t;
+                used = used || p.texture == t || p.diffuse_map == t || p.specular_map == &t->linear() ||
+                       p.emission_map == t || p.normal_map == &t->linear();
         it = used ? std::next(it) : textures_.erase(it);
     }
     return warnings;
@@ -488,14 +519,9 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
 
 void Renderer::assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings) {
     gp.diffuse_map = textures_for(maps.diffuse, warnings);  // "" is white
-    gp.specular_map = textures_for(maps.specular, warnings).first;
-    if (maps.emission.empty()) {
-        auto it = textures_.find(kBlack);
-        gp.emission_map = {&it->second.first, &it->second.second};
-    } else {
-        gp.emission_map = textures_for(maps.emission, warnings);
-    }
-    gp.normal_map = maps.normal.empty() ? nullptr : textures_for(maps.normal, warnings).first;
+    gp.specular_map = &textures_for(maps.specular, warnings)->linear();
+    gp.emission_map = maps.emission.empty() ? black_ : textures_for(maps.emission, warnings);
+    gp.normal_map = maps.normal.empty() ? nullptr : &textures_for(maps.normal, warnings)->linear();
 }
 
 std::size_t Renderer::triangle_count() const {
@@ -532,20 +558,26 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
         return true;
     }
     clusters_valid_ = false;
-    if (!clusters_.build(std::span<const Light>(point_lights_.data(), std::size_t(point_count)), cv)) return false;
+    if (!clusters_) {
+        clusters_ = std::make_unique<LightClusters>(kMaxLights, max_cluster_indices());
+        glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
+        glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(clusters_->lists().size() * sizeof(std::uint32_t)), nullptr,
+                     GL_DYNAMIC_DRAW);
+    }
+    if (!clusters_->build(std::span<const Light>(point_lights_.data(), std::size_t(point_count)), cv)) return false;
 
     glBindBuffer(GL_TEXTURE_BUFFER, cluster_lists_buffer_);
-    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.lists().size() * sizeof(std::uint32_t)),
-                    clusters_.lists().data());
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_->lists().size() * sizeof(std::uint32_t)),
+                    clusters_->lists().data());
     glBindBuffer(GL_TEXTURE_BUFFER, cluster_lights_buffer_);
-    if (clusters_.index_count() > cluster_lights_capacity_) {  // grows only: no reallocation in the steady state
-        cluster_lights_capacity_ = std::max(clusters_.index_count(), 2 * cluster_lights_capacity_);
+    if (clusters_->index_count() > cluster_lights_capacity_) {  // grows only: no reallocation in the steady state
+        cluster_lights_capacity_ = std::max({clusters_->index_count(), 2 * cluster_lights_capacity_, std::size_t(1) << 16});
         glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(cluster_lights_capacity_ * sizeof(std::uint32_t)), nullptr,
                      GL_DYNAMIC_DRAW);
     }
-    if (clusters_.index_count() > 0)
-        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_.index_count() * sizeof(std::uint32_t)),
-                        clusters_.indices().data());
+    if (clusters_->index_count() > 0)
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(clusters_->index_count() * sizeof(std::uint32_t)),
+                        clusters_->indices().data());
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     bind_texture_buffer(kUnitClusterLists, cluster_lists_texture_);
     bind_texture_buffer(kUnitClusterLights, cluster_lights_texture_);
@@ -689,19 +721,12 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         if (last_draw_culled_) {
             const glm::mat4 v = scene.camera.view();
             glUniform2f(u.cluster_viewport_origin, float(vp.x), float(vp.y));
-            glUniform2f(u.cluster_tile_size, clusters_.tile_size().x, clusters_.tile_size().y);
+            glUniform2f(u.cluster_tile_size, clusters_->tile_size().x, clusters_->tile_size().y);
             glUniform4f(u.cluster_view_z, v[0][2], v[1][2], v[2][2], v[3][2]);  // row 2 (GLM is column-major)
-            glUniform2f(u.cluster_depth, clusters_.near_plane(), clusters_.depth_scale());
+            glUniform2f(u.cluster_depth, clusters_->near_plane(), clusters_->depth_scale());
         }
     };
-    ShaderProgram& generic = pass == kFlat      ? programs_->flat
-                             : pass == kGouraud ? programs_->gouraud
-                             : pass == kPhong   ? programs_->phong
-                                                : programs_->phong_clustered;
-    const Uniforms& generic_u = pass == kFlat      ? programs_->flat_u
-                                : pass == kGouraud ? programs_->gouraud_u
-                                : pass == kPhong   ? programs_->phong_u
-                                                   : programs_->phong_clustered_u;
+    Generic* generic = nullptr;  // the pass's generic program, looked up (or built) when a part needs it
     bool generic_set = false;
 
     // --- Surfaces: opaque first, then translucent back to front (scene/draw_order.hpp) ---
@@ -722,9 +747,9 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         // The part's switches; the maps only matter in Phong shading.
         const std::uint64_t key =
             view_key | std::uint32_t(part.texture != white_) << kKeyTexture |
-            std::uint32_t(phong && part.diffuse_map.first != white_) << kKeyDiffuseMap |
-            std::uint32_t(phong && part.specular_map != white_) << kKeySpecularMap |
-            std::uint32_t(phong && part.emission_map.first != black_) << kKeyEmissionMap |
+            std::uint32_t(phong && part.diffuse_map != white_) << kKeyDiffuseMap |
+            std::uint32_t(phong && part.specular_map != &white_->linear()) << kKeySpecularMap |
+            std::uint32_t(phong && part.emission_map != black_) << kKeyEmissionMap |
             std::uint32_t(normal_mapped) << kKeyNormalMap | std::uint32_t(part.material.unlit) << kKeyUnlit;
         // Deferring: the program with the ends a uniform is always ready,
         // for the moment the lights change.
@@ -733,11 +758,12 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
             if (specialisation_delay_.count() > 0 || !layout) special = variant(key);
             if (layout) special = variant(key | layout);
         }
-        ShaderProgram& prog = special ? special->program : generic;
+        if (!special && !generic) generic = &this->generic(pass);
+        ShaderProgram& prog = special ? special->program : generic->program;
         if (prog.id() != current_program) {
             current_program = prog.id();
             prog.use();
-            u = special ? &special->u : &generic_u;
+            u = special ? &special->u : &generic->u;
             if (special ? special->frame_uniforms_set != draw_count_ : !generic_set) {
                 set_draw_uniforms(*u);
                 if (special)
@@ -761,10 +787,14 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         uniform3(u->material_emission, part.material.emission);
         glUniform1i(u->material_unlit, part.material.unlit);
         glUniform1f(u->material_opacity, part.material.opacity);
-        (srgb ? part.texture_srgb : part.texture)->bind(0);
-        (srgb ? part.diffuse_map.second : part.diffuse_map.first)->bind(kUnitDiffuseMap);
+        // Looked up before any is bound: the sRGB decoding of one is made on first use.
+        const Texture& texture = srgb ? part.texture->srgb() : part.texture->linear();
+        const Texture& diffuse_map = srgb ? part.diffuse_map->srgb() : part.diffuse_map->linear();
+        const Texture& emission_map = srgb ? part.emission_map->srgb() : part.emission_map->linear();
+        texture.bind(0);
+        diffuse_map.bind(kUnitDiffuseMap);
         part.specular_map->bind(kUnitSpecularMap);
-        (srgb ? part.emission_map.second : part.emission_map.first)->bind(kUnitEmissionMap);
+        emission_map.bind(kUnitEmissionMap);
         if (normal_mapped) part.normal_map->bind(kUnitNormalMap);
         glUniform1i(u->has_normal_map, normal_mapped);
         part.mesh.draw();

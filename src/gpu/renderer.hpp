@@ -35,8 +35,18 @@ public:
     static constexpr int kMaxUniformLights = 128;  // fewer: a uniform block, read faster than a texture buffer
     static constexpr int kCullingMinLights = 8;
 
-    // Compiles every shading mode's program from `shader_dir`; throws ShaderError.
-    explicit Renderer(std::string shader_dir);
+    // When the generic programs (every switch a uniform) are compiled. The
+    // window wants them all at start: a light change draws at once with
+    // one, and a failed shader reload keeps them as the last good build.
+    // render, grid and bench rarely need one (the specialised programs
+    // draw), and llvmpipe holds about 3 MiB for each: built when first
+    // needed there, from the files as they are then.
+    enum class GenericPrograms { AtStart, OnDemand };
+
+    // Reads the programs from `shader_dir`; AtStart compiles them now and
+    // throws ShaderError for a broken file (OnDemand: the first draw that
+    // needs a broken one throws it).
+    explicit Renderer(std::string shader_dir, GenericPrograms generics = GenericPrograms::AtStart);
     ~Renderer();
 
     // Bring the GPU copies up to date with the scene. Builds everything new
@@ -84,6 +94,8 @@ public:
     void set_specialised_programs(bool on) { specialised_ = on; }
     // Specialised programs compiled so far (failed ones included).
     std::size_t compiled_programs() const { return variants_.size(); }
+    // Generic programs built so far, the shadow pass's included (tests).
+    std::size_t generic_programs_built() const;
     // Whether the last draw() looped over cluster lists (false: over all lights).
     bool last_draw_culled() const { return last_draw_culled_; }
 
@@ -100,10 +112,10 @@ private:
     struct GpuPart {
         MeshBuffer mesh;
         Material material;
-        const Texture* texture = nullptr;       // linear: the sheet's pipeline
-        const Texture* texture_srgb = nullptr;  // the same image decoded from sRGB
+        const TexturePair* texture = nullptr;  // linear (the sheet's pipeline) or decoded from sRGB
         // Lighting maps: colour maps in both decodings, data maps linear.
-        std::pair<const Texture*, const Texture*> diffuse_map, emission_map;
+        const TexturePair* diffuse_map = nullptr;
+        const TexturePair* emission_map = nullptr;
         const Texture* specular_map = nullptr;
         const Texture* normal_map = nullptr;  // null: none
     };
@@ -126,10 +138,15 @@ private:
         GLint cluster_viewport_origin, cluster_tile_size, cluster_view_z, cluster_depth;
         static Uniforms of(GLuint program);
     };
+    struct Generic {
+        ShaderProgram program;
+        Uniforms u{};
+    };
     struct Programs {
-        ShaderProgram flat, gouraud, phong, phong_clustered;  // phong_clustered: many lights, culled
-        Uniforms flat_u{}, gouraud_u{}, phong_u{}, phong_clustered_u{};
-        ShaderProgram shadow_depth;  // the shadow map pass
+        // By pass (flat, Gouraud, Phong, Phong with culled lights); null
+        // until built (GenericPrograms::OnDemand).
+        std::array<std::unique_ptr<Generic>, 4> pass;
+        std::unique_ptr<ShaderProgram> shadow_depth;  // the shadow map pass
         GLint shadow_light_MVP = -1;
     };
 
@@ -145,12 +162,13 @@ private:
     };
     Variant* variant(std::uint64_t key);  // null: failed to compile
 
-    Programs build_programs() const;
+    Programs build_programs() const;  // all of them; throws ShaderError
+    Generic& generic(int pass);        // built on first use; throws ShaderError
+    ShaderProgram& shadow_program();   // likewise
     // Clusters of the packed point lights (point_lights_), uploaded; false: too many to list.
     bool upload_clusters(const Scene& scene, int point_count, const glm::mat4& projection, const Viewport& vp);
-    // Both variants of a texture (linear, sRGB-decoded), loaded once.
-    std::pair<const Texture*, const Texture*> textures_for(const std::string& path,
-                                                           std::vector<std::string>& warnings);
+    // A texture in both decodings (linear, sRGB-decoded), loaded once.
+    const TexturePair* textures_for(const std::string& path, std::vector<std::string>& warnings);
     // Draws the opaque parts' depth from `light` into the shadow map and
     // returns world -> shadow map coordinates. Restores framebuffer and viewport.
     glm::mat4 draw_shadow_map(const Scene& scene, const Light& light);
@@ -164,11 +182,11 @@ private:
     bool last_draw_fixed_ends_ = false;
     bool specialised_ = true;
     std::uint64_t draw_count_ = 0;
-    const Texture* white_ = nullptr;  // the texture and map of parts without one
-    const Texture* black_ = nullptr;  // the emission map of parts without one
+    const TexturePair* white_ = nullptr;  // the texture and map of parts without one
+    const TexturePair* black_ = nullptr;  // the emission map of parts without one
     std::vector<GpuObject> objects_;
     std::map<std::string, ObjectGeometry> provided_;  // provide_geometry(), until the next sync()
-    std::map<std::string, std::pair<Texture, Texture>> textures_;  // by resolved path; "" is white
+    std::map<std::string, TexturePair> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
     bool shadow_drawn_ = false;
     bool shadow_allocated_ = false;  // the map has its full size
@@ -187,7 +205,9 @@ private:
     GLuint cluster_lists_buffer_ = 0, cluster_lists_texture_ = 0;      // RG32UI per cluster
     GLuint cluster_lights_buffer_ = 0, cluster_lights_texture_ = 0;    // R32UI light indices
     std::size_t cluster_lights_capacity_ = 0;                          // entries the GPU buffer holds
-    LightClusters clusters_;
+    // Built by the first culled draw, with its GPU lists: a scene of a few
+    // lights never pays their ~3 MiB.
+    std::unique_ptr<LightClusters> clusters_;
     LightCulling culling_ = LightCulling::Auto;
     bool last_draw_culled_ = false;
     struct PackedLight {

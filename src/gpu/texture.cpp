@@ -59,6 +59,30 @@ Texture& Texture::operator=(Texture&& o) noexcept {
     return *this;
 }
 
+TexturePair::TexturePair(const Image& image)
+    : linear_(image), width_(image.width), height_(image.height), channels_(image.channels) {}
+
+const Texture& TexturePair::srgb() const {
+    if (!srgb_.id()) {
+        Image img(width_, height_, channels_);
+        std::vector<std::uint8_t> rows(img.pixels.size());
+        GLint pack = 4, bound = 0;  // restored after: the active unit keeps what it had
+        glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glBindTexture(GL_TEXTURE_2D, linear_.id());
+        glGetTexImage(GL_TEXTURE_2D, 0, channels_ == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+        glPixelStorei(GL_PACK_ALIGNMENT, pack);
+        // Back to the file's row order (top first), which the constructor flips.
+        const std::size_t row = std::size_t(width_) * std::size_t(channels_);
+        for (int y = 0; y < height_; ++y)
+            std::copy_n(&rows[std::size_t(height_ - 1 - y) * row], row, &img.pixels[std::size_t(y) * row]);
+        srgb_ = Texture(img, true);
+        glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    }
+    return srgb_;
+}
+
 int Texture::max_side() {
     GLint side = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &side);

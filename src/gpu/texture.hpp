@@ -29,4 +29,23 @@ private:
     GLuint id_ = 0;
 };
 
+// One image in both decodings: linear (the sheet's pipeline) and
+// sRGB-decoded (the sRGB view). The second is made the first time it is
+// asked for, from the first's level 0 (the very same bytes): most runs show
+// one decoding only, and each costs the image's size and a third more for
+// its mipmaps. Making it leaves every texture binding as it was.
+class TexturePair {
+public:
+    TexturePair() = default;
+    explicit TexturePair(const Image& image);  // 3 or 4 channels
+    const Texture& linear() const { return linear_; }
+    const Texture& srgb() const;
+    bool has_srgb() const { return srgb_.id() != 0; }  // made already (for tests)
+
+private:
+    Texture linear_;
+    mutable Texture srgb_;
+    int width_ = 0, height_ = 0, channels_ = 0;
+};
+
 }  // namespace lightlab

@@ -104,3 +104,40 @@ TEST_F(GlShaders, ASpecialisedProgramThatFailsFallsBackToTheGenericOne) {
     Image again = render_view(r, scene, ads, 64, 64, 0);  // the compiled variant is kept
     EXPECT_EQ(diff_images(before, again, {}).max, 0);
 }
+
+// render, grid and bench build a generic program only when a draw needs one
+// (Renderer::GenericPrograms::OnDemand): the specialised programs draw, and
+// each generic one costs llvmpipe about 3 MiB (docs/performance.md).
+TEST_F(GlShaders, OnDemandGenericProgramsAreBuiltOnlyWhenADrawNeedsOne) {
+    Renderer eager(shader_dir());
+    EXPECT_EQ(eager.generic_programs_built(), 5u) << "four passes and the shadow pass, at start";
+
+    Renderer r(shader_dir(), Renderer::GenericPrograms::OnDemand);
+    EXPECT_EQ(r.generic_programs_built(), 0u);
+    Scene scene = sphere_scene(LightType::Point);
+    r.sync(scene);
+    ViewSettings view = ViewSettings::from_scene(scene);
+    Image specialised = render_view(r, scene, view, 64, 64, 0);
+    EXPECT_EQ(r.generic_programs_built(), 0u) << "a specialised program drew it";
+    r.set_specialised_programs(false);
+    Image generic = render_view(r, scene, view, 64, 64, 0);
+    EXPECT_EQ(r.generic_programs_built(), 1u) << "the Phong pass's only";
+    EXPECT_LE(diff_images(specialised, generic, {}).max, 1);
+    r.set_specialised_programs(true);
+}
+
+TEST_F(GlShaders, OnDemandBrokenFileFailsTheDrawWithFileAndLine) {
+    for (const auto& f : std::filesystem::directory_iterator(shader_dir()))
+        std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
+    write("phong.frag", "#version 330 core\nvoid main() { broken }\n");
+    Renderer r(dir_.string(), Renderer::GenericPrograms::OnDemand);  // reads nothing yet: no throw
+    Scene scene = sphere_scene(LightType::Point);
+    r.sync(scene);
+    try {
+        render_view(r, scene, ViewSettings::from_scene(scene), 64, 64, 0);
+        FAIL() << "drew with a broken shader";
+    } catch (const ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("shaders/phong.frag:2"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(Renderer(dir_.string()), ShaderError) << "AtStart finds it at once";
+}

@@ -66,3 +66,35 @@ TEST_F(GlTextures, SrgbMipmapsAverageInLinearLight) {
     EXPECT_NEAR(l1[0], expected, 1.5f);
     EXPECT_GT(l1[0], 130);
 }
+
+// A TexturePair makes its sRGB decoding on first use, from the linear one's
+// level 0: it must equal a texture made from the image directly, mipmaps
+// included, and leave the texture bindings as they were.
+TEST_F(GlTextures, SrgbDecodingMadeOnFirstUseEqualsTheDirectOne) {
+    for (int channels : {3, 4}) {
+        Image img(13, 7, channels);
+        for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = std::uint8_t((i * 37 + 11) % 256);
+        TexturePair pair(img);
+        EXPECT_FALSE(pair.has_srgb());
+        Texture sentinel(stripes());
+        sentinel.bind(5);  // unit 5 active, the sentinel bound there
+        const Texture& made = pair.srgb();
+        GLint active = 0, bound = 0;
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        EXPECT_EQ(active, GL_TEXTURE0 + 5);
+        EXPECT_EQ(GLuint(bound), sentinel.id()) << "the unit's binding survives";
+        EXPECT_TRUE(pair.has_srgb());
+        EXPECT_EQ(pair.srgb().id(), made.id()) << "made once";
+        EXPECT_NE(made.id(), pair.linear().id());
+        Texture direct(img, true);
+        for (int level = 0, w = 13, h = 7;; ++level) {
+            EXPECT_EQ(level_of(made, level, w, h), level_of(direct, level, w, h))
+                << channels << " channels, level " << level;
+            if (w == 1 && h == 1) break;
+            w = std::max(1, w / 2);
+            h = std::max(1, h / 2);
+        }
+        glActiveTexture(GL_TEXTURE0);
+    }
+}
