@@ -82,6 +82,7 @@ add_library(lightlab_gpu STATIC
   src/platform/sdl_window.cpp
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
+  src/gpu/layer_cache.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 
@@ -105,6 +106,7 @@ add_library(lightlab_app STATIC
   src/app/bench_command.cpp
   src/app/alloc_counter.cpp
   src/app/load_progress.cpp
+  src/app/ui_layer.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

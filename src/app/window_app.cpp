@@ -5,6 +5,7 @@
 #include "app/data_dir.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
+#include "app/ui_layer.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "gpu/pixel_readback.hpp"
 #include "gpu/screen_capture.hpp"
@@ -50,15 +51,20 @@ namespace {
 // delayed fixed-count program, ImGui's font atlas).
 constexpr int kTimingWarmupFrames = 30;
 
-void print_timing(std::vector<double> ms, bool panel, WindowSize drawable) {
+void print_timing(std::vector<double> ms, bool panel, WindowSize drawable, const UiLayer::Stats& ui) {
     if (ms.empty()) {
         std::printf("{\"frames\":0}\n");
         return;
     }
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2], p95 = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
-    std::printf("{\"frames\":%zu,\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.2f,\"panel\":%s,\"size\":\"%dx%d\"}\n",
-                ms.size(), median, p95, 1000.0 / median, panel ? "true" : "false", drawable.width, drawable.height);
+    // ui_*: frames whose UI was drawn straight in, drawn into the cached
+    // layer, copied from it, or kept on screen while only the views were
+    // presented (app/ui_layer.hpp); warm-up frames included.
+    std::printf("{\"frames\":%zu,\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.2f,\"panel\":%s,\"size\":\"%dx%d\","
+                "\"ui_direct\":%ld,\"ui_redrawn\":%ld,\"ui_reused\":%ld,\"ui_kept\":%ld}\n",
+                ms.size(), median, p95, 1000.0 / median, panel ? "true" : "false", drawable.width, drawable.height,
+                ui.direct, ui.redrawn, ui.reused, ui.kept);
     std::fflush(stdout);
 }
 
@@ -386,6 +392,7 @@ int run_window(const RunConfig& cfg) {
     }
     ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    UiLayer ui_layer(shader_dir());  // the panel, redrawn only when it changes
 
     CameraController camera(scene.camera);
     ShaderWatcher watcher;
@@ -396,8 +403,9 @@ int run_window(const RunConfig& cfg) {
         return paths;
     };
     watcher.changed(shader_paths());  // first look: remember the times
-    double last_poll = 0.0, last_frame = 0.0;
+    double last_poll = 0.0, last_frame = 0.0, shown_ms_at = 0.0;
     bool panel_visible = cfg.window.panel, quit = false, screenshot_now = false;
+    bool panel_on_screen = false;  // the window shows the panel of the last frame presented
     int frame = 0;
     std::vector<double> frame_times;  // --timing: ms between frames after the warm-up
     if (cfg.window.timing) frame_times.reserve(std::size_t(cfg.window.frames > 0 ? cfg.window.frames : 100000));
@@ -600,6 +608,7 @@ int run_window(const RunConfig& cfg) {
             ImGui_ImplSDL2_ProcessEvent(&e);
             if (e.type == SDL_QUIT) quit = true;
             if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit = true;
+            if (e.type == SDL_WINDOWEVENT) panel_on_screen = false;  // exposed, resized, restored: send it whole
             // ImGui's flag is a frame old; the panel's strip is known now, so a
             // click or wheel over it never reaches the camera, however slow the frame.
             int mouse_x = 0;
@@ -666,6 +675,12 @@ int run_window(const RunConfig& cfg) {
         const double now = seconds_since(start);
         const double real_ms = (now - last_frame) * 1000.0;
         if (frame > 0) st.frame_ms = st.frame_ms == 0.0 ? real_ms : st.frame_ms * 0.9 + real_ms * 0.1;  // smoothed
+        // The panel's figure changes twice a second, not every frame: a
+        // still panel is then drawn once and copied (app/ui_layer.hpp).
+        if (now - shown_ms_at >= 0.5 || st.shown_frame_ms == 0.0) {
+            st.shown_frame_ms = st.frame_ms;
+            shown_ms_at = now;
+        }
         if (cfg.window.timing && frame > kTimingWarmupFrames && frame_times.size() < frame_times.capacity())
             frame_times.push_back(real_ms);  // reserved: no allocation per frame
         float dt = float(std::min(now - last_frame, 0.25));  // a stall must not throw the camera away
@@ -725,6 +740,7 @@ int run_window(const RunConfig& cfg) {
                     Image map = renderer.shadow_map_image();
                     has_shadow_view = !map.empty() && scene.shadows;
                     if (has_shadow_view) shadow_view = Texture(map);
+                    ui_layer.invalidate();  // new pixels behind the same kind of draw data
                 }
                 ImGui::SetNextWindowSize(ImVec2(276.0f, 310.0f), ImGuiCond_FirstUseEver);
                 if (ImGui::Begin(tr(StringId::ShadowMapView), &st.show_shadow_map, ImGuiWindowFlags_NoSavedSettings)) {
@@ -820,12 +836,22 @@ int run_window(const RunConfig& cfg) {
         }
         ImGui::Render();
 
+        // --- Present: the whole frame, or only the views while the panel
+        // repeats the last frame's and the window still shows it (a region
+        // present, platform/sdl_window.hpp). A screenshot reads the whole
+        // back buffer, so its frame is drawn whole.
+        const bool ui_same = ui_layer.prepare(ImGui::GetDrawData(), drawable.width, drawable.height);
+        const bool last_frame_now = quit || (cfg.window.frames > 0 && frame + 1 >= cfg.window.frames);
+        const bool takes_screenshot = screenshot_now || (last_frame_now && !cfg.window.screenshot_path.empty());
+        const bool views_only =
+            panel_px > 0 && ui_same && panel_on_screen && window.can_present_region() && !takes_screenshot;
+
         // --- Draw: the views, their overlays, the UI ---
         glDisable(GL_SCISSOR_TEST);
         glViewport(0, 0, drawable.width, drawable.height);
         glClearColor(kGapGrey, kGapGrey, kGapGrey, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        if (panel_px > 0) {  // the panel's background (scene_panel.hpp)
+        if (panel_px > 0 && !views_only) {  // the panel's background (scene_panel.hpp)
             const glm::vec3 bg = panel_background(glm::vec3(kGapGrey));
             glEnable(GL_SCISSOR_TEST);
             glScissor(0, 0, panel_px, drawable.height);
@@ -854,7 +880,10 @@ int run_window(const RunConfig& cfg) {
         }
         probe_request.report = false;
         glViewport(0, 0, drawable.width, drawable.height);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (views_only)
+            ui_layer.draw_outside({0, 0, panel_px, drawable.height});  // what of the UI lies over the views
+        else
+            ui_layer.draw();
 
         // --- Screenshots: F12 now, --screenshot on the last frame ---
         ++frame;
@@ -878,14 +907,18 @@ int run_window(const RunConfig& cfg) {
                 exit_code = 2;
             }
         }
-        window.swap();
+        if (views_only)
+            window.present_region(panel_px, 0, drawable.width - panel_px, drawable.height);
+        else
+            window.swap();
+        panel_on_screen = panel_px > 0;
         if (!loads.empty() || !cancelled.empty()) {  // a load runs: leave it the CPU
             const double spare = kLoadingFrameSeconds - (seconds_since(start) - now);
             if (spare > 0.0) SDL_Delay(Uint32(spare * 1000.0));
         }
     }
 
-    if (cfg.window.timing) print_timing(frame_times, panel_visible, window.drawable_size());
+    if (cfg.window.timing) print_timing(frame_times, panel_visible, window.drawable_size(), ui_layer.stats());
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplSDL2_Shutdown();
     ImGui::DestroyContext();

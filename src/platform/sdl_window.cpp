@@ -5,6 +5,10 @@
 
 #include <SDL.h>
 #include <epoxy/gl.h>
+#include <epoxy/glx.h>
+
+#include <cstdlib>
+#include <cstring>
 
 namespace lightlab {
 
@@ -35,6 +39,14 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) {
 #ifdef LIGHTLAB_LEAK_CHECKED
     pin_gl_driver();
 #endif
+    // Region presents: only where SDL drives GLX (not Wayland, not EGL on
+    // X11), and not when the user turns them off for a comparison.
+    const char* driver = SDL_GetCurrentVideoDriver();
+    if (driver && std::strcmp(driver, "x11") == 0 && !std::getenv("LIGHTLAB_FULL_PRESENT")) {
+        Display* dpy = glXGetCurrentDisplay();
+        copy_sub_buffer_ = dpy && glXGetCurrentDrawable() &&
+                           epoxy_has_glx_extension(dpy, DefaultScreen(dpy), "GLX_MESA_copy_sub_buffer");
+    }
     set_vsync(true);
 }
 
@@ -73,6 +85,14 @@ bool SdlWindow::set_vsync(bool on) {
 }
 
 void SdlWindow::swap() { SDL_GL_SwapWindow(window_); }
+
+void SdlWindow::present_region(int x, int y, int width, int height) {
+    if (!copy_sub_buffer_) {
+        swap();
+        return;
+    }
+    glXCopySubBufferMESA(glXGetCurrentDisplay(), glXGetCurrentDrawable(), x, y, width, height);  // flushes first
+}
 
 void SdlWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }
 

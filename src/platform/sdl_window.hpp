@@ -36,6 +36,16 @@ public:
     bool vsync() const { return vsync_; }
 
     void swap();
+    // Whether present_region() can be used now: X11 through GLX with
+    // GLX_MESA_copy_sub_buffer (Mesa, llvmpipe included), and no vsync (a
+    // region copy does not wait for the display, so a vsynced window keeps
+    // swapping whole frames).
+    bool can_present_region() const { return copy_sub_buffer_ && !vsync_; }
+    // Shows the back buffer's rectangle (GL pixels, origin bottom-left); the
+    // rest of the window keeps what it showed. For a frame where only that
+    // part changed: on llvmpipe the window's panel costs about 1.5 ms a
+    // frame to redraw, and a frame sent whole costs more to copy.
+    void present_region(int x, int y, int width, int height);
     void set_title(const std::string& title);
 
     SDL_Window* handle() const { return window_; }
@@ -45,6 +55,7 @@ private:
     SDL_Window* window_ = nullptr;
     void* context_ = nullptr;
     bool vsync_ = false;
+    bool copy_sub_buffer_ = false;
 };
 
 }  // namespace lightlab

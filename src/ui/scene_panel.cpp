@@ -129,7 +129,7 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     colour(L(StringId::Background, "background").c_str(), scene.background);
     if (ImGui::Checkbox(L(StringId::Vsync, "vsync").c_str(), &st.vsync)) rq.vsync_changed = true;
     ImGui::SameLine();
-    ImGui::Text("%.2f ms  %.0f fps", st.frame_ms, st.frame_ms > 0 ? 1000.0 / st.frame_ms : 0.0);
+    ImGui::Text("%.2f ms  %.0f fps", st.shown_frame_ms, st.shown_frame_ms > 0 ? 1000.0 / st.shown_frame_ms : 0.0);
     ImGui::TextDisabled("%s, %zu triangles", st.gl_renderer.c_str(), st.triangles);
 }
 

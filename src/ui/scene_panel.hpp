@@ -56,7 +56,8 @@ struct PanelState {
     std::map<int, std::string> hidden_textures;  // texture paths switched off, by object index
 
     // Status (set by the frame loop)
-    double frame_ms = 0.0;
+    double frame_ms = 0.0;        // smoothed, every frame
+    double shown_frame_ms = 0.0;  // what the panel shows: frame_ms, taken twice a second
     std::string gl_renderer;
     std::size_t triangles = 0;
     std::string shader_error;  // the last failed reload's log, file:line; empty when good
