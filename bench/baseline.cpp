@@ -77,6 +77,16 @@ void main() {
 }
 )";
 
+// CPU time of the whole process, every thread (llvmpipe's rasterizer
+// threads too), in ms: the work a frame costs, which time taken by other
+// programs on a shared machine does not inflate the way it does wall time.
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
+           (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
+}
+
 [[noreturn]] void die(const std::string& what) {
     std::fprintf(stderr, "lightlab_baseline: %s\n", what.c_str());
     std::exit(2);
@@ -240,7 +250,9 @@ int main(int argc, char** argv) {
     const int warmup = frames > 1 ? 5 : 0;
     std::vector<double> ms;
     double first_frame_ms = 0.0;
+    double cpu_before = 0.0;  // the process's CPU time, all threads, when the timed frames start
     for (int f = 0; f < warmup + frames; ++f) {
+        if (f == warmup) cpu_before = process_cpu_ms();
         const Clock::time_point start = Clock::now();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         for (const DrawPart& d : parts) {
@@ -271,13 +283,14 @@ int main(int argc, char** argv) {
         write_png(img, out_path);
     }
 
+    const double process_cpu = (process_cpu_ms() - cpu_before) / double(frames);
     std::sort(ms.begin(), ms.end());
     const double median = ms[(ms.size() - 1) / 2];
     const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("{\"frames\":%d,\"median_ms\":%.4f,\"p95_ms\":%.4f,\"fps\":%.3f,\"first_frame_ms\":%.3f,"
-                "\"triangles\":%zu,\"peak_rss_kb\":%ld}\n",
-                frames, median, p95, 1000.0 / median, first_frame_ms, triangles, usage.ru_maxrss);
+    std::printf("{\"frames\":%d,\"median_ms\":%.4f,\"p95_ms\":%.4f,\"fps\":%.3f,\"process_cpu_ms\":%.4f,"
+                "\"first_frame_ms\":%.3f,\"triangles\":%zu,\"peak_rss_kb\":%ld}\n",
+                frames, median, p95, 1000.0 / median, process_cpu, first_frame_ms, triangles, usage.ru_maxrss);
     return 0;
 }

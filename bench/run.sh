@@ -31,16 +31,19 @@ say "LightLab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cu
 say "GL: $("$LL" bench --frames 1 --size 16x16 | jq -r .gl_renderer)"
 
 # --- 1. Single view, 1 light: LightLab / baseline, alternating ---
+# Also the process's CPU time per frame (all threads): the work a frame
+# costs, which other programs on a shared machine disturb less than wall time.
 for scene in default-1light sphere-1m; do
-  : >"$OUT/$scene.ll"; : >"$OUT/$scene.base"
+  : >"$OUT/$scene.ll"; : >"$OUT/$scene.base"; : >"$OUT/$scene.llcpu"; : >"$OUT/$scene.basecpu"
   for ((r = 0; r < ROUNDS; ++r)); do
     "$LL" bench --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
-    fps_of "$OUT/j.json" >>"$OUT/$scene.ll"
+    fps_of "$OUT/j.json" >>"$OUT/$scene.ll"; jq -r .process_cpu_ms "$OUT/j.json" >>"$OUT/$scene.llcpu"
     "$BASE" --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
-    fps_of "$OUT/j.json" >>"$OUT/$scene.base"
+    fps_of "$OUT/j.json" >>"$OUT/$scene.base"; jq -r .process_cpu_ms "$OUT/j.json" >>"$OUT/$scene.basecpu"
   done
   ll=$(median <"$OUT/$scene.ll"); base=$(median <"$OUT/$scene.base")
-  say "single view 1 light, $scene, 1280x720: LightLab $ll fps, baseline $base fps, ratio $(ratio "$ll" "$base") (target >= 0.95)"
+  llc=$(median <"$OUT/$scene.llcpu"); basec=$(median <"$OUT/$scene.basecpu")
+  say "single view 1 light, $scene, 1280x720: LightLab $ll fps, baseline $base fps, ratio $(ratio "$ll" "$base") (target >= 0.95); CPU per frame, all threads: LightLab $llc ms, baseline $basec ms (baseline/LightLab $(ratio "$basec" "$llc"))"
 done
 
 # --- 2. The 3x3 grid against one view of the same total size ---

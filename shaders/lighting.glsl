@@ -57,10 +57,12 @@ uniform ivec4 light_ends;
 #define has_point_lights FIXED_HAS_POINT_LIGHTS
 #define has_spot_lights FIXED_HAS_SPOT_LIGHTS
 #define has_directional_lights FIXED_HAS_DIRECTIONAL_LIGHTS
+#define has_light_ranges FIXED_HAS_LIGHT_RANGES  // no light has a finite range: range_window() is 1
 #else
 #define has_point_lights true
 #define has_spot_lights true
 #define has_directional_lights true
+#define has_light_ranges true
 #endif
 #ifdef LIGHTS_IN_UNIFORM_BLOCK
 layout(std140) uniform Lights {
@@ -108,7 +110,7 @@ float spot_cone(vec3 to_light, vec3 direction, float cos_inner, float cos_outer)
 // A finite range as a smooth cut-off: exactly 0 at d >= range, 1 without
 // a range. Keep in sync with range_window() in src/lighting/lighting.cpp.
 float range_window(float distance, float range) {
-    if (!(range > 0.0)) return 1.0;  // unlimited
+    if (!has_light_ranges || !(range > 0.0)) return 1.0;  // unlimited
     float x = distance / range;
     float x2 = x * x;
     float w = clamp(1.0 - x2 * x2, 0.0, 1.0);

@@ -28,6 +28,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// CPU time of the whole process, every thread (llvmpipe's too), in ms.
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
+           (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
+}
+
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -152,8 +160,12 @@ int run_bench(const BenchConfig& cfg) {
 
     // --- Frames: draw, then wait for the GPU (llvmpipe) to finish ---
     std::uint64_t allocations_before = 0;
+    double cpu_before = 0.0;
     for (int f = 0; f < total; ++f) {
-        if (f == kBenchWarmupFrames) allocations_before = heap_allocations();
+        if (f == kBenchWarmupFrames) {
+            allocations_before = heap_allocations();
+            cpu_before = process_cpu_ms();
+        }
         const Clock::time_point start = Clock::now();
         target.bind();
         for (const View& v : views) {
@@ -169,6 +181,7 @@ int run_bench(const BenchConfig& cfg) {
         }
     }
     const std::uint64_t allocations = heap_allocations() - allocations_before;
+    const double process_cpu = (process_cpu_ms() - cpu_before) / double(cfg.frames);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     // --- Report ---
@@ -187,6 +200,9 @@ int run_bench(const BenchConfig& cfg) {
     j["median_ms"] = median;
     j["p95_ms"] = quantile(frame_ms, 0.95);
     j["cpu_ms"] = quantile(cpu_ms, 0.5);
+    // The process's CPU time per frame, all threads: the frame's work, less
+    // disturbed than wall time by other programs on a shared machine.
+    j["process_cpu_ms"] = process_cpu;
     j["fps"] = 1000.0 / median;
     j["triangles"] = renderer.triangle_count();
     j["lights"] = enabled_lights;

@@ -60,6 +60,7 @@ enum KeyBit : int {
     kKeyDirectionals = 25,
     kKeyFixedEnds = 26,     // light_ends fixed too: the next four 4-bit fields
     kKeyEnds = 27,
+    kKeyRanges = 43,        // with the kinds: whether a light has a finite range (else range_window() is 1)
 };
 
 std::uint32_t key_field(std::uint64_t key, KeyBit bit, int width = 1) {
@@ -102,6 +103,7 @@ std::string program_defines(std::uint64_t key) {
         define_bool("FIXED_HAS_POINT_LIGHTS", key_field(key, kKeyPoints));
         define_bool("FIXED_HAS_SPOT_LIGHTS", key_field(key, kKeySpots));
         define_bool("FIXED_HAS_DIRECTIONAL_LIGHTS", key_field(key, kKeyDirectionals));
+        define_bool("FIXED_HAS_LIGHT_RANGES", key_field(key, kKeyRanges));
     }
     if (key_field(key, kKeyFixedEnds)) {
         d += "#define FIXED_LIGHT_ENDS ";
@@ -615,6 +617,7 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     int count = 0, points = 0;
     int ends[4] = {0, 0, 0, 0};
     int shadow_type = -1;
+    bool ranged = false;  // some light has a finite range
     for_each_in_shading_order(lights, shadow_light, [&](std::size_t i) {
         const Light& l = lights[i];
         if (int(i) == shadow_light) shadow_type = int(l.type);
@@ -625,6 +628,7 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         copy3(p.diffuse, l.diffuse, 1.0f);
         copy3(p.specular, l.specular, 1.0f);
         copy3(p.attenuation, l.attenuation, positional ? l.range : 0.0f);
+        ranged = ranged || (positional && l.range > 0.0f);
         // The same expressions as spot_cone() in src/lighting/lighting.cpp, so both get the same floats.
         copy3(p.cone, {std::cos(glm::radians(l.inner_cone_degrees)), std::cos(glm::radians(l.outer_cone_degrees)), 0.0f},
               0.0f);
@@ -670,14 +674,16 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     // light_ends too; unless they changed a moment ago and specialisation
     // is deferred (set_specialisation_delay()).
     const auto now = std::chrono::steady_clock::now();
-    if (!std::equal(ends, ends + 4, last_ends_.begin())) {
+    if (!std::equal(ends, ends + 4, last_ends_.begin()) || ranged != last_ranged_) {
         std::copy(ends, ends + 4, last_ends_.begin());
+        last_ranged_ = ranged;
         ends_changed_at_ = now;
     }
     std::uint64_t layout = 0;
     if (specialised_ && now - ends_changed_at_ >= specialisation_delay_) {
         layout = std::uint64_t(1) << kKeyFixedKinds | std::uint64_t(ends[1] > ends[0]) << kKeyPoints |
-                 std::uint64_t(ends[2] > ends[1]) << kKeySpots | std::uint64_t(ends[3] > ends[2]) << kKeyDirectionals;
+                 std::uint64_t(ends[2] > ends[1]) << kKeySpots | std::uint64_t(ends[3] > ends[2]) << kKeyDirectionals |
+                 std::uint64_t(ranged) << kKeyRanges;
         if (count <= kMaxFixedLights) {
             layout |= std::uint64_t(1) << kKeyFixedEnds;
             for (int k = 0; k < 4; ++k) layout |= std::uint64_t(ends[k]) << (kKeyEnds + 4 * k);

@@ -177,6 +177,7 @@ private:
     std::unique_ptr<Programs> programs_;
     std::unordered_map<std::uint64_t, std::unique_ptr<Variant>> variants_;  // null: failed
     std::array<int, 4> last_ends_{-1, -1, -1, -1};  // light_ends of the last draw
+    bool last_ranged_ = false;                       // and whether a light had a finite range
     std::chrono::steady_clock::time_point ends_changed_at_{};
     std::chrono::milliseconds specialisation_delay_{0};
     bool last_draw_fixed_ends_ = false;

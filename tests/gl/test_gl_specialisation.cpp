@@ -201,3 +201,35 @@ TEST_F(GlSpecialisation, FixedCountProgramTakesOverAfterTheDelay) {
     render_view(r, s, v, 64, 64, 0);
     EXPECT_TRUE(r.last_draw_fixed_light_counts());
 }
+
+// Whether any light has a finite range is fixed in the program too (without
+// one, range_window() is 1 and its code goes). Giving a light a range, or
+// taking it away, is a layout change like a light added: deferred in the
+// window, and each program draws the reference's image.
+TEST_F(GlSpecialisation, AFiniteRangeGivenOrTakenAwayIsFixedAfterTheDelay) {
+    Renderer& r = renderer();
+    Scene s = sphere_scene(LightType::Point);
+    s.lights.push_back(s.lights[0]);
+    s.lights[1].position = {-1.5f, 1.0f, 1.5f};
+    ViewSettings v = ViewSettings::from_scene(s);
+    r.set_specialisation_delay(std::chrono::milliseconds(0));
+    expect_matches_reference(render_both(s, v, 64, 64), "unlimited");
+    EXPECT_TRUE(r.last_draw_fixed_light_counts());
+
+    r.set_specialisation_delay(std::chrono::hours(1));
+    const std::size_t programs = r.compiled_programs();
+    s.lights[1].range = 2.5f;  // cuts off part of the sphere
+    Image ranged = render_both(s, v, 64, 64).gpu;
+    expect_matches_reference(render_both(s, v, 64, 64), "ranged, deferred");
+    EXPECT_FALSE(r.last_draw_fixed_light_counts()) << "the change is deferred";
+    EXPECT_EQ(r.compiled_programs(), programs) << "a range given compiled a program";
+
+    r.set_specialisation_delay(std::chrono::milliseconds(0));
+    Rendered fixed = render_both(s, v, 64, 64);
+    expect_matches_reference(fixed, "ranged, fixed");
+    EXPECT_TRUE(r.last_draw_fixed_light_counts());
+    EXPECT_LE(diff_images(ranged, fixed.gpu, {}).max, 1);
+    s.lights[1].range = 0.0f;
+    Image unlimited = render_both(s, v, 64, 64).gpu;
+    EXPECT_GT(diff_images(unlimited, fixed.gpu, {}).max, 10) << "the range shows";
+}
