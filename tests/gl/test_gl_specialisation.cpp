@@ -212,6 +212,8 @@ TEST_F(GlSpecialisation, AFiniteRangeGivenOrTakenAwayIsFixedAfterTheDelay) {
     s.lights.push_back(s.lights[0]);
     s.lights[1].position = {-1.5f, 1.0f, 1.5f};
     ViewSettings v = ViewSettings::from_scene(s);
+    r.set_specialisation_delay(std::chrono::hours(1));
+    render_both(s, v, 64, 64);  // the window's start: the counts read from uniforms
     r.set_specialisation_delay(std::chrono::milliseconds(0));
     expect_matches_reference(render_both(s, v, 64, 64), "unlimited");
     EXPECT_TRUE(r.last_draw_fixed_light_counts());
