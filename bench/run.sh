@@ -36,9 +36,10 @@ say "GL: $("$LL" bench --frames 1 --size 16x16 | jq -r .gl_renderer)"
 for scene in default-1light sphere-1m; do
   : >"$OUT/$scene.ll"; : >"$OUT/$scene.base"; : >"$OUT/$scene.llcpu"; : >"$OUT/$scene.basecpu"
   for ((r = 0; r < ROUNDS; ++r)); do
-    "$LL" bench --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+    n=$FRAMES; [[ $scene == default-1light ]] && n=$((FRAMES * 4))  # ~10 ms frames: more of them against the noise
+    "$LL" bench --scene "$SCENES/$scene.json" --size 1280x720 --frames "$n" >"$OUT/j.json"
     fps_of "$OUT/j.json" >>"$OUT/$scene.ll"; jq -r .process_cpu_ms "$OUT/j.json" >>"$OUT/$scene.llcpu"
-    "$BASE" --scene "$SCENES/$scene.json" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
+    "$BASE" --scene "$SCENES/$scene.json" --size 1280x720 --frames "$n" >"$OUT/j.json"
     fps_of "$OUT/j.json" >>"$OUT/$scene.base"; jq -r .process_cpu_ms "$OUT/j.json" >>"$OUT/$scene.basecpu"
   done
   ll=$(median <"$OUT/$scene.ll"); base=$(median <"$OUT/$scene.base")
