@@ -499,9 +499,11 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
         }
     }
     centres_.resize(objects_.size());
+    bounds_.resize(objects_.size());
     opacity_.resize(objects_.size());
     for (std::size_t i = 0; i < objects_.size(); ++i) {
         centres_[i] = objects_[i].centres;
+        bounds_[i] = objects_[i].bounds;
         opacity_[i].resize(objects_[i].parts.size());
         for (std::size_t p = 0; p < objects_[i].parts.size(); ++p)
             opacity_[i][p] = objects_[i].parts[p].material.opacity;
@@ -735,8 +737,9 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     Generic* generic = nullptr;  // the pass's generic program, looked up (or built) when a part needs it
     bool generic_set = false;
 
-    // --- Surfaces: opaque first, then translucent back to front (scene/draw_order.hpp) ---
+    // --- Surfaces: opaque first (nearest first), then translucent back to front (scene/draw_order.hpp) ---
     draw_order(scene, centres_, opacity_, order_);
+    sort_opaque_front_to_back(scene, bounds_, order_);
     std::size_t current_object = std::size_t(-1);
     GLuint current_program = 0;
     const Uniforms* u = nullptr;

@@ -199,6 +199,7 @@ private:
     bool shadow_valid_ = false;
     // Reused every frame for the draw order (no allocation once warm).
     std::vector<std::vector<glm::vec3>> centres_;
+    std::vector<std::vector<std::pair<glm::vec3, glm::vec3>>> bounds_;  // per object and part, object space
     std::vector<std::vector<float>> opacity_;
     std::vector<DrawItem> order_;
     GLuint lights_ubo_ = 0;                                            // the first kMaxUniformLights lights

@@ -38,4 +38,25 @@ void draw_order(const Scene& scene, const std::vector<std::vector<glm::vec3>>& c
         for (auto j = it; j != first && (j - 1)->distance < j->distance; --j) std::iter_swap(j, j - 1);
 }
 
+void sort_opaque_front_to_back(const Scene& scene,
+                               const std::vector<std::vector<std::pair<glm::vec3, glm::vec3>>>& bounds,
+                               std::vector<DrawItem>& items) {
+    auto end = std::find_if(items.begin(), items.end(), [](const DrawItem& d) { return d.translucent; });
+    for (auto it = items.begin(); it != end; ++it) {
+        const glm::mat4 world = scene.objects[it->object].transform.world();
+        const auto& [lo, hi] = bounds[it->object][it->part];
+        float farthest = 0.0f;
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+            const glm::vec3 w = glm::vec3(world * glm::vec4(corner, 1.0f));
+            farthest = std::max(farthest, glm::length(w - scene.camera.eye));
+        }
+        it->distance = farthest;
+    }
+    std::sort(items.begin(), end, [](const DrawItem& a, const DrawItem& b) {
+        if (a.distance != b.distance) return a.distance < b.distance;
+        return a.object != b.object ? a.object < b.object : a.part < b.part;  // scene order
+    });
+}
+
 }  // namespace lightlab

@@ -31,4 +31,16 @@ glm::vec3 bounding_box_centre(const Mesh& mesh);
 void draw_order(const Scene& scene, const std::vector<std::vector<glm::vec3>>& centres,
                 const std::vector<std::vector<float>>& opacity, std::vector<DrawItem>& out);
 
+// The GPU's refinement: the opaque items (at the front of `items`)
+// reordered nearest first, by the eye's distance to the farthest corner of
+// each part's world-space box (`bounds[o][p]`, object space), so what is in
+// front is drawn before what it hides and the depth test skips the hidden
+// fragments' shading (on llvmpipe a fragment's shading is most of a frame).
+// A ground plane, whose far corners are far, goes last. Depth-tested opaque
+// parts give the same image in any order but for exact depth ties, so the
+// CPU reference keeps scene order. Allocation-free; ties keep scene order.
+void sort_opaque_front_to_back(const Scene& scene,
+                               const std::vector<std::vector<std::pair<glm::vec3, glm::vec3>>>& bounds,
+                               std::vector<DrawItem>& items);
+
 }  // namespace lightlab
