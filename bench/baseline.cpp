@@ -12,6 +12,7 @@
 // the sheet's equations for one point light (shaders/lighting.glsl without
 // the switches), so its image equals `lightlab render --msaa 0` of a
 // one-light scene.
+#include "platform/process_time.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
 #include "scene/scene_file.hpp"
@@ -76,16 +77,6 @@ void main() {
     fs_out_col.a = 1.0;
 }
 )";
-
-// CPU time of the whole process, every thread (llvmpipe's rasterizer
-// threads too), in ms: the work a frame costs, which time taken by other
-// programs on a shared machine does not inflate the way it does wall time.
-double process_cpu_ms() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
-           (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
-}
 
 [[noreturn]] void die(const std::string& what) {
     std::fprintf(stderr, "lightlab_baseline: %s\n", what.c_str());

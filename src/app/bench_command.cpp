@@ -8,6 +8,7 @@
 #include "app/render_job.hpp"
 #include "gpu/framebuffer.hpp"
 #include "platform/egl_context.hpp"
+#include "platform/process_time.hpp"
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,14 +28,6 @@ namespace lightlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// CPU time of the whole process, every thread (llvmpipe's too), in ms.
-double process_cpu_ms() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
-           (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
-}
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();

@@ -344,27 +344,28 @@ const std::vector<ShaderSource> kShadowSources{{GL_VERTEX_SHADER, "shadow_depth.
                                                {GL_FRAGMENT_SHADER, "shadow_depth.frag"}};
 }  // namespace
 
-Renderer::Programs Renderer::build_programs() const {
-    Programs p;
-    for (int pass = kFlat; pass <= kPhongClustered; ++pass) {
-        auto g = std::make_unique<Generic>();
-        g->program = build(shader_dir_, pass_sources(pass));
-        g->u = Uniforms::of(g->program.id());
-        p.pass[std::size_t(pass)] = std::move(g);
-    }
+std::unique_ptr<Renderer::Generic> Renderer::build_generic(int pass) const {
+    auto g = std::make_unique<Generic>();
+    g->program = build(shader_dir_, pass_sources(pass));
+    g->u = Uniforms::of(g->program.id());
+    return g;
+}
+
+void Renderer::build_shadow_program(Programs& p) const {
     p.shadow_depth = std::make_unique<ShaderProgram>(shader_dir_, kShadowSources);
     p.shadow_light_MVP = glGetUniformLocation(p.shadow_depth->id(), "light_MVP");
+}
+
+Renderer::Programs Renderer::build_programs() const {
+    Programs p;
+    for (int pass = kFlat; pass <= kPhongClustered; ++pass) p.pass[std::size_t(pass)] = build_generic(pass);
+    build_shadow_program(p);
     return p;
 }
 
 Renderer::Generic& Renderer::generic(int pass) {
     std::unique_ptr<Generic>& slot = programs_->pass[std::size_t(pass)];
-    if (!slot) {
-        auto g = std::make_unique<Generic>();
-        g->program = build(shader_dir_, pass_sources(pass));
-        g->u = Uniforms::of(g->program.id());
-        slot = std::move(g);
-    }
+    if (!slot) slot = build_generic(pass);
     return *slot;
 }
 
@@ -375,10 +376,7 @@ std::size_t Renderer::generic_programs_built() const {
 }
 
 ShaderProgram& Renderer::shadow_program() {
-    if (!programs_->shadow_depth) {
-        programs_->shadow_depth = std::make_unique<ShaderProgram>(shader_dir_, kShadowSources);
-        programs_->shadow_light_MVP = glGetUniformLocation(programs_->shadow_depth->id(), "light_MVP");
-    }
+    if (!programs_->shadow_depth) build_shadow_program(*programs_);
     return *programs_->shadow_depth;
 }
 
@@ -796,14 +794,12 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
         uniform3(u->material_emission, part.material.emission);
         glUniform1i(u->material_unlit, part.material.unlit);
         glUniform1f(u->material_opacity, part.material.opacity);
-        // Looked up before any is bound: the sRGB decoding of one is made on first use.
-        const Texture& texture = srgb ? part.texture->srgb() : part.texture->linear();
-        const Texture& diffuse_map = srgb ? part.diffuse_map->srgb() : part.diffuse_map->linear();
-        const Texture& emission_map = srgb ? part.emission_map->srgb() : part.emission_map->linear();
-        texture.bind(0);
-        diffuse_map.bind(kUnitDiffuseMap);
+        // Colour textures in the view's decoding (the sRGB one is made on first use).
+        const auto decoded = [srgb](const TexturePair* t) -> const Texture& { return srgb ? t->srgb() : t->linear(); };
+        decoded(part.texture).bind(0);
+        decoded(part.diffuse_map).bind(kUnitDiffuseMap);
         part.specular_map->bind(kUnitSpecularMap);
-        emission_map.bind(kUnitEmissionMap);
+        decoded(part.emission_map).bind(kUnitEmissionMap);
         if (normal_mapped) part.normal_map->bind(kUnitNormalMap);
         glUniform1i(u->has_normal_map, normal_mapped);
         part.mesh.draw();

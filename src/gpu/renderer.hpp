@@ -163,6 +163,8 @@ private:
     Variant* variant(std::uint64_t key);  // null: failed to compile
 
     Programs build_programs() const;  // all of them; throws ShaderError
+    std::unique_ptr<Generic> build_generic(int pass) const;  // one; throws ShaderError
+    void build_shadow_program(Programs& p) const;           // into `p`; throws ShaderError
     Generic& generic(int pass);        // built on first use; throws ShaderError
     ShaderProgram& shadow_program();   // likewise
     // Clusters of the packed point lights (point_lights_), uploaded; false: too many to list.
