@@ -36,16 +36,23 @@ bench: build
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 # (LeakSanitizer on), in its own build folder. tests/lsan.supp silences
-# leaks inside Mesa and LLVM only (docs/files.md). LeakSanitizer's tracer
-# crashed at exit after passing tests ("Tracer caught signal 11") while
-# Mesa's threads were still alive; the contexts are now torn down fully,
-# joining them, with the driver pinned (src/platform/driver_pin.hpp).
-# Mesa's shader disk cache stays off for the GL and CLI tests as well (its
-# writer thread was the first suspect; the window tests keep it: without it
+# leaks inside Mesa and LLVM only (docs/files.md).
+# intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr
+# interceptor takes a dynamic TLS block whose address is 16 past a page
+# boundary for a pre-2.25 glibc one and reads a bogus range from the two
+# words before it; LeakSanitizer's tracer then dies scanning it at exit
+# ("Tracer caught signal 11" after a passing test). Which test it hits
+# depends on where malloc puts libLLVM's TLS blocks, so it came and went
+# with unrelated changes, on the CI machine for the same test every time
+# (google/sanitizers#1322). Without the interceptor those blocks are still
+# scanned as the dynamic linker's allocations.
+# The contexts are torn down fully at exit, joining Mesa's threads, with
+# the driver pinned (src/platform/driver_pin.hpp). Mesa's shader disk cache
+# stays off for the GL and CLI tests (the window tests keep it: without it
 # the background-load test is too slow under ASan). A failed test gets a
 # second run; a real leak or error fails both.
 ASAN_BUILD ?= build-asan
-ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps

@@ -2,10 +2,11 @@
 // contexts can be torn down completely in sanitizer builds too.
 //
 // Why: LeakSanitizer runs at exit and stops every live thread to scan its
-// stack. Left running, llvmpipe's worker threads sometimes crashed that
-// scan ("Tracer caught signal 11" after a passing test, on some machines
-// every time). Destroying the context and terminating the display joins
-// those threads, but it also unloads the driver, and its allocations kept
+// stack; sanitizer builds tear the contexts down first so that llvmpipe's
+// worker threads are joined, not scanned mid-work (the tracer crash that
+// prompted this turned out to be the runtime's TLS interceptor: Makefile,
+// test-asan). Destroying the context and terminating the display also
+// unloads the driver, and its allocations kept
 // until exit would then be reported at addresses of no library, which
 // tests/lsan.supp cannot name. Pinned, they stay attributed to Mesa.
 #pragma once
