@@ -61,6 +61,10 @@ for n in 1 8 64 256 1024; do
   "$LL" bench --scene "$SCENES/many-lights.json" --lights "$n" --size 1280x720 --frames "$FRAMES" >"$OUT/j.json"
   say "lights $n, culling auto: $(fps_of "$OUT/j.json") fps ($(ms_of "$OUT/j.json") ms, culled $(jq -r .light_culling "$OUT/j.json"), allocations/frame $(jq -r .allocations_per_frame "$OUT/j.json"))"
   echo "lights clustered $n $(ms_of "$OUT/j.json")" >>"$PLOT"
+  if ((n == 256)); then  # the camera turning every frame (a drag): the lists rebuilt and uploaded each frame
+    "$LL" bench --scene "$SCENES/many-lights.json" --lights "$n" --size 1280x720 --frames "$FRAMES" --orbit 1 >"$OUT/j.json"
+    say "lights $n, culling auto, camera turning 1 degree a frame: $(fps_of "$OUT/j.json") fps ($(ms_of "$OUT/j.json") ms, CPU $(jq -r .cpu_ms "$OUT/j.json") ms, allocations/frame $(jq -r .allocations_per_frame "$OUT/j.json"))"
+  fi
   if ((n <= 256)); then
     "$LL" bench --scene "$SCENES/many-lights.json" --lights "$n" --size 1280x720 --frames 3 --culling off >"$OUT/j.json"
     say "lights $n, naive loop: $(fps_of "$OUT/j.json") fps"

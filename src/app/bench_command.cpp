@@ -12,6 +12,7 @@
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
@@ -44,6 +45,12 @@ glm::vec3 hue_colour(float h) {  // HSV with s = 0.6, v = 1
     glm::vec3 k = glm::clamp(glm::abs(glm::fract(glm::vec3(h) + glm::vec3(1.0f, 2.0f / 3, 1.0f / 3)) * 6.0f - 3.0f) - 1.0f,
                              0.0f, 1.0f);
     return glm::mix(glm::vec3(1.0f), k, 0.6f);
+}
+
+// Turns the eye about the target, around the camera's up axis.
+void orbit_camera(Camera& c, float degrees) {
+    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(c.up));
+    c.eye = c.target + glm::vec3(turn * glm::vec4(c.eye - c.target, 0.0f));
 }
 
 }  // namespace
@@ -107,6 +114,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg) {
              "--culling", [&cfg, cullings](const std::string& v) { cfg.culling = cullings.at(v); },
              "Clustered light culling: auto (from 8 lights), on, off (default auto)")
         ->check(CLI::IsMember(cullings));
+    bench->add_option("--orbit", cfg.orbit_degrees,
+                      "Turn the camera DEG degrees about its target (around its up axis) each frame, as a drag "
+                      "would (default 0: a still view)")
+        ->check(CLI::Range(-180.0f, 180.0f));
     return bench;
 }
 
@@ -160,6 +171,7 @@ int run_bench(const BenchConfig& cfg) {
             cpu_before = process_cpu_ms();
         }
         const Clock::time_point start = Clock::now();
+        if (cfg.orbit_degrees != 0.0f) orbit_camera(scene.camera, cfg.orbit_degrees);
         target.bind();
         for (const View& v : views) {
             renderer.draw(scene, v.settings, v.viewport);
@@ -190,6 +202,7 @@ int run_bench(const BenchConfig& cfg) {
     j["shading"] = to_string(scene.shading);
     j["msaa"] = cfg.msaa;
     j["frames"] = cfg.frames;
+    j["orbit_degrees"] = cfg.orbit_degrees;
     j["median_ms"] = median;
     j["p95_ms"] = quantile(frame_ms, 0.95);
     j["cpu_ms"] = quantile(cpu_ms, 0.5);

@@ -1,7 +1,9 @@
 // `lightlab bench`: renders a scene headless (EGL) for N frames and prints
 // one JSON object with frame times (median, p95; the GPU finished, glFinish
 // per frame), CPU time per frame, triangles, lights, fps, peak resident
-// memory and heap allocations per frame in the steady state.
+// memory and heap allocations per frame in the steady state. With --orbit
+// the camera moves every frame, as when the user drags it: nothing the
+// renderer keeps per view (the light lists) is reused.
 // See also bench/baseline.cpp (the floor it is compared against) and
 // docs/performance.md (the keys, how `make bench` uses them).
 #pragma once
@@ -27,6 +29,7 @@ struct BenchConfig {
     bool grid = false;              // the 3x3 comparison table in one frame of width x height
     std::optional<int> lights;      // replace the scene's lights by this many point lights of finite range
     LightCulling culling = LightCulling::Auto;
+    float orbit_degrees = 0.0f;     // the camera turns this much about its target each frame
 };
 
 // The warm-up frames before measuring (shader compilation, first uploads).

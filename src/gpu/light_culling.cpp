@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lightlab {
 
@@ -27,6 +28,8 @@ LightClusters::LightClusters(int max_lights, std::size_t max_indices)
     cursor_.resize(std::size_t(kClusters));
     plane_x_.resize(kTilesX + 1);
     plane_y_.resize(kTilesY + 1);
+    axis_x_.resize(kTilesX);
+    axis_y_.resize(kTilesY);
 }
 
 float LightClusters::slice_of(float depth) const { return std::log(depth / near_) * depth_scale_; }
@@ -82,34 +85,46 @@ LightClusters::Box LightClusters::box_of(const Light& light, const ClusterView& 
     return b;
 }
 
-bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
+// The cluster's view-space box: tile edges in NDC at the slice's two
+// depths, widened a little for float rounding here and in the shader's
+// log(). Per slice: the depths, the z term of the squared distance and the
+// slack; per column (row): the x (y) term, or infinity if the sphere lies
+// wholly outside one of the tile's side planes through the eye.
+LightClusters::SliceTerms LightClusters::slice_terms(std::size_t i, int z) const {
     const glm::vec4& s = spheres_[i];
-    if (!(s.w > 0.0f)) return true;  // unlimited
-    // The cluster's corners: tile edges in NDC at the slice's two depths.
-    // Widened a little: float rounding here and in the shader's log().
-    const float d0 = slice_depth_[std::size_t(z)] * (1.0f - 1.0e-3f), d1 = slice_depth_[std::size_t(z) + 1] * (1.0f + 1.0e-3f);
-    const float nx0 = 2.0f * x / kTilesX - 1.0f, nx1 = 2.0f * (x + 1) / kTilesX - 1.0f;
-    const float ny0 = 2.0f * y / kTilesY - 1.0f, ny1 = 2.0f * (y + 1) / kTilesY - 1.0f;
-    const float ax = ndc_to_view_.x, ay = ndc_to_view_.y;
-    glm::vec3 lo(std::min({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
-                 std::min({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d1);
-    glm::vec3 hi(std::max({nx0 * d0 * ax, nx0 * d1 * ax, nx1 * d0 * ax, nx1 * d1 * ax}),
-                 std::max({ny0 * d0 * ay, ny0 * d1 * ay, ny1 * d0 * ay, ny1 * d1 * ay}), -d0);
-    const float slack = 1.0e-4f * d1;  // float rounding of the fragment's own position
-    const glm::vec3 c(s);
-    const glm::vec3 nearest = glm::clamp(c, lo - slack, hi + slack);
-    const glm::vec3 d = c - nearest;
-    if (glm::dot(d, d) > s.w * s.w) return false;
-    // The box of a long cell is much larger than the cell: also the four
+    SliceTerms t;
+    t.d0 = slice_depth_[std::size_t(z)] * (1.0f - 1.0e-3f);
+    t.d1 = slice_depth_[std::size_t(z) + 1] * (1.0f + 1.0e-3f);
+    t.slack = 1.0e-4f * t.d1;  // float rounding of the fragment's own position
+    const float dz = s.z - glm::clamp(s.z, -t.d1 - t.slack, -t.d0 + t.slack);
+    t.ez = dz * dz;
+    t.r2 = s.w * s.w;
+    return t;
+}
+
+float LightClusters::axis_term(std::size_t i, int axis, int k, const SliceTerms& t) const {
+    const glm::vec4& s = spheres_[i];
+    const int tiles = axis == 0 ? kTilesX : kTilesY;
+    const float a = ndc_to_view_[axis], c = s[axis];
+    const float n0 = 2.0f * k / tiles - 1.0f, n1 = 2.0f * (k + 1) / tiles - 1.0f;
+    const float lo = std::min({n0 * t.d0 * a, n0 * t.d1 * a, n1 * t.d0 * a, n1 * t.d1 * a});
+    const float hi = std::max({n0 * t.d0 * a, n0 * t.d1 * a, n1 * t.d0 * a, n1 * t.d1 * a});
+    const float d = c - glm::clamp(c, lo - t.slack, hi + t.slack);
+    // The box of a long cell is much larger than the cell: also the two
     // side planes through the eye. A sphere meeting the cell has its centre
     // at most r outside each of them (a point of the cell is inside all).
     // The planes' unit normals depend on the tile only (plane_x_, plane_y_).
-    const float r = s.w + slack;
-    const glm::vec2 lx = plane_x_[std::size_t(x)], hx = plane_x_[std::size_t(x) + 1];
-    const glm::vec2 ly = plane_y_[std::size_t(y)], hy = plane_y_[std::size_t(y) + 1];
-    if (lx.x * c.x + lx.y * c.z < -r || -(hx.x * c.x + hx.y * c.z) < -r) return false;  // x >= nx0 ax depth, x <= nx1 ax depth
-    if (ly.x * c.y + ly.y * c.z < -r || -(hy.x * c.y + hy.y * c.z) < -r) return false;
-    return true;
+    const std::vector<glm::vec2>& planes = axis == 0 ? plane_x_ : plane_y_;
+    const glm::vec2 lp = planes[std::size_t(k)], hp = planes[std::size_t(k) + 1];
+    const float r = s.w + t.slack;
+    if (lp.x * c + lp.y * s.z < -r || -(hp.x * c + hp.y * s.z) < -r) return std::numeric_limits<float>::infinity();
+    return d * d;
+}
+
+bool LightClusters::touches(std::size_t i, int x, int y, int z) const {
+    if (!(spheres_[i].w > 0.0f)) return true;  // unlimited
+    const SliceTerms t = slice_terms(i, z);
+    return !((axis_term(i, 0, x, t) + axis_term(i, 1, y, t)) + t.ez > t.r2);
 }
 
 bool LightClusters::build(std::span<const Light> lights, const ClusterView& view) {
@@ -144,19 +159,39 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
     // so the sphere tests run once), and the count per cluster ---
     std::fill(cursor_.begin(), cursor_.end(), 0u);
     std::size_t total = 0;
+    auto touch = [&](std::size_t i, int x, int y, int z) {
+        const std::uint32_t k = std::uint32_t((z * kTilesY + y) * kTilesX + x);
+        if (total == touched_.size()) touched_.resize(std::max<std::size_t>(1024, 2 * total));  // grows only
+        touched_[total++] = {std::uint32_t(i), k};
+        ++cursor_[k];
+    };
     for (std::size_t i = 0; i < n; ++i) {
         Box& b = boxes_[i];
         b = box_of(lights[i], view);
         if (b.x0 > b.x1 || b.y0 > b.y1 || b.z0 > b.z1) continue;
-        for (int z = b.z0; z <= b.z1; ++z)
-            for (int y = b.y0; y <= b.y1; ++y)
-                for (int x = b.x0; x <= b.x1; ++x)
-                    if (touches(i, x, y, z)) {
-                        const std::uint32_t k = std::uint32_t((z * kTilesY + y) * kTilesX + x);
-                        if (total == touched_.size()) touched_.resize(std::max<std::size_t>(1024, 2 * total));  // grows only
-                        touched_[total++] = {std::uint32_t(i), k};
-                        ++cursor_[k];
-                    }
+        if (!(spheres_[i].w > 0.0f)) {  // unlimited: every cluster of its box
+            for (int z = b.z0; z <= b.z1; ++z)
+                for (int y = b.y0; y <= b.y1; ++y)
+                    for (int x = b.x0; x <= b.x1; ++x) touch(i, x, y, z);
+        } else {
+            // touches(i, x, y, z), separated: within a slice the squared
+            // distance to the cluster's box is a sum of one term per axis
+            // and each side-plane test depends on one axis only, so each is
+            // computed once per slice and column (or row), not per cluster.
+            // The same expressions in the same order: the same clusters,
+            // bit for bit (tests/cpu/test_light_culling.cpp).
+            for (int z = b.z0; z <= b.z1; ++z) {
+                const SliceTerms t = slice_terms(i, z);
+                for (int x = b.x0; x <= b.x1; ++x) axis_x_[std::size_t(x)] = axis_term(i, 0, x, t);
+                for (int y = b.y0; y <= b.y1; ++y) axis_y_[std::size_t(y)] = axis_term(i, 1, y, t);
+                for (int y = b.y0; y <= b.y1; ++y) {
+                    const float ey = axis_y_[std::size_t(y)];
+                    if (ey > t.r2) continue;  // out for every x: the terms are >= 0
+                    for (int x = b.x0; x <= b.x1; ++x)
+                        if (!((axis_x_[std::size_t(x)] + ey) + t.ez > t.r2)) touch(i, x, y, z);
+                }
+            }
+        }
         if (total > max_indices_) {
             index_count_ = 0;
             return false;

@@ -74,14 +74,28 @@ public:
     float depth_scale() const { return depth_scale_; }                 // kSlices / log(far / near)
     float near_plane() const { return near_; }
 
-private:
+    // Whether light i of the last build() (its sphere in view space) can
+    // touch the cluster (x, y, z): the sphere against the cluster's
+    // view-space bounding box and its four side planes through the eye.
+    // build() evaluates the same test separated by axis, and puts light i in
+    // exactly the clusters of its box for which this holds; exposed so the
+    // tests can check that, cluster by cluster.
+    bool touches(std::size_t i, int x, int y, int z) const;
+    // The clusters light i of the last build() may reach: its sphere's
+    // projected bounds in tiles and slices. Every list holding light i lies
+    // in it.
     struct Box {
         int x0, x1, y0, y1, z0, z1;  // inclusive; x0 > x1: in no cluster
     };
+    const Box& box(std::size_t i) const { return boxes_[i]; }
+
+private:
     Box box_of(const Light& light, const ClusterView& view) const;
-    // Whether light i's sphere (view space) can touch the cluster (x, y, z):
-    // the sphere against the cluster's view-space bounding box.
-    bool touches(std::size_t i, int x, int y, int z) const;
+    struct SliceTerms {
+        float d0, d1, slack, ez, r2;
+    };
+    SliceTerms slice_terms(std::size_t i, int z) const;
+    float axis_term(std::size_t i, int axis, int k, const SliceTerms& t) const;  // axis 0: x, 1: y
     float slice_of(float depth) const;  // fractional, unclamped
 
     int max_lights_;
@@ -91,6 +105,7 @@ private:
     std::vector<float> slice_depth_;      // kSlices + 1 slice boundaries (view depth)
     glm::vec2 ndc_to_view_{1.0f};         // view x = ndc x * depth * this.x (y likewise)
     std::vector<glm::vec2> plane_x_, plane_y_;  // per tile edge: the side plane's unit normal, (x or y, z)
+    std::vector<float> axis_x_, axis_y_;  // build(): one slice's x (y) terms per column (row)
     std::vector<std::uint32_t> lists_;    // 2 * kClusters
     std::vector<std::uint32_t> cursor_;   // kClusters, the fill position
     struct Touch {

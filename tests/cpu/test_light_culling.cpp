@@ -147,6 +147,46 @@ TEST(LightClusters, EveryLightThatReachesAPointIsInItsCluster) {
     EXPECT_LT(c.index_count(), std::size_t(lights.size()) * LightClusters::kClusters / 20);
 }
 
+// build() runs the sphere-against-cluster test separated by axis (terms
+// per slice and column or row); it must pick exactly the clusters the
+// per-cluster test picks, every cluster of every light's box, and none
+// outside the box. Lights near, far, at the screen's edges and around the
+// eye, in two views.
+TEST(LightClusters, SeparatedBuildPicksExactlyTheClustersThePerClusterTestPicks) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (auto [w, h] : {std::pair{640, 360}, std::pair{333, 517}}) {
+        TestView t = make_view(w, h);
+        std::vector<Light> lights(120);
+        for (Light& l : lights) {
+            l.position = {12 * u(rng), 2.0f + 2.0f * u(rng), 12 * u(rng)};
+            l.range = 1.25f + u(rng);
+        }
+        lights[3].position = t.camera.eye;  // around the eye
+        lights[4].type = LightType::Directional;
+        lights[5].range = 0.0f;  // unlimited point light
+        LightClusters c(1024, 1 << 23);
+        ASSERT_TRUE(c.build(lights, t.view));
+        std::size_t entries = 0, in_box = 0;
+        for (std::uint32_t i = 0; i < lights.size(); ++i) {
+            const LightClusters::Box& b = c.box(i);
+            for (int z = 0; z < LightClusters::kSlices; ++z)
+                for (int y = 0; y < LightClusters::kTilesY; ++y)
+                    for (int x = 0; x < LightClusters::kTilesX; ++x) {
+                        const int k = LightClusters::cluster_index({x, y, z});
+                        const bool inside = x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1 && z >= b.z0 && z <= b.z1;
+                        const bool expected = inside && c.touches(i, x, y, z);
+                        in_box += inside;
+                        entries += expected;
+                        ASSERT_EQ(in_list(c, k, i), expected)
+                            << "light " << i << " cluster " << x << "," << y << "," << z << " (" << w << "x" << h << ")";
+                    }
+        }
+        EXPECT_EQ(entries, c.index_count());
+        EXPECT_LT(entries, in_box) << "the sphere test must cull within the boxes";
+    }
+}
+
 TEST(LightClusters, ListsAscendUnlimitedEverywhereDisabledNowhere) {
     TestView t = make_view(320, 180);
     std::vector<Light> lights(6);
