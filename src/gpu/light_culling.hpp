@@ -38,6 +38,8 @@ struct ClusterView {
     glm::mat4 projection{1.0f};  // view -> clip (perspective)
     float near_plane = 0.1f, far_plane = 100.0f;
     int width = 1, height = 1;   // viewport, pixels
+
+    bool operator==(const ClusterView&) const = default;
 };
 
 class LightClusters {

@@ -546,10 +546,7 @@ bool Renderer::upload_clusters(const Scene& scene, int point_count, const glm::m
     // point light (position, range: what the lists depend on; the packed
     // lights are the enabled ones, so switching one changes the count)
     // changed: a still scene builds and uploads them once.
-    const bool same = clusters_valid_ && cv.view == clusters_view_.view && cv.projection == clusters_view_.projection &&
-                      cv.near_plane == clusters_view_.near_plane && cv.far_plane == clusters_view_.far_plane &&
-                      cv.width == clusters_view_.width && cv.height == clusters_view_.height &&
-                      point_count == clusters_points_ &&
+    const bool same = clusters_valid_ && cv == clusters_view_ && point_count == clusters_points_ &&
                       std::equal(point_lights_.begin(), point_lights_.begin() + point_count, clustered_lights_.begin(),
                                  [](const Light& a, const Light& b) {
                                      return a.position == b.position && a.range == b.range;

@@ -141,8 +141,9 @@ TEST_F(GlManyLights, OffsetViewportFindsItsClusters) {
 
 // The cluster lists are rebuilt only when the view or a point light moves:
 // a light moved, switched off or given another range between two draws of
-// the same view is seen in the second.
-TEST_F(GlManyLights, ListsFollowALightThatMoves) {
+// the same view is seen in the second, and so are a camera moved and a
+// viewport resized.
+TEST_F(GlManyLights, ListsFollowALightOrTheViewThatMoves) {
     renderer().set_light_culling(LightCulling::On);
     Scene scene = many_lights_scene(64);
     const ViewSettings view = ViewSettings::from_scene(scene);
@@ -153,5 +154,8 @@ TEST_F(GlManyLights, ListsFollowALightThatMoves) {
     expect_matches_reference(render_both(scene, view, 160, 90), "range");
     scene.lights[12].enabled = false;
     expect_matches_reference(render_both(scene, view, 160, 90), "off");
+    scene.camera.eye.x += 2.0f;
+    expect_matches_reference(render_both(scene, view, 160, 90), "camera moved");
+    expect_matches_reference(render_both(scene, view, 200, 90), "viewport widened");
     EXPECT_TRUE(renderer().last_draw_culled());
 }
