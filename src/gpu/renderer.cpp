@@ -231,8 +231,7 @@ glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
         const glm::mat4 world = scene.objects[i].transform.world();
         for (const auto& [a, b] : objects_[i].bounds)
             for (int c = 0; c < 8; ++c) {
-                glm::vec3 corner(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z);
-                glm::vec3 w = glm::vec3(world * glm::vec4(corner, 1.0f));
+                glm::vec3 w = glm::vec3(world * glm::vec4(box_corner(a, b, c), 1.0f));
                 lo = glm::min(lo, w);
                 hi = glm::max(hi, w);
             }

@@ -47,8 +47,7 @@ void sort_opaque_front_to_back(const Scene& scene,
         const auto& [lo, hi] = bounds[it->object][it->part];
         float farthest = 0.0f;
         for (int c = 0; c < 8; ++c) {
-            const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
-            const glm::vec3 w = glm::vec3(world * glm::vec4(corner, 1.0f));
+            const glm::vec3 w = glm::vec3(world * glm::vec4(box_corner(lo, hi, c), 1.0f));
             farthest = std::max(farthest, glm::length(w - scene.camera.eye));
         }
         it->distance = farthest;

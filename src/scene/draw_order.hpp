@@ -25,6 +25,12 @@ struct DrawItem {
 // Object-space centre of a mesh's bounding box.
 glm::vec3 bounding_box_centre(const Mesh& mesh);
 
+// Corner c (0 to 7: bit 0 picks x, bit 1 y, bit 2 z from hi, else lo) of
+// the box [lo, hi].
+inline glm::vec3 box_corner(const glm::vec3& lo, const glm::vec3& hi, int c) {
+    return {c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z};
+}
+
 // `centres[o][p]`: object o's part p bounding-box centre (object space);
 // `opacity[o][p]` its material's opacity.
 // Fills `out` (reusing its capacity: no allocation per frame once warm).
