@@ -116,16 +116,20 @@ void UiLayer::draw() {
         ++stats_.direct;
         return;
     }
-    if (!layer_valid_) {
-        layer_.begin(fb_width_, fb_height_);
-        ImGui_ImplOpenGL3_RenderDrawData(data_);
-        layer_.end();
-        layer_valid_ = true;
+    if (refresh_layer())
         ++stats_.redrawn;
-    } else {
+    else
         ++stats_.reused;
-    }
     layer_.composite(rects_);
+}
+
+bool UiLayer::refresh_layer() {
+    if (layer_valid_) return false;
+    layer_.begin(fb_width_, fb_height_);
+    ImGui_ImplOpenGL3_RenderDrawData(data_);
+    layer_.end();
+    layer_valid_ = true;
+    return true;
 }
 
 void UiLayer::draw_outside(const PixelRect& kept) {
@@ -136,12 +140,7 @@ void UiLayer::draw_outside(const PixelRect& kept) {
             outside_.push_back(r);
     ++stats_.kept;
     if (outside_.empty()) return;
-    if (!layer_valid_) {
-        layer_.begin(fb_width_, fb_height_);
-        ImGui_ImplOpenGL3_RenderDrawData(data_);
-        layer_.end();
-        layer_valid_ = true;
-    }
+    refresh_layer();
     layer_.composite(outside_);
 }
 

@@ -54,6 +54,9 @@ private:
     // Serialises `data` into current_ and finds its rectangles; false if it
     // cannot be reused (a draw callback).
     bool record(const ImDrawData* data, int fb_width, int fb_height);
+    // Draws the frame's UI into the layer unless it holds it already;
+    // whether it drew.
+    bool refresh_layer();
 
     LayerCache layer_;
     std::vector<std::uint8_t> last_, current_;  // the draw data, serialised; capacity kept
