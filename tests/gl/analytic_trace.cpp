@@ -11,8 +11,10 @@
 
 namespace lightlab::test {
 
-Image analytic_trace(const Scene& scene, int W, int H, int normal_passes) {
+AnalyticTrace analytic_trace(const Scene& scene, int W, int H) {
     Image img(W, H, 3);
+    std::vector<int> hit_object(std::size_t(W) * H, -1);
+    std::vector<std::uint8_t> facing(std::size_t(W) * H, 0);
     const Camera& cam = scene.camera;
     glm::vec3 f = glm::normalize(cam.target - cam.eye);
     glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
@@ -29,7 +31,8 @@ Image analytic_trace(const Scene& scene, int W, int H, int normal_passes) {
             glm::vec3 dir = glm::normalize(f + nx * r + ny * u);
             float best = std::numeric_limits<float>::infinity();
             glm::vec3 color = scene.background;
-            for (const Object& o : scene.objects) {
+            for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+                const Object& o = scene.objects[oi];
                 glm::mat4 world = o.transform.world(), inv = glm::inverse(world);
                 glm::vec3 ro = glm::vec3(inv * glm::vec4(cam.eye, 1)), rd = glm::vec3(inv * glm::vec4(dir, 0));
                 float hit = -1;
@@ -53,14 +56,28 @@ Image analytic_trace(const Scene& scene, int W, int H, int normal_passes) {
                 if (hit <= 0 || hit >= best) continue;  // t is the same along dir in both spaces
                 best = hit;
                 glm::vec3 p_world = cam.eye + dir * hit;
-                glm::vec3 n = n_obj;
-                for (int k = 0; k < normal_passes; ++k) n = glm::vec3(normal_matrix(world) * glm::vec4(n, 0));
-                color = shade(in, o.material.lighting, p_world, glm::normalize(n), cam.eye);
+                glm::vec3 n = glm::normalize(glm::vec3(normal_matrix(world) * glm::vec4(n_obj, 0)));
+                color = shade(in, o.material.lighting, p_world, n, cam.eye);
+                hit_object[std::size_t(y) * W + x] = int(oi);
+                facing[std::size_t(y) * W + x] = std::abs(glm::dot(n, -dir)) > 0.2f;
             }
             for (int c = 0; c < 3; ++c)
                 img.at(x, y)[c] = std::uint8_t(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255));
         }
-    return img;
+
+    std::vector<std::uint8_t> mask(std::size_t(W) * H, 0);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const int id = hit_object[std::size_t(y) * W + x];
+            bool counts = id >= 0 && facing[std::size_t(y) * W + x];
+            for (int dy = -2; counts && dy <= 2; ++dy)
+                for (int dx = -2; counts && dx <= 2; ++dx) {
+                    const int sx = x + dx, sy = y + dy;
+                    counts = sx >= 0 && sy >= 0 && sx < W && sy < H && hit_object[std::size_t(sy) * W + sx] == id;
+                }
+            mask[std::size_t(y) * W + x] = counts;
+        }
+    return {std::move(img), std::move(mask)};
 }
 
 }  // namespace lightlab::test

@@ -1,99 +1,147 @@
-// The independent ray tracer's images (../shared/reference): LightLab must
-// agree over each mask to a mean absolute difference (largest of R, G, B)
-// below 1 level and a 99th percentile of at most 4 levels (the README there).
+// The reference scenes (tests/data/reference-scenes/): LightLab's render
+// must agree with an exact trace of each scene over the pixels that count
+// (away from silhouettes, not grazing) to a mean absolute difference
+// (largest of R, G, B) below 1 level and a 99th percentile of at most 4
+// levels. Why that much: the spheres are tessellated (192 x 96), so the
+// normals interpolated across a facet differ from the true ones by a
+// fraction of a degree; the highlight's steep falloff turns that into a
+// level or two at a few pixels, never more (docs/testing.md).
 //
-// Each scene is also traced by our own analytic tracer (analytic_trace.hpp),
-// which our render must meet to the same tolerance. One shared image,
-// blinn-ellipsoid-directional.png, does not show the right ellipsoid: its
-// normals have the inverse transpose of the scale applied twice (n ~ p/S^2
-// instead of p/S; docs/testing.md has the numbers). For it we check that
-// diagnosis instead, so the test fails the day the image is fixed.
+// Two independent references:
+// - our own analytic tracer (analytic_trace.hpp), always: it is in the
+//   repository, so a plain clone checks itself;
+// - the independent ray tracer's images in ../shared/reference (CI has the
+//   folder beside the checkout; LIGHTLAB_REFERENCE_DIR overrides), the
+//   same tolerance over their own masks. Without that folder those cases
+//   are not run, and one skipped test says so.
 #include "analytic_trace.hpp"
 #include "gl_test_support.hpp"
 
 #include "scene/scene_file.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 using namespace lightlab;
 using namespace lightlab::test;
 
 namespace {
 
-std::string reference_dir() {
+constexpr int kWidth = 320, kHeight = 240;  // the shared images' size
+
+std::string repo_scene(const std::string& name) {
+    return std::string(LIGHTLAB_TEST_DATA) + "/reference-scenes/" + name + ".json";
+}
+
+std::string shared_dir() {
     if (const char* env = std::getenv("LIGHTLAB_REFERENCE_DIR"); env && *env) return env;
     return LIGHTLAB_REFERENCE_DIR;
 }
 
-bool has_known_defect(const std::string& name) { return name == "blinn-ellipsoid-directional"; }
+bool have_shared() { return std::filesystem::is_directory(shared_dir()); }
 
-struct Check {
-    double mean;
-    int p99;
-};
-
-Check check(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
-    DiffStats d = diff_images(a, b, mask);
-    return {d.mean, d.p99};
+// The shared folder's scenes (every NAME.json with its NAME.png), sorted.
+std::vector<std::string> shared_scenes() {
+    std::vector<std::string> names;
+    std::error_code ec;
+    if (!have_shared()) return names;
+    for (const auto& e : std::filesystem::directory_iterator(shared_dir(), ec))
+        if (e.path().extension() == ".json" && std::filesystem::exists(e.path().parent_path() / (e.path().stem().string() + ".png")))
+            names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
-class ReferenceScene : public GlTest, public ::testing::WithParamInterface<const char*> {};
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+struct CaseName {
+    std::string operator()(const ::testing::TestParamInfo<std::string>& i) const {
+        std::string n = i.param;
+        for (char& c : n)
+            if (c == '-') c = '_';
+        return n;
+    }
+};
+
+class ReferenceScene : public GlTest, public ::testing::WithParamInterface<std::string> {
+protected:
+    Image render(const Scene& scene) {
+        renderer().sync(scene);
+        return render_view(renderer(), scene, ViewSettings::from_scene(scene), kWidth, kHeight, 0);
+    }
+};
+
+class RayTracedImage : public ReferenceScene {};
 
 }  // namespace
 
-TEST_P(ReferenceScene, MatchesTheRayTracer) {
-    std::string base = reference_dir() + "/" + GetParam();
-    ASSERT_TRUE(std::filesystem::exists(base + ".json"))
-        << base << ".json not found: the reference folder lies beside the checkout (../shared/reference), "
-        << "or set LIGHTLAB_REFERENCE_DIR";
-    Scene scene = load_scene_file(base + ".json").scene;
-    Image expected = load_image(base + ".png");
-    Image mask_image = load_image(base + ".mask.png");
-    ASSERT_EQ(expected.width, 320);
-    ASSERT_EQ(expected.height, 240);
-    std::vector<std::uint8_t> mask(std::size_t(320) * 240);
-    for (int y = 0; y < 240; ++y)
-        for (int x = 0; x < 320; ++x) mask[std::size_t(y) * 320 + x] = mask_image.at(x, y)[0] > 127;
-
-    renderer().sync(scene);
-    Image actual = render_view(renderer(), scene, ViewSettings::from_scene(scene), 320, 240, 0);
-    DiffStats d = diff_images(actual, expected, mask);
-    RecordProperty("mean", std::to_string(d.mean));
-    RecordProperty("p99", d.p99);
-    std::printf("%s: %d pixels, mean %.3f, p99 %d, max %d\n", GetParam(), d.compared, d.mean, d.p99, d.max);
+TEST_P(ReferenceScene, MatchesTheAnalyticTrace) {
+    Scene scene = load_scene_file(repo_scene(GetParam())).scene;
+    Image actual = render(scene);
+    AnalyticTrace expected = analytic_trace(scene, kWidth, kHeight);
+    DiffStats d = diff_images(actual, expected.image, expected.mask);
+    std::printf("%s vs analytic trace: %d pixels, mean %.3f, p99 %d, max %d\n", GetParam().c_str(), d.compared,
+                d.mean, d.p99, d.max);
     EXPECT_GT(d.compared, 5000);
+    EXPECT_LT(d.mean, 1.0);
+    EXPECT_LE(d.p99, 4);
+    if (HasFailure()) write_failure_images("analytic-" + GetParam(), actual, expected.image, expected.mask);
+}
 
-    Image analytic = analytic_trace(scene, 320, 240);
-    Check ours_vs_analytic = check(actual, analytic, mask);
-    EXPECT_LT(ours_vs_analytic.mean, 1.0) << "against our analytic trace";
-    EXPECT_LE(ours_vs_analytic.p99, 4) << "against our analytic trace";
+INSTANTIATE_TEST_SUITE_P(InRepository, ReferenceScene,
+                         ::testing::Values(std::string("phong-sphere-point"), std::string("phong-plane-two-lights"),
+                                           std::string("blinn-ellipsoid-directional")),
+                         CaseName());
 
-    if (!has_known_defect(GetParam())) {
-        EXPECT_LT(d.mean, 1.0);
-        EXPECT_LE(d.p99, 4);
-    } else {
-        Check reference_vs_right = check(expected, analytic, mask);
-        Check reference_vs_doubled = check(expected, analytic_trace(scene, 320, 240, /*normal_passes=*/2), mask);
-        std::printf("%s: reference vs right normals: mean %.3f; vs doubled inverse transpose: mean %.3f, p99 %d\n",
-                    GetParam(), reference_vs_right.mean, reference_vs_doubled.mean, reference_vs_doubled.p99);
-        EXPECT_GT(reference_vs_right.mean, 3.0) << "the reference now agrees with the right ellipsoid: "
-                                                   "drop it from has_known_defect()";
-        EXPECT_LT(reference_vs_doubled.mean, 1.0) << "the reference's defect is no longer the one diagnosed";
-        EXPECT_LE(reference_vs_doubled.p99, 4);
-    }
-    if (HasFailure()) {
-        write_failure_images(std::string("reference-") + GetParam(), actual, expected, mask);
-        write_failure_images(std::string("analytic-") + GetParam(), actual, analytic, mask);
+// Once, whether the independent images were checked at all; and where they
+// are, that the repository's copies of their scenes are the same files.
+TEST(RayTracedReference, FolderIsPresent) {
+    if (!have_shared())
+        GTEST_SKIP() << "the independent ray tracer's images were not checked: " << shared_dir()
+                     << " does not exist (a plain clone has no ../shared; CI has it, or set LIGHTLAB_REFERENCE_DIR). "
+                     << "The scenes were checked against the in-repository analytic trace.";
+    std::vector<std::string> names = shared_scenes();
+    EXPECT_GE(names.size(), 3u);
+    for (const std::string& n : names) {
+        if (!std::filesystem::exists(repo_scene(n))) continue;  // a scene added there: the shared cases check it
+        EXPECT_EQ(read_text(repo_scene(n)), read_text(shared_dir() + "/" + n + ".json"))
+            << "tests/data/reference-scenes/" << n << ".json differs from the shared scene: copy it again";
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(RayTraced, ReferenceScene,
-                         ::testing::Values("phong-sphere-point", "phong-plane-two-lights",
-                                           "blinn-ellipsoid-directional"),
-                         [](const ::testing::TestParamInfo<const char*>& i) {
-                             std::string n = i.param;
-                             for (char& c : n)
-                                 if (c == '-') c = '_';
-                             return n;
-                         });
+TEST_P(RayTracedImage, MatchesTheRayTracer) {
+    std::string base = shared_dir() + "/" + GetParam();
+    Scene scene = load_scene_file(base + ".json").scene;
+    Image expected = load_image(base + ".png");
+    Image mask_image = load_image(base + ".mask.png");
+    ASSERT_EQ(expected.width, kWidth);
+    ASSERT_EQ(expected.height, kHeight);
+    ASSERT_EQ(mask_image.width, kWidth);
+    ASSERT_EQ(mask_image.height, kHeight);
+    std::vector<std::uint8_t> mask(std::size_t(kWidth) * kHeight);
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) mask[std::size_t(y) * kWidth + x] = mask_image.at(x, y)[0] > 127;
+
+    Image actual = render(scene);
+    DiffStats d = diff_images(actual, expected, mask);
+    RecordProperty("mean", std::to_string(d.mean));
+    RecordProperty("p99", d.p99);
+    std::printf("%s vs ray tracer: %d pixels, mean %.3f, p99 %d, max %d\n", GetParam().c_str(), d.compared, d.mean,
+                d.p99, d.max);
+    EXPECT_GT(d.compared, 5000);
+    EXPECT_LT(d.mean, 1.0);
+    EXPECT_LE(d.p99, 4);
+    if (HasFailure()) write_failure_images("reference-" + GetParam(), actual, expected, mask);
+}
+
+// Empty on a plain clone (RayTracedReference.FolderIsPresent says so).
+INSTANTIATE_TEST_SUITE_P(Shared, RayTracedImage, ::testing::ValuesIn(shared_scenes()), CaseName());
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RayTracedImage);
