@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Installs the Debian packages of scripts/packages.txt that are missing.
+# Installs the Debian packages of scripts/packages.txt that are missing, or
+# the ones named on the command line (`make corpus-check`'s test models).
 # Called by `make run` and `make test`; a no-op (and silent) when all are there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-mapfile -t wanted < <(grep -v '^\s*#' "$here/packages.txt" | sed 's/\s*#.*//' | grep -v '^\s*$')
+if (($# > 0)); then
+  wanted=("$@")
+else
+  mapfile -t wanted < <(grep -v '^\s*#' "$here/packages.txt" | sed 's/\s*#.*//' | grep -v '^\s*$')
+fi
 missing=()
 for pkg in "${wanted[@]}"; do
   # dpkg-query prints "install ok installed" only for a fully installed package.

@@ -26,8 +26,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <map>
 #include <new>
+#include <optional>
+#include <string_view>
 #include <system_error>
 
 namespace lightlab {
@@ -130,41 +134,150 @@ void check_file(const std::string& path) {
     if (!probe) throw GeometryError(path + ": cannot open: permission denied or unreadable");
 }
 
+// --- Header counts against the file's size ------------------------------
 // Formats whose header declares counts: refuse a header that asks for more
 // than the limits, or for more elements than the file could hold, before
-// assimp reserves memory for them (a 200-byte PLY may claim 2e9 vertices).
+// assimp reserves memory for them (a 200-byte PLY may claim 2e9 vertices,
+// an OFF file 2e9 faces; a binary STL's 32-bit count times 50 wraps around
+// in assimp's own size check, so 85,899,346 triangles pass it in 90 bytes).
+
+void check_count(const std::string& path, unsigned long long n, const std::string& what, std::size_t limit) {
+    if (n > limit)
+        throw GeometryError(path + ": declares " + std::to_string(n) + " " + what + ", more than the limit of " +
+                            std::to_string(limit));
+}
+
+void check_fits(const std::string& path, unsigned long long total, unsigned long long bytes_each,
+                std::uintmax_t bytes) {
+    if (total * bytes_each > bytes)
+        throw GeometryError(path + ": declares " + std::to_string(total) + " elements but holds only " +
+                            std::to_string(bytes) + " bytes (truncated?)");
+}
+
+// A decimal count of at most 19 digits, or nullopt.
+std::optional<unsigned long long> parse_count(std::string_view text) {
+    if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string_view::npos)
+        return std::nullopt;
+    return std::stoull(std::string(text));
+}
+
+// `has_end_header`: whether the whole file holds "end_header" (the header
+// may be longer than `head`).
+void check_ply_counts(const std::string& path, std::string_view head, std::uintmax_t bytes,
+                      const std::function<bool()>& has_end_header) {
+    std::size_t end = head.find("end_header");
+    if (end == std::string_view::npos) {
+        // assimp 5.2 reads a PLY header without one forever (an endless loop
+        // at the end of the file; tests/data/broken/ply_assimp_hang.ply).
+        if (!has_end_header()) throw GeometryError(path + ": PLY header without end_header (truncated or not PLY)");
+        return;  // a header longer than `head`: assimp checks it
+    }
+    const bool ascii = head.find("format ascii") < end;
+    std::size_t pos = 0;
+    unsigned long long total = 0;
+    while ((pos = head.find("element ", pos)) != std::string_view::npos && pos < end) {
+        std::size_t eol = std::min(head.find_first_of("\r\n", pos), head.size());
+        std::string_view line = head.substr(pos, eol - pos);
+        pos = eol;
+        std::size_t sp = line.find_last_of(' ');
+        if (sp == std::string_view::npos || sp < 8) continue;
+        std::string name(line.substr(8, sp - 8));
+        auto n = parse_count(line.substr(sp + 1));
+        if (!n) continue;
+        check_count(path, *n, name + " elements", name == "face" ? kMaxModelTriangles : kMaxModelVertices);
+        total += *n;
+    }
+    check_fits(path, total, ascii ? 2 : 1, bytes);  // at least "0\n" (ASCII) or one byte (binary) each
+}
+
+// OFF: "[ST][C][N][4][n]OFF", then (on that line or after # comments) the
+// vertex, face and edge counts.
+void check_off_counts(const std::string& path, std::string_view head, std::uintmax_t bytes) {
+    std::size_t at = head.find_first_not_of(" \t\r\n");
+    if (at == std::string_view::npos) return;
+    std::size_t token_end = std::min(head.find_first_of(" \t\r\n", at), head.size());
+    std::string_view token = head.substr(at, token_end - at);
+    if (token.size() < 3 || token.substr(token.size() - 3) != "OFF") return;
+    at = token_end;
+    std::vector<unsigned long long> counts;
+    while (counts.size() < 2 && at < head.size()) {
+        at = head.find_first_not_of(" \t\r\n", at);
+        if (at == std::string_view::npos) return;
+        if (head[at] == '#') {  // a comment line
+            at = head.find_first_of("\r\n", at);
+            continue;
+        }
+        std::size_t e = std::min(head.find_first_of(" \t\r\n", at), head.size());
+        auto n = parse_count(head.substr(at, e - at));
+        if (!n) return;  // not counts: assimp reports it
+        counts.push_back(*n);
+        at = e;
+    }
+    if (counts.size() < 2) return;
+    check_count(path, counts[0], "vertices", kMaxModelVertices);
+    check_count(path, counts[1], "faces", kMaxModelTriangles);
+    // A vertex is at least "0 0 0\n", a face at least "3 0 1 2\n".
+    if (counts[0] * 6 + counts[1] * 8 > bytes)
+        throw GeometryError(path + ": declares " + std::to_string(counts[0]) + " vertices and " +
+                            std::to_string(counts[1]) + " faces but holds only " + std::to_string(bytes) +
+                            " bytes (truncated?)");
+}
+
+// Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes each.
+// assimp reads a file as ASCII when it starts with "solid" and its first
+// 500 bytes are 7-bit; the same rule here.
+void check_stl_counts(const std::string& path, std::string_view head, std::uintmax_t bytes) {
+    std::size_t at = head.find_first_not_of(" \t\r\n");
+    if (at != std::string_view::npos && head.substr(at, 5) == "solid") {
+        bool ascii = true;
+        if (bytes >= 500)
+            for (std::size_t i = at; i < std::min<std::size_t>(head.size(), at + 500); ++i)
+                if (static_cast<unsigned char>(head[i]) > 127) ascii = false;
+        if (ascii) return;
+    }
+    if (head.size() < 84) return;  // assimp: too small for the header
+    std::uint32_t n = 0;
+    std::memcpy(&n, head.data() + 80, sizeof n);  // little-endian, as x86 and ARM
+    check_count(path, n, "triangles", kMaxModelTriangles);
+    if (84 + 50ull * n > bytes)
+        throw GeometryError(path + ": declares " + std::to_string(n) + " triangles (" +
+                            std::to_string(84 + 50ull * n) + " bytes) but holds only " + std::to_string(bytes) +
+                            " bytes (truncated?)");
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+// `head`: the file's first bytes (4 KiB are enough for the headers above);
+// `has_end_header`: whether the whole file holds a PLY "end_header".
+void check_declared_counts(const std::string& path, std::string_view head, std::uintmax_t bytes,
+                           const std::function<bool()>& has_end_header) {
+    const std::string ext = lower_extension(path);
+    if (head.rfind("ply", 0) == 0) check_ply_counts(path, head, bytes, has_end_header);
+    else if (ext == ".stl") check_stl_counts(path, head, bytes);
+    else check_off_counts(path, head, bytes);  // by its magic, as assimp finds it (any extension)
+}
+
 void check_declared_counts(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::string head(4096, '\0');
     in.read(head.data(), std::streamsize(head.size()));
     head.resize(std::size_t(in.gcount()));
-    if (head.rfind("ply", 0) != 0) return;
     std::error_code ec;
-    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-    std::size_t end = head.find("end_header");
-    if (end == std::string::npos) return;  // assimp reports the broken header
-    const bool ascii = head.find("format ascii") < end;
-    std::size_t pos = 0;
-    unsigned long long total = 0;
-    while ((pos = head.find("element ", pos)) != std::string::npos && pos < end) {
-        std::size_t eol = head.find_first_of("\r\n", pos);
-        std::string line = head.substr(pos, eol - pos);
-        pos = eol;
-        std::size_t sp = line.find_last_of(' ');
-        if (sp == std::string::npos) continue;
-        std::string name = line.substr(8, sp - 8), count = line.substr(sp + 1);
-        if (count.empty() || count.size() > 19 || count.find_first_not_of("0123456789") != std::string::npos) continue;
-        unsigned long long n = std::stoull(count);
-        const std::size_t limit = name == "face" ? kMaxModelTriangles : kMaxModelVertices;
-        if (n > limit)
-            throw GeometryError(path + ": declares " + count + " " + name + " elements, more than the limit of " +
-                                std::to_string(limit));
-        total += n;
-    }
-    // Each element takes at least one byte (binary) or two ("0\n", ASCII).
-    if (total * (ascii ? 2 : 1) > bytes)
-        throw GeometryError(path + ": declares " + std::to_string(total) + " elements but holds only " +
-                            std::to_string(bytes) + " bytes (truncated?)");
+    check_declared_counts(path, head, std::filesystem::file_size(path, ec), [&] {
+        std::ifstream all(path, std::ios::binary);
+        std::string window;
+        char chunk[65536];
+        while (all.read(chunk, sizeof chunk), all.gcount() > 0) {  // the last 9 bytes carry over a chunk's edge
+            window.append(chunk, std::size_t(all.gcount()));
+            if (window.find("end_header") != std::string::npos) return true;
+            window.erase(0, window.size() > 9 ? window.size() - 9 : 0);
+        }
+        return false;
+    });
 }
 
 // What assimp gives us, copied into our types: the part of loading that
@@ -175,21 +288,27 @@ struct Imported {
     std::size_t points_or_lines = 0;
 };
 
-Imported import_with_assimp(const std::string& path, const ModelOptions& options) {
+// `memory`: the file's bytes (then `path` only names it, and its extension
+// tells assimp the format); null: assimp reads the file at `path`.
+Imported import_with_assimp(const std::string& path, const ModelOptions& options,
+                            std::span<const std::uint8_t> memory = {}) {
     ModelStats stats;
     // --- Import: triangulated (quads, n-gons), node transforms applied ---
     Assimp::Importer importer;
     importer.SetProgressHandler(new ProgressForwarder(options.progress, path, options.cancel));  // the importer owns it
     // Degenerates are dropped by our own relative test (mesh_repair), which
     // also catches near-collinear triangles; assimp only marks them.
-    const aiScene* ai = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    const unsigned steps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                           aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+    const std::string hint = lower_extension(path).substr(std::min<std::size_t>(1, lower_extension(path).size()));
+    const aiScene* ai = memory.empty() ? importer.ReadFile(path, steps)
+                                       : importer.ReadFileFromMemory(memory.data(), memory.size(), steps, hint.c_str());
     // (No aiProcess_FindInvalidData: it drops a whole mesh for one NaN
     // vertex; we drop only the triangles that use it, with a message.)
     throw_if_cancelled(path, options);  // assimp stopped early (ProgressForwarder)
     if (!ai || !ai->mRootNode) {
         std::string why = one_line(importer.GetErrorString());
+        if (why.find("bad_alloc") != std::string::npos) throw std::bad_alloc();  // assimp caught it: say so as ours
         if (why.find("mNumMeshes is 0") != std::string::npos) why = "no meshes found";
         throw GeometryError(path + ": cannot read model (" + why + ")");
     }
@@ -419,6 +538,26 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
     write_all(fd, &tag, 1) && write_all(fd, &n, sizeof n) && write_all(fd, payload.data(), payload.size());
 }
 
+// The importer process's memory ceiling: what it has now (the parent's
+// mappings, inherited: a window's GL driver alone may hold gigabytes of
+// address space) plus kImporterMemoryBytes. A file whose header makes
+// assimp reserve more gets std::bad_alloc at once, instead of the machine
+// paging for a minute. Not under the sanitizers, whose shadow memory is
+// terabytes of address space (LIGHTLAB_LEAK_CHECKED builds).
+bool set_importer_memory_ceiling() {
+#ifdef LIGHTLAB_LEAK_CHECKED
+    return false;
+#else
+    std::ifstream statm("/proc/self/statm");
+    unsigned long long pages = 0;
+    if (!(statm >> pages)) return false;
+    const unsigned long long now = pages * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
+    rlimit limit{};
+    limit.rlim_cur = limit.rlim_max = rlim_t(now + kImporterMemoryBytes);
+    return setrlimit(RLIMIT_AS, &limit) == 0;
+#endif
+}
+
 [[noreturn]] void run_child(int fd, const std::string& path, const ModelOptions& options) {
     // A crash here must end only this process, quietly: no core file, no
     // sanitizer report on the user's terminal.
@@ -426,6 +565,9 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
     setrlimit(RLIMIT_CORE, &no_core);
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
     if (options.crash_importer_for_test) raise(SIGSEGV);
+    std::atomic<unsigned long> spin{0};  // an observable side effect: the loop stays
+    while (options.hang_importer_for_test) spin.fetch_add(1, std::memory_order_relaxed);
+    const bool ceiling = set_importer_memory_ceiling();
     ModelOptions child = options;
     child.cancel = nullptr;  // the parent's flag is not shared with this process: the parent kills us instead
     if (options.progress)
@@ -434,6 +576,10 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
             write_all(fd, &tag, 1) && write_all(fd, &f, sizeof f);
         };
     try {
+        if (options.allocate_in_importer_for_test) {
+            std::vector<std::uint8_t> hog(options.allocate_in_importer_for_test, 1);  // throws past the ceiling
+            if (hog.back() != 1) _exit(3);
+        }
         Imported im = import_with_assimp(path, child);
         Writer w;
         w.pod(std::uint64_t(im.geometry.parts.size()));
@@ -450,11 +596,32 @@ void send(int fd, char tag, const std::vector<std::uint8_t>& payload) {
         w.array(im.had_normals);
         w.pod(std::uint64_t(im.points_or_lines));
         send(fd, 'R', w.bytes);
+    } catch (const std::bad_alloc&) {
+        std::string msg = path + ": needs more memory than " +
+                          (ceiling ? "the importer may use (" + std::to_string(kImporterMemoryBytes >> 30) +
+                                         " GiB: a header claiming more than the file holds?)"
+                                   : std::string("there is"));
+        send(fd, 'E', std::vector<std::uint8_t>(msg.begin(), msg.end()));
     } catch (const std::exception& e) {
         std::string msg = e.what();
         send(fd, 'E', std::vector<std::uint8_t>(msg.begin(), msg.end()));
     }
     _exit(0);  // no atexit handlers, no leak check: the parent owns the results
+}
+
+// A process's CPU time so far (user + system), from /proc/PID/stat; 0 when
+// it cannot be read (the process is gone: the pipe then tells).
+double process_cpu_seconds(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t close = stat.rfind(')');  // after the command name, which may hold spaces
+    if (close == std::string::npos) return 0.0;
+    std::istringstream fields(stat.substr(close + 1));
+    std::string field;
+    unsigned long long ticks = 0;
+    for (int i = 3; i <= 15 && fields >> field; ++i)  // field 3 is the state; 14 utime, 15 stime
+        if (i >= 14) ticks += std::strtoull(field.c_str(), nullptr, 10);
+    return double(ticks) / double(sysconf(_SC_CLK_TCK));
 }
 
 Imported import_isolated(const std::string& path, const ModelOptions& options) {
@@ -476,11 +643,19 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     bool got_result = false, got_error = false, timed_out = false;
     bool cancelled = false;
     std::uint8_t chunk[65536];
-    // Waits in short slices so a cancelled load (ModelOptions::cancel) ends
-    // the child within a tenth of a second; silence is counted across slices.
+    // Waits in slices of a tenth of a second, so a cancelled load
+    // (ModelOptions::cancel) ends the child that soon. The watchdog counts
+    // the child's CPU time since it was last heard from, not the clock: a
+    // busy machine stretches a real import's silences (a 1M-triangle OBJ's
+    // longest, assimp joining vertices, was 2.9 CPU s but 24 s of wall time
+    // with 5 builds running here), while a file that loops assimp burns CPU
+    // at full speed. A child that is silent without working at all is
+    // killed after kImporterWallSilenceFactor times as long by the clock.
     using Clock = std::chrono::steady_clock;
-    const auto silence_limit = std::chrono::seconds(std::max(1, options.importer_timeout_seconds));
+    const int work_limit = std::max(1, options.importer_timeout_seconds);
+    const auto wall_limit = std::chrono::seconds(work_limit * kImporterWallSilenceFactor);
     auto last_heard = Clock::now();
+    double cpu_when_heard = process_cpu_seconds(pid);
     for (;;) {
         if (options.cancel && options.cancel->load()) {
             cancelled = true;
@@ -488,15 +663,17 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
             break;
         }
         pollfd pfd{fds[0], POLLIN, 0};
-        int ready = poll(&pfd, 1, options.cancel ? 100 : int(silence_limit.count() * 1000));
+        int ready = poll(&pfd, 1, 100);
         if (ready == 0) {
-            if (Clock::now() - last_heard < silence_limit) continue;
-            timed_out = true;  // silent for too long: a loop inside the importer
+            const double worked = process_cpu_seconds(pid) - cpu_when_heard;
+            if (worked < work_limit && Clock::now() - last_heard < wall_limit) continue;
+            timed_out = true;  // working without progress for too long: a loop inside the importer
             kill(pid, SIGKILL);
             break;
         }
         if (ready < 0 && errno == EINTR) continue;
         last_heard = Clock::now();
+        cpu_when_heard = process_cpu_seconds(pid);
         ssize_t n = read(fds[0], chunk, sizeof chunk);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) break;
@@ -532,9 +709,8 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
 
     if (cancelled) throw LoadCancelled(path + ": loading cancelled");
     if (timed_out)
-        throw GeometryError(path + ": the model importer stopped responding for " +
-                            std::to_string(std::max(1, options.importer_timeout_seconds)) +
-                            " s (malformed file?)");
+        throw GeometryError(path + ": the model importer made no progress in " + std::to_string(work_limit) +
+                            " s of work (malformed file?)");
     if (got_error) throw GeometryError(std::string(error.begin(), error.end()));
     if (!got_result) {
         if (WIFSIGNALED(status))
@@ -566,18 +742,16 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
 
 }  // namespace
 
-ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
+namespace {
+
+// The documented contract: a GeometryError naming the file, whatever went wrong.
+template <typename Load>
+ObjectGeometry guarded(const std::string& path, ModelStats* stats, Load&& load) {
     ModelStats local;
     ModelStats& s = stats ? *stats : local;
     s = {};
-    // The documented contract: a GeometryError naming the file, whatever went wrong.
     try {
-        throw_if_cancelled(path, options);
-        check_file(path);
-        check_declared_counts(path);
-        Imported imported = options.isolate_importer ? import_isolated(path, options)
-                                                     : import_with_assimp(path, options);
-        return clean_up(path, options, std::move(imported), s);
+        return load(s);
     } catch (const GeometryError&) {
         throw;
     } catch (const std::bad_alloc&) {
@@ -585,6 +759,34 @@ ObjectGeometry load_model(const std::string& path, const ModelOptions& options, 
     } catch (const std::exception& e) {
         throw GeometryError(path + ": cannot read model (" + one_line(e.what()) + ")");
     }
+}
+
+}  // namespace
+
+ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
+    return guarded(path, stats, [&](ModelStats& s) {
+        throw_if_cancelled(path, options);
+        check_file(path);
+        check_declared_counts(path);
+        Imported imported = options.isolate_importer ? import_isolated(path, options)
+                                                     : import_with_assimp(path, options);
+        return clean_up(path, options, std::move(imported), s);
+    });
+}
+
+ObjectGeometry load_model_from_memory(const std::string& name, std::span<const std::uint8_t> bytes,
+                                      const ModelOptions& options, ModelStats* stats) {
+    return guarded(name, stats, [&](ModelStats& s) {
+        throw_if_cancelled(name, options);
+        if (bytes.empty()) throw GeometryError(name + ": empty file");
+        if (bytes.size() > kMaxModelFileBytes)
+            throw GeometryError(name + ": file is " + std::to_string(bytes.size() >> 20) +
+                                " MiB, larger than the limit of " + std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+        const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+        check_declared_counts(name, all.substr(0, 4096), bytes.size(),
+                              [&] { return all.find("end_header") != std::string_view::npos; });
+        return clean_up(name, options, import_with_assimp(name, options, bytes), s);
+    });
 }
 
 }  // namespace lightlab

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 
 namespace lightlab {
@@ -18,9 +19,23 @@ constexpr std::uintmax_t kMaxModelFileBytes = 256u << 20;  // 256 MiB on disk
 constexpr std::size_t kMaxModelVertices = 8'000'000;       // after import, all meshes
 constexpr std::size_t kMaxModelTriangles = 8'000'000;
 constexpr std::size_t kMaxModelMeshes = 65'536;
-// The importer process is killed after this long without a sign of life
-// (ModelOptions::importer_timeout_seconds).
-constexpr int kImporterSilenceSeconds = 60;
+// The importer process is killed when it has worked this many CPU seconds
+// without a sign of life (ModelOptions::importer_timeout_seconds). assimp
+// reports progress between its steps; the longest stretch of work between
+// two reports while a real 1M-triangle OBJ loads is 2.9 CPU s on this
+// project's machine (assimp joining identical vertices; docs/files.md), so
+// the limit leaves a wide margin, and a file that loops assimp is refused
+// in about 8 s on an idle machine.
+constexpr int kImporterSilenceSeconds = 8;
+// A child that is silent without working (blocked) is killed after this
+// many times the limit by the clock.
+constexpr int kImporterWallSilenceFactor = 8;
+// Address space the importer process may add to what it inherits
+// (RLIMIT_AS): the 256 MiB file read whole, assimp's copy of 8M vertices
+// with normals and two UV sets (~480 MiB) and its vertex-joining tables,
+// our own copy (8M x 48 bytes) and the pipe's buffer, with room for the
+// allocator's slack. A header that makes assimp reserve more fails at once.
+constexpr unsigned long long kImporterMemoryBytes = 4ull << 30;
 
 // A load stopped through ModelOptions::cancel ("<path>: loading cancelled").
 struct LoadCancelled : GeometryError {
@@ -38,7 +53,7 @@ struct ModelOptions {
     // Run assimp in a forked child process, so a file that crashes or hangs
     // assimp is refused with a message instead of taking us down.
     bool isolate_importer = true;
-    int importer_timeout_seconds = kImporterSilenceSeconds;  // silence before it is killed
+    int importer_timeout_seconds = kImporterSilenceSeconds;  // CPU seconds without progress before it is killed
     // Set from another thread to stop the load: the importer process is
     // killed (within about 0.1 s) and load_model throws LoadCancelled; the
     // clean-up checks it between its steps. May be null.
@@ -46,6 +61,12 @@ struct ModelOptions {
     // Tests only: the importer process kills itself with SIGSEGV, to prove
     // the caller survives an importer crash.
     bool crash_importer_for_test = false;
+    // Tests only: the importer process loops forever, working, to prove
+    // the watchdog (importer_timeout_seconds).
+    bool hang_importer_for_test = false;
+    // Tests only: the importer process first allocates and fills this many
+    // bytes, to prove its memory ceiling (kImporterMemoryBytes) refuses.
+    std::size_t allocate_in_importer_for_test = 0;
 };
 
 // What the clean-up did, for messages and tests.
@@ -68,5 +89,14 @@ struct ModelStats {
 // an embedded texture that cannot be used) go to the result's `warnings`.
 // Throws GeometryError "<path>: <problem>" and nothing else.
 ObjectGeometry load_model(const std::string& path, const ModelOptions& options = {}, ModelStats* stats = nullptr);
+
+// The same checks, import and clean-up from the file's bytes, in this
+// process (no importer child: no crash isolation, no watchdog, no memory
+// ceiling): for the fuzzer, which must run thousands of inputs a second,
+// and for hosts without fork. `name` names the file in messages; its
+// extension tells the format. Files the model refers to (an OBJ's MTL,
+// textures) are looked up beside `name`.
+ObjectGeometry load_model_from_memory(const std::string& name, std::span<const std::uint8_t> bytes,
+                                      const ModelOptions& options = {}, ModelStats* stats = nullptr);
 
 }  // namespace lightlab

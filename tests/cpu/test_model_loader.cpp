@@ -9,7 +9,12 @@
 
 #include <glm/glm.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <vector>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -248,9 +253,86 @@ TEST(ModelLoaderBadInput, GarbageTruncatedMalformed) {
 
 TEST(ModelLoaderBadInput, OnlyPointsOrLines) { expect_refused("broken/points_only.obj", "no triangles"); }
 
+// Refused by our own header check, before any importer runs: the message
+// names the file and the limit or the bytes, and it is not the watchdog's
+// (which would mean kImporterSilenceSeconds of waiting).
 TEST(ModelLoaderBadInput, HeadersClaimingMoreThanTheFileHolds) {
-    expect_refused("broken/huge_claim.ply", "declares 2000000000 vertex elements, more than the limit");
-    expect_refused("broken/huge_claim.stl", "cannot read model");
+    expect_refused("broken/huge_claim.ply", "declares 2000000000 vertex elements, more than the limit of 8000000");
+    expect_refused("broken/tight_claim.ply", "declares 7000001 elements but holds only");
+    expect_refused("broken/huge_claim.off", "declares 2000000000 vertices, more than the limit of 8000000");
+    expect_refused("broken/tight_claim.off", "declares 7000000 vertices and 7000000 faces but holds only 73 bytes");
+    expect_refused("broken/huge_claim.stl", "declares 4294967280 triangles, more than the limit of 8000000");
+    expect_refused("broken/wrap_claim.stl", "declares 85899346 triangles, more than the limit of 8000000");
+    expect_refused("broken/tight_claim.stl",
+                   "declares 7000000 triangles (350000084 bytes) but holds only 184 bytes");
+}
+
+// OBJ declares no counts: a face naming vertex 2e9 is assimp's error, at once.
+TEST(ModelLoaderBadInput, ObjIndexFarBeyondItsVertices) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        load_model(data("broken/huge_index.obj"));
+        ADD_FAILURE() << "huge_index.obj was accepted";
+    } catch (const GeometryError& e) {
+        std::string what = e.what();
+        EXPECT_EQ(what.rfind(data("broken/huge_index.obj") + ": ", 0), 0u) << what;
+        EXPECT_EQ(what.find("made no progress"), std::string::npos) << what;
+    }
+    std::printf("huge_index.obj refused after %.2f s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// The same header checks guard the in-memory import (the fuzzer's path).
+TEST(ModelLoaderBadInput, HeaderChecksAlsoGuardTheInMemoryImport) {
+    for (const char* rel : {"broken/huge_claim.ply", "broken/tight_claim.off", "broken/wrap_claim.stl"}) {
+        std::ifstream in(data(rel), std::ios::binary);
+        std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::string from_file, from_memory;
+        try { load_model(data(rel)); } catch (const GeometryError& e) { from_file = e.what(); }
+        try { load_model_from_memory(data(rel), bytes); } catch (const GeometryError& e) { from_memory = e.what(); }
+        EXPECT_FALSE(from_file.empty()) << rel;
+        EXPECT_EQ(from_file, from_memory) << rel;
+    }
+}
+
+// A file that gets past every header check and still makes the importer
+// reserve gigabytes meets the child's memory ceiling: bad_alloc there, a
+// message here, in well under a second instead of a minute of paging.
+TEST(ModelLoaderBadInput, ImporterMemoryCeilingRefusesAtOnce) {
+#ifdef LIGHTLAB_LEAK_CHECKED
+    GTEST_SKIP() << "no memory ceiling under the sanitizers (their shadow memory is terabytes of address space)";
+#else
+    ModelOptions hog;
+    hog.allocate_in_importer_for_test = std::size_t(kImporterMemoryBytes) + (1ull << 30);
+    try {
+        load_model(data("models/cube.obj"), hog);
+        ADD_FAILURE() << "no error";
+    } catch (const GeometryError& e) {
+        EXPECT_NE(std::string(e.what()).find("cube.obj: needs more memory than the importer may use (4 GiB"),
+                  std::string::npos)
+            << e.what();
+    }
+    ModelOptions within;
+    within.allocate_in_importer_for_test = 256u << 20;
+    EXPECT_EQ(load_model(data("models/cube.obj"), within).parts.size(), 1u);
+#endif
+}
+
+// Bytes in memory give the same geometry as the file.
+TEST(ModelLoader, InMemoryImportMatchesTheFile) {
+    for (const char* rel : {"models/cube.obj", "models/tetra_ascii.ply", "models/tetra_binary.ply",
+                            "models/tetra_binary.stl", "models/tetra_ascii.stl", "models/tetra.off",
+                            "models/two_triangles.glb"}) {
+        std::ifstream in(data(rel), std::ios::binary);
+        std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ObjectGeometry a = load_model(data(rel));
+        ObjectGeometry b = load_model_from_memory(data(rel), bytes);
+        ASSERT_EQ(a.parts.size(), b.parts.size()) << rel;
+        for (std::size_t i = 0; i < a.parts.size(); ++i) {
+            EXPECT_EQ(a.parts[i].mesh.indices, b.parts[i].mesh.indices) << rel;
+            ASSERT_EQ(a.parts[i].mesh.vertices.size(), b.parts[i].mesh.vertices.size()) << rel;
+        }
+    }
 }
 
 // Inputs found by fuzz_model_import that crashed (under ASan) or leaked
@@ -287,18 +369,27 @@ TEST(ModelLoaderBadInput, ImporterCrashIsAMessage) {
     EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
 }
 
-// Found by fuzz_model_import: this PLY sends assimp 5.2 into an endless loop.
-TEST(ModelLoaderBadInput, FileThatHangsAssimpIsRefusedAfterTheTimeout) {
+// Found by fuzz_model_import: assimp 5.2 reads a PLY header without
+// end_header forever. Our header check refuses it at once now.
+TEST(ModelLoaderBadInput, PlyWithoutEndHeaderIsRefusedBeforeAssimpHangs) {
+    expect_refused("broken/ply_assimp_hang.ply", "PLY header without end_header");
+}
+
+// An importer that loops (as assimp did on that file) is killed by the
+// watchdog after the given CPU seconds of work without progress.
+TEST(ModelLoaderBadInput, ImporterThatLoopsIsRefusedAfterTheTimeout) {
     ModelOptions quick;
     quick.importer_timeout_seconds = 1;
+    quick.hang_importer_for_test = true;
     try {
-        load_model(data("broken/ply_assimp_hang.ply"), quick);
+        load_model(data("models/cube.obj"), quick);
         ADD_FAILURE() << "no error";
     } catch (const GeometryError& e) {
-        EXPECT_NE(std::string(e.what()).find("ply_assimp_hang.ply: the model importer stopped responding for 1 s"),
+        EXPECT_NE(std::string(e.what()).find("cube.obj: the model importer made no progress in 1 s of work"),
                   std::string::npos)
             << e.what();
     }
+    EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
 }
 
 TEST(ModelLoaderBadInput, ImporterErrorsAreTheSameInProcess) {

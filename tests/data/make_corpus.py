@@ -250,6 +250,9 @@ write(os.path.join(M, "tetra_ascii.ply"), ply_head % "ascii" + "".join("%g %g %g
       + "".join("3 %d %d %d\n" % f for f in TF))
 body = b"".join(struct.pack("<3f", *v) for v in TV) + b"".join(struct.pack("<B3i", 3, *f) for f in TF)
 write(os.path.join(M, "tetra_binary.ply"), (ply_head % "binary_little_endian").encode() + body, mode="wb")
+# OFF: the tetrahedron (counts after a comment line, as some writers put them).
+write(os.path.join(M, "tetra.off"), "OFF\n# lightlab test corpus\n4 4 0\n" + "".join("%g %g %g\n" % v for v in TV)
+      + "".join("3 %d %d %d\n" % f for f in TF))
 
 
 # STL: the tetrahedron, ASCII and binary (normals zero, as many exporters write).
@@ -295,6 +298,22 @@ write(os.path.join(B, "huge_claim.ply"), "ply\nformat ascii 1.0\nelement vertex 
       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 write(os.path.join(B, "huge_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I", 0xFFFFFFF0) + b"\x00" * 100,
       mode="wb")
+# Headers whose counts are under the limits but far over what the body
+# holds, in each format that declares counts; and an OBJ face naming a
+# vertex two billion lines on (OBJ declares no counts).
+write(os.path.join(B, "huge_claim.off"), "OFF\n2000000000 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+write(os.path.join(B, "tight_claim.off"), "OFF\n# counts after a comment\n7000000 7000000 0\n0 0 0\n1 0 0\n0 1 0\n"
+      "3 0 1 2\n")
+write(os.path.join(B, "tight_claim.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 7000000\n"
+      "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n", mode="w")
+write(os.path.join(B, "tight_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I", 7000000) + b"\x00" * 100,
+      mode="wb")
+# 85,899,346 x 50 wraps a 32-bit size check around to 4: assimp 5.2's own
+# check passes it and reserves 3 GiB.
+write(os.path.join(B, "wrap_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I", 85899346) + b"\x00" * 100,
+      mode="wb")
+write(os.path.join(B, "huge_index.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2000000000\n")
 ihdr = struct.pack(">IIBBBBB", 9000, 9000, 8, 6, 0, 0, 0)  # 81 Mpx: over our 64 Mpx, under stb's own limit
 write(os.path.join(B, "huge_claim.png"), b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + ihdr
       + struct.pack(">I", zlib.crc32(b"IHDR" + ihdr) & 0xFFFFFFFF) + b"\x00" * 64, mode="wb")
