@@ -11,6 +11,7 @@
 #include <assimp/scene.h>
 #include <assimp/texture.h>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -564,6 +565,13 @@ bool set_importer_memory_ceiling() {
     rlimit no_core{0, 0};
     setrlimit(RLIMIT_CORE, &no_core);
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    // Nor any text: assimp's bundled parsers print to stdout and stderr
+    // (OpenGEX's "nullptr returned by creating DDLNode."), and our refusal
+    // must stay one line. Everything we say goes through the pipe.
+    if (int null = ::open("/dev/null", O_WRONLY); null >= 0) {
+        ::dup2(null, STDOUT_FILENO), ::dup2(null, STDERR_FILENO);
+        ::close(null);
+    }
     if (options.crash_importer_for_test) raise(SIGSEGV);
     std::atomic<unsigned long> spin{0};  // an observable side effect: the loop stays
     while (options.hang_importer_for_test) spin.fetch_add(1, std::memory_order_relaxed);

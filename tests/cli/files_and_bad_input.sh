@@ -48,6 +48,7 @@ bad_model "$D/broken/huge_claim.ply" "more than the limit"
 bad_model "$D/broken/huge_claim.stl" "more than the limit"
 bad_model "$D/broken/huge_claim.off" "more than the limit"
 bad_model "$D/broken/wrap_claim.stl" "more than the limit"
+bad_model "$D/broken/prints_to_stderr.ogex" "cannot read model"  # assimp's own print silenced: still one line
 bad_model "$D/models/nosuch.obj" "No such file"
 bad_model "$D/models" "is a directory"
 

@@ -313,6 +313,9 @@ write(os.path.join(B, "tight_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I
 # check passes it and reserves 3 GiB.
 write(os.path.join(B, "wrap_claim.stl"), b"x".ljust(80, b" ") + struct.pack("<I", 85899346) + b"\x00" * 100,
       mode="wb")
+# assimp's OpenGEX parser prints "nullptr returned by creating DDLNode." on
+# stderr before it fails: our refusal must still be the one line.
+write(os.path.join(B, "prints_to_stderr.ogex"), 'Metric (key = "up") {string {"z"}}\nCameraObject {}\n')
 write(os.path.join(B, "huge_index.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2000000000\n")
 ihdr = struct.pack(">IIBBBBB", 9000, 9000, 8, 6, 0, 0, 0)  # 81 Mpx: over our 64 Mpx, under stb's own limit
 write(os.path.join(B, "huge_claim.png"), b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + ihdr
