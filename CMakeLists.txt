@@ -119,10 +119,30 @@ include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 add_executable(test_cpu ${CPU_TEST_SOURCES})
 target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
-target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
-# Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.
-set(LIGHTLAB_TEST_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
-gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
+target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
+  LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# Every test runs with this environment: the mesh cache, embedded textures
+# and Mesa's shader cache (all under XDG_CACHE_HOME) and anything else that
+# looks in the home folder land in the build tree, never in the user's.
+# tests/cpu/test_environment.cpp and the scripts' libraries check it is set.
+set(LIGHTLAB_TEST_HOME "${CMAKE_CURRENT_BINARY_DIR}/test-home")
+set(LIGHTLAB_TEST_ENV
+  "HOME=${LIGHTLAB_TEST_HOME}"
+  "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache"
+  "XDG_CONFIG_HOME=${LIGHTLAB_TEST_HOME}/.config"
+  "XDG_DATA_HOME=${LIGHTLAB_TEST_HOME}/.local/share"
+  "LIGHTLAB_TEST_HOME=${LIGHTLAB_TEST_HOME}")
+file(MAKE_DIRECTORY "${LIGHTLAB_TEST_HOME}")
+# gtest_discover_tests splits a list given in its PROPERTIES (CMake 3.25
+# keeps only the first of several ENVIRONMENT entries), so the GoogleTest
+# binaries get the same environment from a launcher, which it puts in front
+# of both the discovery and each test (cpu.TestEnvironment.* checks it).
+list(JOIN LIGHTLAB_TEST_ENV "' '" LIGHTLAB_TEST_ENV_WORDS)  # each quoted: a build folder may have spaces
+set(LIGHTLAB_TEST_ENV_WORDS "'${LIGHTLAB_TEST_ENV_WORDS}'")
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh" CONTENT "#!/bin/sh\nexec env ${LIGHTLAB_TEST_ENV_WORDS} \"$@\"\n")
+file(CHMOD "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+set_target_properties(test_cpu PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh")
+gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
 add_executable(test_gl ${GL_TEST_SOURCES})
@@ -131,7 +151,8 @@ target_compile_definitions(test_gl PRIVATE
   LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
   LIGHTLAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
-gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
+set_target_properties(test_gl PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh")
+gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
 
 # Command-line and window tests drive the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
@@ -144,7 +165,7 @@ file(GLOB WINDOW_TESTS CONFIGURE_DEPENDS tests/window/*.sh)
 foreach(t ${WINDOW_TESTS})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME window.${n} COMMAND bash ${t} $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/test-out/window)
-  set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties(window.${n} PROPERTIES RUN_SERIAL TRUE ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
 endforeach()
 
 # --- bench/: the baseline (the floor), model loading, the CPU benchmarks, the
@@ -162,7 +183,7 @@ endif()
 
 # --- libFuzzer targets (`make fuzz`: clang, a separate build-fuzz/) ---
 if(LIGHTLAB_FUZZ)
-  foreach(f scene_file model_import)
+  foreach(f scene_file model_import model_memory texture_decode)
     add_executable(fuzz_${f} tests/fuzz/fuzz_${f}.cpp)
     target_link_libraries(fuzz_${f} PRIVATE lightlab_core)
     target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)

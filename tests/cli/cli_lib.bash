@@ -7,6 +7,12 @@ mkdir -p "$OUT"
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 failures=0
+# Tests never touch the user's home: ctest gives each one a home and caches
+# in the build tree (LIGHTLAB_TEST_ENV in CMakeLists.txt).
+if [[ -z "${LIGHTLAB_TEST_HOME:-}" || "$HOME" != "$LIGHTLAB_TEST_HOME" || "${XDG_CACHE_HOME:-}" != */test-cache ]]; then
+  echo "FAIL: not in the test environment (HOME=$HOME): run through ctest, which sets LIGHTLAB_TEST_ENV" >&2
+  exit 1
+fi
 # Every GL error fails the run it happens in (src/app/cli.cpp).
 export LIGHTLAB_GL_DEBUG=fatal
 

@@ -13,11 +13,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
 
+#include <grp.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace glm {
@@ -925,11 +928,42 @@ TEST_F(SceneFileOnDisk, LoadTooLargeFile) {
     EXPECT_EQ(load_error_of(path), path + ": too large (more than 64 MiB)");
 }
 
+// Permissions mean nothing to root, and CI runs as root: there `run`
+// happens in a forked child that has dropped to the user nobody (65534),
+// and hands its answer back through a pipe. Elsewhere it runs here.
+std::string as_unprivileged(const std::function<std::string()>& run) {
+    if (::geteuid() != 0) return run();
+    int fds[2];
+    if (::pipe(fds) != 0) return "pipe failed";
+    pid_t pid = ::fork();
+    if (pid == 0) {
+        ::close(fds[0]);
+        std::string answer = ::setgroups(0, nullptr) == 0 && ::setgid(65534) == 0 && ::setuid(65534) == 0
+                                 ? run()
+                                 : "could not drop privileges";
+        std::size_t at = 0;
+        while (at < answer.size()) {
+            ssize_t n = ::write(fds[1], answer.data() + at, answer.size() - at);
+            if (n <= 0) break;
+            at += std::size_t(n);
+        }
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    std::string answer;
+    char chunk[4096];
+    for (ssize_t n; (n = ::read(fds[0], chunk, sizeof chunk)) > 0;) answer.append(chunk, std::size_t(n));
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return answer;
+}
+
 TEST_F(SceneFileOnDisk, LoadUnreadableFile) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
     std::string path = write("secret.json", "{}");
     fs::permissions(path, fs::perms::none);
-    EXPECT_EQ(load_error_of(path), path + ": cannot open: Permission denied");
+    fs::permissions(dir, fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec);  // nobody may look in
+    EXPECT_EQ(as_unprivileged([&] { return load_error_of(path); }), path + ": cannot open: Permission denied");
 }
 
 TEST_F(SceneFileOnDisk, SaveThenLoadGivesTheSameScene) {
@@ -976,10 +1010,12 @@ TEST_F(SceneFileOnDisk, SaveOverAFolderFailsAndRemovesItsTemporaryFile) {
 }
 
 TEST_F(SceneFileOnDisk, SaveIntoAReadOnlyFolderFailsAndLeavesTheOldFile) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
     std::string path = write("scene.json", full_example);
-    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-    EXPECT_EQ(save_error_of(Scene{}, path), path + ": cannot write: Permission denied");
+    using fs::perms;
+    fs::permissions(dir, perms::owner_read | perms::owner_exec | perms::group_read | perms::group_exec |
+                             perms::others_read | perms::others_exec);  // read-only for everyone
+    EXPECT_EQ(as_unprivileged([&] { return save_error_of(Scene{}, path); }),
+              path + ": cannot write: Permission denied");
     fs::permissions(dir, fs::perms::owner_all);
     EXPECT_EQ(read(path), full_example);
     EXPECT_EQ(listing(dir), std::vector<std::string>{"scene.json"});
