@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build run test test-asan fuzz bench clean
+.PHONY: all deps configure build run test test-asan fuzz bench corpus-check fresh-clone-test clean
 
 all: build
 
@@ -68,8 +68,21 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_FUZZ=ON
-	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_file fuzz_model_import
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_file fuzz_model_import fuzz_model_memory fuzz_texture_decode
 	./scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# Every model file of assimp's own test corpus (Debian's assimp-testmodels:
+# real and deliberately broken files in about 40 formats) through the
+# binary: rendered, or refused with one line, each in under 10 s
+# (scripts/model-corpus-check.sh; docs/files.md).
+corpus-check: build
+	@./scripts/install-deps.sh assimp-testmodels
+	./scripts/model-corpus-check.sh $(BUILD)/lightlab
+
+# A new user's run: the current commit cloned into an empty folder with no
+# ../shared beside it, then `make test` there (scripts/fresh-clone-test.sh).
+fresh-clone-test:
+	./scripts/fresh-clone-test.sh $(JOBS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

@@ -3,22 +3,52 @@
 # shorter time). A crash, leak, sanitizer report or escaped exception stops
 # the target and fails the run; the input is kept in BUILD/fuzz-artifacts/.
 # intercept_tls_get_addr=0 for the reason given in the Makefile (test-asan).
+#
+# fuzz_model_memory runs assimp in this process, so it meets assimp 5.2's own
+# crashes and endless loops, which the program survives only because its
+# importer runs in a child (docs/files.md). It runs in libFuzzer's fork mode
+# and goes on past them; afterwards every input it kept as a crash, timeout
+# or out-of-memory is run once through fuzz_model_import, the program's real
+# path (fork, watchdog, memory ceiling): survived there, it is reported as
+# assimp's; not survived, the run fails.
 set -euo pipefail
 build=${1:?build dir}; seconds=${2:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
+export ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp"
 status=0
-for target in scene_file model_import; do
+for target in scene_file model_memory texture_decode model_import; do
   work="$build/fuzz-corpus/$target"; artifacts="$build/fuzz-artifacts/$target/"
-  mkdir -p "$work" "$artifacts"
+  rm -rf "$artifacts"; mkdir -p "$work" "$artifacts"
+  extra=()
+  [[ $target == model_memory ]] && extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   echo "fuzz: $target for ${seconds}s" >&2
-  if ! ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+  if ! "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 "${extra[@]}" \
       -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" \
       "$work" "$root/tests/fuzz/corpus/$target" > "$build/fuzz-$target.log" 2>&1; then
     echo "fuzz: $target FAILED (see $build/fuzz-$target.log, inputs in $artifacts)" >&2
     tail -40 "$build/fuzz-$target.log" >&2
     status=1
-  else
-    grep -E "stat::number_of_executed_units|cov:" "$build/fuzz-$target.log" | tail -2 >&2
+    continue
+  fi
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" "$build/fuzz-$target.log" | tail -3 >&2
+  if [[ $target == model_memory ]]; then
+    # model_memory's first byte: type (6 kinds) and fit; model_import's the
+    # same types first among 10 kinds.
+    for input in "$artifacts"*; do
+      [[ -f $input ]] || continue
+      b=$(od -An -tu1 -N1 "$input" | tr -d ' ')
+      [[ -n $b ]] || continue
+      byte=$(( (b % 6) + 10 * ((b / 6) % 2) ))
+      replay="$build/fuzz-replay.bin"
+      { printf "\\x$(printf %02x "$byte")"; tail -c +2 "$input"; } > "$replay"
+      if "$build/fuzz_model_import" -timeout=60 "$replay" > "$build/fuzz-replay.log" 2>&1; then
+        echo "fuzz: model_memory: $(basename "$input"): assimp's, survived through the importer process" >&2
+      else
+        echo "fuzz: model_memory: $(basename "$input") is NOT survived through the importer process:" >&2
+        tail -30 "$build/fuzz-replay.log" >&2
+        status=1
+      fi
+    done
   fi
 done
 exit $status

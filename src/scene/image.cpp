@@ -12,11 +12,42 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 #include <unistd.h>
 
 namespace lightlab {
+
+namespace {
+
+// The header check and decoding shared by files and bytes in memory: `info`
+// and `load` are stb_image's file or memory entry points.
+template <typename Info, typename Load>
+Image decode_checked(const std::string& name, Info&& info, Load&& load) {
+    int w = 0, h = 0, n = 0;
+    // Check the header first so an enormous image is refused before it is decoded.
+    if (!info(&w, &h, &n)) {
+        const char* why = stbi_failure_reason();
+        throw ImageError(name + ": not a readable image (" + (why ? why : "unknown format") + ")");
+    }
+    if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
+        throw ImageError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +
+                         std::to_string(kMaxImagePixels >> 20) + " Mpx");
+    unsigned char* data = load(&w, &h, &n);
+    if (!data || w <= 0 || h <= 0) {
+        stbi_image_free(data);
+        const char* why = stbi_failure_reason();
+        throw ImageError(name + ": cannot decode image (" + (why ? why : "unknown") + ")");
+    }
+    Image img(w, h, 4);
+    std::memcpy(img.pixels.data(), data, img.pixels.size());
+    stbi_image_free(data);
+    return img;
+}
+
+}  // namespace
 
 Image load_image(const std::string& path) {
     std::error_code ec;
@@ -25,26 +56,20 @@ Image load_image(const std::string& path) {
     if (std::filesystem::is_directory(st)) throw ImageError(path + ": is a directory, not an image");
     if (!std::filesystem::is_regular_file(st)) throw ImageError(path + ": not a regular file");
     if (std::filesystem::file_size(path, ec) == 0 && !ec) throw ImageError(path + ": empty file");
-    int w = 0, h = 0, n = 0;
-    // Check the header first so an enormous image is refused before it is decoded.
-    if (!stbi_info(path.c_str(), &w, &h, &n)) {
-        const char* why = stbi_failure_reason();
-        throw ImageError(path + ": not a readable image (" + (why ? why : "unknown format") + ")");
-    }
-    if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
-        throw ImageError(path + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
-                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +
-                         std::to_string(kMaxImagePixels >> 20) + " Mpx");
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data || w <= 0 || h <= 0) {
-        stbi_image_free(data);
-        const char* why = stbi_failure_reason();
-        throw ImageError(path + ": cannot decode image (" + (why ? why : "unknown") + ")");
-    }
-    Image img(w, h, 4);
-    std::memcpy(img.pixels.data(), data, img.pixels.size());
-    stbi_image_free(data);
-    return img;
+    return decode_checked(
+        path, [&](int* w, int* h, int* n) { return stbi_info(path.c_str(), w, h, n); },
+        [&](int* w, int* h, int* n) { return stbi_load(path.c_str(), w, h, n, 4); });
+}
+
+Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes) {
+    if (bytes.empty()) throw ImageError(name + ": empty file");
+    if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
+        throw ImageError(name + ": file too large for an image");
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int size = int(bytes.size());
+    return decode_checked(
+        name, [&](int* w, int* h, int* n) { return stbi_info_from_memory(data, size, w, h, n); },
+        [&](int* w, int* h, int* n) { return stbi_load_from_memory(data, size, w, h, n, 4); });
 }
 
 void write_png(const Image& image, const std::string& path) {

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +40,10 @@ constexpr long long kMaxImagePixels = 64ll << 20;  // 64 Mpx = 256 MiB as RGBA
 // alpha, RGB, RGBA; any size), converted to RGBA. Throws ImageError
 // "<path>: <reason>" and nothing else.
 Image load_image(const std::string& path);
+
+// The same checks and decoding from a file's bytes in memory (the texture
+// fuzzer; a browser's file input). `name` names it in messages.
+Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes);
 
 // Write a PNG atomically: into a temporary file beside `path`, then rename,
 // so a reader never sees a half-written file. Throws ImageError.

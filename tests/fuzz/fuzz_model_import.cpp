@@ -1,7 +1,10 @@
-// libFuzzer target: the model and texture import path (scene/model_loader,
-// scene/image). The first byte picks the file type, the rest is the file:
-// written to a private temporary folder and loaded the way a scene loads
-// it. Any input must give geometry or a GeometryError / ImageError naming
+// libFuzzer target: the whole model import path as a scene loads a file
+// (scene/model_loader): written to a private temporary folder, read by the
+// forked importer child behind its pipe, watchdog and memory ceiling. Slow
+// (a fork per input, a few a second): the importer's own work is fuzzed
+// in-process, thousands a second, by fuzz_model_memory, and textures by
+// fuzz_texture_decode. The first byte picks the file type, the rest is the
+// file. Any input must give geometry or a GeometryError / ImageError naming
 // the file; anything else is a bug (ours, or assimp's/stb's reached
 // through us). Seeds: tests/fuzz/corpus/model_import/ (made from
 // tests/data by tests/fuzz/make_seeds.sh). Textures embedded in a model
