@@ -1,6 +1,6 @@
 # LightLab: an interactive lighting laboratory (see README.md).
 cmake_minimum_required(VERSION 3.22)
-project(LightLab LANGUAGES C CXX)
+project(LightLab VERSION 0.1 LANGUAGES C CXX)  # the version --version prints
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,7 +21,17 @@ if(LIGHTLAB_FUZZ)
   # libFuzzer main (tests/fuzz/, `make fuzz`).
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
-add_compile_options(-Wall -Wextra)
+# Warnings: -Wall -Wextra and the stricter checks the whole tree is clean
+# of (GCC and clang). -Wconversion is not among them: it flags every int to
+# float and size_t to int conversion of pixel and index arithmetic (about a
+# thousand, each deliberate), and casts written only to silence it would
+# hide the few that matter. LIGHTLAB_WERROR (on in CI, .ci/run) makes any
+# warning an error.
+option(LIGHTLAB_WERROR "Treat compiler warnings as errors" OFF)
+add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
+if(LIGHTLAB_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
@@ -31,7 +41,7 @@ pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 CONFIG QUIET)
+find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 find_package(Threads REQUIRED)
@@ -47,6 +57,9 @@ add_library(lightlab_core STATIC
   src/scene/shapes.cpp
   src/scene/teapot_data.cpp
   src/scene/scene_file.cpp
+  src/scene/json_reader.cpp
+  src/scene/enum_names.cpp
+  src/scene/atomic_file.cpp
   src/scene/geometry.cpp
   src/scene/draw_order.cpp
   src/scene/animation.cpp
@@ -66,7 +79,7 @@ add_library(lightlab_core STATIC
   src/gpu/light_culling.cpp   # pure maths (no GL) beside the renderer that uploads it; tests/cpu checks it
 )
 target_include_directories(lightlab_core PUBLIC src)
-target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
+target_compile_definitions(lightlab_core PUBLIC LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
 target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::ASSIMP Threads::Threads)
 
 # --- lightlab_gpu: the only code that calls GL, plus the platform contexts ---
@@ -108,7 +121,8 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI CLI11::CLI11 Threads::Threads)
+target_compile_definitions(lightlab_app PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 
 add_executable(lightlab src/app/main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_app)

@@ -15,6 +15,7 @@
 #include "platform/process_time.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
+#include "scene/percentile.hpp"
 #include "scene/scene_file.hpp"
 
 #include <epoxy/egl.h>
@@ -275,9 +276,7 @@ int main(int argc, char** argv) {
     }
 
     const double process_cpu = (process_cpu_ms() - cpu_before) / double(frames);
-    std::sort(ms.begin(), ms.end());
-    const double median = ms[(ms.size() - 1) / 2];
-    const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
+    const double median = percentile(ms, 50), p95 = percentile(ms, 95);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::printf("{\"frames\":%d,\"median_ms\":%.4f,\"p95_ms\":%.4f,\"fps\":%.3f,\"process_cpu_ms\":%.4f,"

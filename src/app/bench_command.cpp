@@ -9,6 +9,8 @@
 #include "gpu/framebuffer.hpp"
 #include "platform/egl_context.hpp"
 #include "platform/process_time.hpp"
+#include "scene/orbit_camera.hpp"
+#include "scene/percentile.hpp"
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -34,23 +36,10 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// Value at quantile q (0..1) of sorted values, nearest rank.
-double quantile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    std::size_t i = std::size_t(std::ceil(q * double(v.size()))) - 1;
-    return v[std::min(i, v.size() - 1)];
-}
-
 glm::vec3 hue_colour(float h) {  // HSV with s = 0.6, v = 1
     glm::vec3 k = glm::clamp(glm::abs(glm::fract(glm::vec3(h) + glm::vec3(1.0f, 2.0f / 3, 1.0f / 3)) * 6.0f - 3.0f) - 1.0f,
                              0.0f, 1.0f);
     return glm::mix(glm::vec3(1.0f), k, 0.6f);
-}
-
-// Turns the eye about the target, around the camera's up axis.
-void orbit_camera(Camera& c, float degrees) {
-    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(c.up));
-    c.eye = c.target + glm::vec3(turn * glm::vec4(c.eye - c.target, 0.0f));
 }
 
 }  // namespace
@@ -97,11 +86,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg) {
     bench->add_option("--frames", cfg.frames, "Frames measured after 5 warm-up frames (default 100)")
         ->check(CLI::Range(1, 100000));
     bench->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 0)")->check(CLI::Range(0, 16));
-    const std::map<std::string, ShadingMode> shadings{
-        {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
+    const std::map<std::string, ShadingMode> shadings = name_map<ShadingMode>();
     bench->add_option_function<std::string>(
              "--shading", [&cfg, shadings](const std::string& v) { cfg.shading = shadings.at(v); },
-             "Override the scene: flat, gouraud or phong")
+             "Override the scene: " + spoken_list<ShadingMode>())
         ->check(CLI::IsMember(shadings));
     bench->add_flag("--grid", cfg.grid, "Draw the 3x3 comparison table (nine views) in each frame");
     bench->add_option_function<int>(
@@ -115,7 +103,7 @@ CLI::App* add_bench_command(CLI::App& app, BenchConfig& cfg) {
              "Clustered light culling: auto (from 8 lights), on, off (default auto)")
         ->check(CLI::IsMember(cullings));
     bench->add_option("--orbit", cfg.orbit_degrees,
-                      "Turn the camera DEG degrees about its target (around its up axis) each frame, as a drag "
+                      "Turn the camera DEG degrees about its target (around the world's up axis) each frame, as a drag "
                       "would (default 0: a still view)")
         ->check(CLI::Range(-180.0f, 180.0f));
     return bench;
@@ -161,6 +149,7 @@ int run_bench(const BenchConfig& cfg) {
     frame_ms.reserve(std::size_t(total));
     cpu_ms.reserve(std::size_t(total));
     bool culled = false;
+    OrbitCamera orbit(scene.camera);
 
     // --- Frames: draw, then wait for the GPU (llvmpipe) to finish ---
     std::uint64_t allocations_before = 0;
@@ -171,7 +160,10 @@ int run_bench(const BenchConfig& cfg) {
             cpu_before = process_cpu_ms();
         }
         const Clock::time_point start = Clock::now();
-        if (cfg.orbit_degrees != 0.0f) orbit_camera(scene.camera, cfg.orbit_degrees);
+        if (cfg.orbit_degrees != 0.0f) {
+            orbit.orbit(cfg.orbit_degrees, 0.0f);  // as the window's drag and auto-orbit turn it
+            scene.camera = orbit.camera();
+        }
         target.bind();
         for (const View& v : views) {
             renderer.draw(scene, v.settings, v.viewport);
@@ -194,7 +186,7 @@ int run_bench(const BenchConfig& cfg) {
     getrusage(RUSAGE_SELF, &usage);
     int enabled_lights = 0;
     for (const Light& l : scene.lights) enabled_lights += l.enabled ? 1 : 0;
-    const double median = quantile(frame_ms, 0.5);
+    const double median = percentile(frame_ms, 50);
     nlohmann::ordered_json j;
     j["scene"] = path;
     j["size"] = std::to_string(cfg.width) + "x" + std::to_string(cfg.height);
@@ -204,8 +196,8 @@ int run_bench(const BenchConfig& cfg) {
     j["frames"] = cfg.frames;
     j["orbit_degrees"] = cfg.orbit_degrees;
     j["median_ms"] = median;
-    j["p95_ms"] = quantile(frame_ms, 0.95);
-    j["cpu_ms"] = quantile(cpu_ms, 0.5);
+    j["p95_ms"] = percentile(frame_ms, 95);
+    j["cpu_ms"] = percentile(cpu_ms, 50);
     // The process's CPU time per frame, all threads: the frame's work, less
     // disturbed than wall time by other programs on a shared machine.
     j["process_cpu_ms"] = process_cpu;

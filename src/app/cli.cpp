@@ -29,11 +29,6 @@ namespace {
 constexpr int kExitBadInput = 2;
 constexpr int kMaxSide = 16384;
 
-// Every failure the user can fix (bad file, bad value) is an InputError.
-struct InputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 Scene load_scene(const RunConfig& cfg) {
     std::string path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
     SceneLoadResult r = load_scene_file(path);
@@ -73,11 +68,14 @@ int run_headless(const RunConfig& cfg) {
     return 0;
 }
 
+// An option that overrides the scene's value of E, spelled as in the scene
+// file (scene/enum_names.hpp).
 template <typename E>
-CLI::Option* add_enum(CLI::App* app, const char* name, std::optional<E>& target,
-                      const std::map<std::string, E>& values, const char* help) {
+CLI::Option* add_enum(CLI::App* app, const char* name, std::optional<E>& target) {
+    const std::map<std::string, E> values = name_map<E>();
     return app->add_option_function<std::string>(
-                  name, [&target, values](const std::string& v) { target = values.at(v); }, help)
+                  name, [&target, values](const std::string& v) { target = values.at(v); },
+                  "Override the scene: " + spoken_list<E>())
         ->check(CLI::IsMember(values));
 }
 
@@ -115,16 +113,10 @@ int run_cli(int argc, char** argv) {
     RunConfig cfg;
     CLI::App app{"LightLab: an interactive lighting laboratory (ambient, diffuse, specular; flat, Gouraud, Phong)",
                  "lightlab"};
-    app.set_version_flag("--version", "LightLab 0.1");
+    app.set_version_flag("--version", "LightLab " LIGHTLAB_VERSION);  // CMakeLists.txt project(VERSION)
     app.add_option("--scene", cfg.scene_path, "Scene file (JSON); default: the lab's scene")->check(CLI::ExistingFile);
     std::string window_size_text;
 
-    const std::map<std::string, ShadingMode> shadings{
-        {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
-    const std::map<std::string, TermSet> term_sets{{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
-    const std::map<std::string, SpecularModel> models{{"phong", SpecularModel::Phong},
-                                                      {"blinn", SpecularModel::Blinn},
-                                                      {"blinn_normalized", SpecularModel::BlinnNormalized}};
     std::string size_text, cell_text;
 
     CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL, no display) to a PNG");
@@ -134,9 +126,9 @@ int run_cli(int argc, char** argv) {
     render->add_option("--shadow-map", cfg.shadow_map_path,
                        "Also write the shadow map as seen from the light (near white, far black) to this PNG");
     render->add_option("--size", size_text, "Image size WxH (default 800x600)")->check(size_validator());
-    add_enum(render, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
-    add_enum(render, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
-    add_enum(render, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
+    add_enum(render, "--shading", cfg.shading);
+    add_enum(render, "--terms", cfg.terms);
+    add_enum(render, "--specular-model", cfg.specular_model);
     render->add_option("--msaa", cfg.msaa, "Samples per pixel for antialiasing; 0 = exactly one (default 4)")
         ->check(CLI::Range(0, 16));
 
@@ -146,7 +138,7 @@ int run_cli(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     grid->add_option("--out", cfg.out_path, "Output PNG")->required();
     grid->add_option("--cell", cell_text, "Size of each cell WxH (default 320x240)")->check(size_validator());
-    add_enum(grid, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
+    add_enum(grid, "--specular-model", cfg.specular_model);
     grid->add_option("--msaa", cfg.msaa, "Samples per pixel; 0 = exactly one (default 4)")->check(CLI::Range(0, 16));
     // The window's options (top level); scriptable for tests.
     app.add_option("--window-size", window_size_text, "Window size WxH (default 1280x800)")->check(size_validator());
@@ -154,7 +146,7 @@ int run_cli(int argc, char** argv) {
         ->check(CLI::Range(1, 100000000));
     app.add_option("--screenshot", cfg.window.screenshot_path, "Write the last frame as a PNG when the window quits");
     app.add_option("--view", cfg.window.view, "Start with this view: single, grid (3x3), row (1x3), pitfall-split")
-        ->check(CLI::IsMember({"single", "grid", "row", "pitfall-split"}));
+        ->check(CLI::IsMember(names_in_order<ViewLayout>()));
     app.add_option("--frame-time", cfg.window.frame_time_ms,
                    "Advance animations (auto-orbit, lights, fly moves) by MS per frame instead of the clock, "
                    "for reproducible scripts")
@@ -169,22 +161,22 @@ int run_cli(int argc, char** argv) {
                  "At exit, print one JSON object of frame times (median, p95 ms; panel shown or not) on stdout "
                  "(docs/performance.md: the UI's overhead)");
     app.add_flag_callback("--no-vsync", [&cfg] { cfg.window.vsync = false; }, "Start with vsync off");
-    const std::map<std::string, bool Pitfalls::*> pitfall_names{
-        {"normal_with_world", &Pitfalls::normal_with_world},
-        {"normal_w1", &Pitfalls::normal_w1},
-        {"no_renormalize", &Pitfalls::no_renormalize},
-        {"specular_without_gate", &Pitfalls::specular_without_gate}};
+    std::map<std::string, bool Pitfalls::*> pitfalls;
+    std::string pitfall_list;
+    for (const NamedPitfall& p : pitfall_names()) {
+        pitfalls.emplace(p.name, p.flag);
+        pitfall_list += (pitfall_list.empty() ? "" : ", ") + std::string(p.name);
+    }
     app.add_option_function<std::vector<std::string>>(
            "--pitfall",
-           [&cfg, pitfall_names](const std::vector<std::string>& names) {
-               for (const std::string& n : names) cfg.window.pitfalls.*pitfall_names.at(n) = true;
+           [&cfg, pitfalls](const std::vector<std::string>& names) {
+               for (const std::string& n : names) cfg.window.pitfalls.*pitfalls.at(n) = true;
            },
-           "Switch a pitfall on at start (repeatable): normal_with_world, normal_w1, no_renormalize, "
-           "specular_without_gate")
-        ->check(CLI::IsMember(pitfall_names));
-    add_enum(&app, "--shading", cfg.shading, shadings, "Override the scene: flat, gouraud or phong");
-    add_enum(&app, "--terms", cfg.terms, term_sets, "Override the scene: a, ad or ads");
-    add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
+           "Switch a pitfall on at start (repeatable): " + pitfall_list)
+        ->check(CLI::IsMember(pitfalls));
+    add_enum(&app, "--shading", cfg.shading);
+    add_enum(&app, "--terms", cfg.terms);
+    add_enum(&app, "--specular-model", cfg.specular_model);
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     app.require_subcommand(0, 1);

@@ -16,6 +16,7 @@
 #include "scene/geometry_job.hpp"
 #include "scene/model_loader.hpp"
 #include "scene/orbit_camera.hpp"
+#include "scene/percentile.hpp"
 #include "scene/scene_file.hpp"
 #include "ui/overlay.hpp"
 #include "ui/overlay_panel.hpp"
@@ -56,8 +57,7 @@ void print_timing(std::vector<double> ms, bool panel, WindowSize drawable, const
         std::printf("{\"frames\":0}\n");
         return;
     }
-    std::sort(ms.begin(), ms.end());
-    const double median = ms[ms.size() / 2], p95 = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    const double median = percentile(ms, 50), p95 = percentile(ms, 95);
     // ui_*: frames whose UI was drawn straight in, drawn into the cached
     // layer, copied from it, or kept on screen while only the views were
     // presented (app/ui_layer.hpp); warm-up frames included.
@@ -193,10 +193,7 @@ std::string screenshot_name() {
 }
 
 ViewLayout parse_layout(const std::string& s) {
-    if (s == "grid") return ViewLayout::Grid;
-    if (s == "row") return ViewLayout::Row;
-    if (s == "pitfall-split") return ViewLayout::PitfallSplit;
-    return ViewLayout::Single;
+    return from_name<ViewLayout>(s).value_or(ViewLayout::Single);
 }
 
 // The whole scene's bounds (F with nothing selected): the sphere around the
@@ -734,9 +731,9 @@ int run_window(const RunConfig& cfg) {
             ImGui::End();
             if (st.show_shadow_map) {
                 // Read back at most twice a second: the map is 2048x2048 floats.
-                auto now = std::chrono::steady_clock::now();
-                if (now - shadow_view_time > std::chrono::milliseconds(500)) {
-                    shadow_view_time = now;
+                auto clock_now = std::chrono::steady_clock::now();
+                if (clock_now - shadow_view_time > std::chrono::milliseconds(500)) {
+                    shadow_view_time = clock_now;
                     Image map = renderer.shadow_map_image();
                     has_shadow_view = !map.empty() && scene.shadows;
                     if (has_shadow_view) shadow_view = Texture(map);

@@ -226,18 +226,14 @@ Renderer::~Renderer() {
 
 glm::mat4 Renderer::draw_shadow_map(const Scene& scene, const Light& light) {
     // The scene's bounding sphere, from every part's box in world space.
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    Box box;
     for (std::size_t i = 0; i < objects_.size() && i < scene.objects.size(); ++i) {
         const glm::mat4 world = scene.objects[i].transform.world();
         for (const auto& [a, b] : objects_[i].bounds)
-            for (int c = 0; c < 8; ++c) {
-                glm::vec3 w = glm::vec3(world * glm::vec4(box_corner(a, b, c), 1.0f));
-                lo = glm::min(lo, w);
-                hi = glm::max(hi, w);
-            }
+            for (int c = 0; c < 8; ++c) box.add(glm::vec3(world * glm::vec4(box_corner(a, b, c), 1.0f)));
     }
-    glm::vec3 centre = (lo + hi) * 0.5f;
-    float radius = glm::length(hi - lo) * 0.5f;
+    glm::vec3 centre = box.centre();
+    float radius = glm::length(box.size()) * 0.5f;
     const glm::mat4 light_vp = shadow_view_projection(light, centre, radius);
     bool same = shadow_valid_ && light_vp == shadow_light_vp_ && shadow_worlds_.size() == objects_.size();
     for (std::size_t i = 0; same && i < objects_.size() && i < scene.objects.size(); ++i)
@@ -470,12 +466,8 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
             o.bounds.clear();
             for (Part& part : fresh[i]->parts) {
                 o.centres.push_back(bounding_box_centre(part.mesh));
-                glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-                for (const Vertex& v : part.mesh.vertices) {
-                    lo = glm::min(lo, v.position);
-                    hi = glm::max(hi, v.position);
-                }
-                o.bounds.emplace_back(lo, hi);
+                const Box box = bounds(part.mesh);
+                o.bounds.emplace_back(box.lo, box.hi);
                 GpuPart gp;
                 gp.mesh = MeshBuffer(part.mesh);
                 gp.material = part.material;

@@ -7,7 +7,7 @@
 namespace lightlab {
 
 ShadowRays::ShadowRays(const Scene& scene, const std::vector<ObjectGeometry>& geometry) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    Box box;
     for (std::size_t o = 0; o < geometry.size() && o < scene.objects.size(); ++o) {
         const glm::mat4 world = scene.objects[o].transform.world();
         for (const Part& part : geometry[o].parts) {
@@ -15,12 +15,11 @@ ShadowRays::ShadowRays(const Scene& scene, const std::vector<ObjectGeometry>& ge
             for (std::uint32_t index : part.mesh.indices) {
                 glm::vec3 p = glm::vec3(world * glm::vec4(part.mesh.vertices[index].position, 1.0f));
                 corners_.push_back(p);
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
+                box.add(p);
             }
         }
     }
-    if (!corners_.empty()) epsilon_ = std::max(1e-5f, 1e-4f * glm::length(hi - lo));
+    if (!corners_.empty()) epsilon_ = std::max(1e-5f, 1e-4f * glm::length(box.size()));
 }
 
 float ShadowRays::visibility(const Light& light, const glm::vec3& p) const {

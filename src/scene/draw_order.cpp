@@ -8,12 +8,7 @@ namespace lightlab {
 
 glm::vec3 bounding_box_centre(const Mesh& mesh) {
     if (mesh.vertices.empty()) return glm::vec3(0.0f);
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-    for (const Vertex& v : mesh.vertices) {
-        lo = glm::min(lo, v.position);
-        hi = glm::max(hi, v.position);
-    }
-    return (lo + hi) * 0.5f;
+    return bounds(mesh).centre();
 }
 
 void draw_order(const Scene& scene, const std::vector<std::vector<glm::vec3>>& centres,

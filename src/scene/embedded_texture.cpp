@@ -1,6 +1,7 @@
 // Embedded textures as content-named files (see embedded_texture.hpp).
 #include "scene/embedded_texture.hpp"
 
+#include "scene/atomic_file.hpp"
 #include "scene/mesh_cache.hpp"
 
 #include <unistd.h>
@@ -8,7 +9,6 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 namespace lightlab {
@@ -78,21 +78,10 @@ std::string save_embedded_texture(const std::uint8_t* bytes, std::size_t size, c
     if (!bytes || size == 0) throw EmbeddedTextureError("embedded texture is empty");
     const fs::path file = prepared_dir() / ("embedded-" + hex(fnv1a(bytes, size)) + "." + extension_of(format_hint));
     if (present(file, size)) return file.string();
-    const fs::path tmp = file.string() + ".tmp-" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(bytes), std::streamsize(size));
-        if (!out.flush()) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw EmbeddedTextureError("cannot write " + file.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);  // atomic: a reader never sees half a file
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw EmbeddedTextureError("cannot write " + file.string() + ": " + ec.message());
+    try {
+        write_file_atomically(file.string(), {reinterpret_cast<const char*>(bytes), size});
+    } catch (const FileWriteError& e) {
+        throw EmbeddedTextureError("cannot write " + file.string() + ": " + e.what());
     }
     return file.string();
 }

@@ -2,19 +2,17 @@
 #include "scene/image.hpp"
 
 #include "lighting/lighting.hpp"
+#include "scene/atomic_file.hpp"
 
 #include <stb_image.h>
 #include <stb_image_resize.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace lightlab {
 
@@ -54,20 +52,20 @@ void write_png(const Image& image, const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
         throw ImageError(path + ": cannot write: folder " + dir.string() + " does not exist");
-    std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()))).string();
     // Level 2 instead of stb's 8: about 3x faster on a render, 10-20% larger
     // (measured in docs/performance.md); the PNG stays lossless.
     stbi_write_png_compression_level = 2;
-    int ok = stbi_write_png(tmp.c_str(), image.width, image.height, image.channels, image.pixels.data(),
-                            image.width * image.channels);
-    if (!ok) {
-        std::filesystem::remove(tmp, ec);
-        throw ImageError(path + ": cannot write PNG (" + std::strerror(errno) + ")");
-    }
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw ImageError(path + ": cannot write: " + ec.message());
+    std::string png;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
+    };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, image.channels, image.pixels.data(),
+                                image.width * image.channels))
+        throw ImageError(path + ": cannot write PNG (cannot encode the image)");
+    try {
+        write_file_atomically(path, png);
+    } catch (const FileWriteError& e) {
+        throw ImageError(path + ": cannot write: " + e.what());
     }
 }
 

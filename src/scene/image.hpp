@@ -40,8 +40,8 @@ constexpr long long kMaxImagePixels = 64ll << 20;  // 64 Mpx = 256 MiB as RGBA
 // "<path>: <reason>" and nothing else.
 Image load_image(const std::string& path);
 
-// Write a PNG atomically: into a temporary file beside `path`, then rename,
-// so a reader never sees a half-written file. Throws ImageError.
+// Write a PNG atomically (scene/atomic_file.hpp), so a reader never sees a
+// half-written file. Throws ImageError.
 void write_png(const Image& image, const std::string& path);
 
 // Scale down (box-filtered, stb_image_resize) so neither side exceeds

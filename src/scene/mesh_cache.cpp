@@ -1,6 +1,7 @@
 // The processed-mesh cache (see mesh_cache.hpp).
 #include "scene/mesh_cache.hpp"
 
+#include "scene/atomic_file.hpp"
 #include "scene/embedded_texture.hpp"
 #include "scene/model_loader.hpp"
 
@@ -48,16 +49,18 @@ fs::path cache_file_for(const std::string& dir, const std::string& key) {
     return fs::path(dir) / name;
 }
 
-bool write_bytes(std::FILE* f, const void* p, std::size_t n) { return n == 0 || std::fwrite(p, 1, n, f) == n; }
-bool write_u32(std::FILE* f, std::uint32_t v) { return write_bytes(f, &v, 4); }
-bool write_string(std::FILE* f, const std::string& s) {
-    return write_u32(f, std::uint32_t(s.size())) && write_bytes(f, s.data(), s.size());
+// The file is built in memory, then written whole (atomic_file.hpp).
+void write_bytes(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+void write_u32(std::string& out, std::uint32_t v) { write_bytes(out, &v, 4); }
+void write_string(std::string& out, const std::string& s) {
+    write_u32(out, std::uint32_t(s.size()));
+    write_bytes(out, s.data(), s.size());
 }
-bool write_material(std::FILE* f, const Material& m) {
+void write_material(std::string& out, const Material& m) {
     const float v[15] = {m.ambient.x,  m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
                          m.diffuse.z,  m.specular.x, m.specular.y, m.specular.z, m.shininess,
                          m.emission.x, m.emission.y, m.emission.z, m.unlit ? 1.0f : 0.0f, m.opacity};
-    return write_bytes(f, v, sizeof v);
+    write_bytes(out, v, sizeof v);
 }
 
 bool read_bytes(std::FILE* f, void* p, std::size_t n) { return n == 0 || std::fread(p, 1, n, f) == n; }
@@ -116,32 +119,29 @@ bool read_cache(const fs::path& file, const std::string& key, ObjectGeometry& ou
 }
 
 void write_cache(const fs::path& file, const std::string& key, const ObjectGeometry& g) {
+    std::string out;
+    write_bytes(out, kMagic, 8);
+    write_string(out, key);
+    write_u32(out, std::uint32_t(g.parts.size()));
+    for (const Part& p : g.parts) {
+        write_material(out, p.material);
+        for (const std::string* t : {&p.texture, &p.maps.diffuse, &p.maps.specular, &p.maps.emission, &p.maps.normal})
+            write_string(out, *t);
+        write_u32(out, std::uint32_t(p.mesh.vertices.size()));
+        write_bytes(out, p.mesh.vertices.data(), p.mesh.vertices.size() * sizeof(Vertex));
+        write_u32(out, std::uint32_t(p.mesh.indices.size()));
+        write_bytes(out, p.mesh.indices.data(), p.mesh.indices.size() * sizeof(std::uint32_t));
+    }
+    // The clean-up's warnings too: a cached load reports what the first one did.
+    write_u32(out, std::uint32_t(g.warnings.size()));
+    for (const std::string& w : g.warnings) write_string(out, w);
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
-    const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
-    bool ok;
-    {
-        File f(std::fopen(tmp.c_str(), "wb"));
-        if (!f) return;
-        ok = write_bytes(f.get(), kMagic, 8) && write_string(f.get(), key) &&
-             write_u32(f.get(), std::uint32_t(g.parts.size()));
-        for (const Part& p : g.parts) {
-            if (!ok) break;
-            ok = write_material(f.get(), p.material) && write_string(f.get(), p.texture) &&
-                 write_string(f.get(), p.maps.diffuse) && write_string(f.get(), p.maps.specular) &&
-                 write_string(f.get(), p.maps.emission) && write_string(f.get(), p.maps.normal) &&
-                 write_u32(f.get(), std::uint32_t(p.mesh.vertices.size())) &&
-                 write_bytes(f.get(), p.mesh.vertices.data(), p.mesh.vertices.size() * sizeof(Vertex)) &&
-                 write_u32(f.get(), std::uint32_t(p.mesh.indices.size())) &&
-                 write_bytes(f.get(), p.mesh.indices.data(), p.mesh.indices.size() * sizeof(std::uint32_t));
-        }
-        // The clean-up's warnings too: a cached load reports what the first one did.
-        ok = ok && write_u32(f.get(), std::uint32_t(g.warnings.size()));
-        for (const std::string& w : g.warnings) ok = ok && write_string(f.get(), w);
-        ok = ok && std::fflush(f.get()) == 0;
+    try {
+        write_file_atomically(file.string(), out);
+    } catch (const FileWriteError&) {
+        // No cache this time: the next load imports the model again.
     }
-    if (ok) fs::rename(tmp, file, ec);
-    if (!ok || ec) fs::remove(tmp, ec);
 }
 
 // The files a cached model's embedded textures were written to

@@ -251,19 +251,14 @@ void generate_smooth_normals(Mesh& mesh, float crease_angle_degrees) {
 }
 
 void fit_unit_box(std::vector<Mesh*> meshes) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    bool any = false;
+    Box box;
     for (const Mesh* m : meshes)
-        for (std::uint32_t i : m->indices) {  // only what is drawn counts
-            lo = glm::min(lo, m->vertices[i].position);
-            hi = glm::max(hi, m->vertices[i].position);
-            any = true;
-        }
-    if (!any) return;
-    glm::vec3 size = hi - lo;
+        for (std::uint32_t i : m->indices) box.add(m->vertices[i].position);  // only what is drawn counts
+    if (box.empty()) return;
+    glm::vec3 size = box.size();
     float longest = std::max({size.x, size.y, size.z});
     if (!(longest > 0.0f) || !std::isfinite(longest)) return;
-    glm::vec3 centre = (lo + hi) * 0.5f;
+    glm::vec3 centre = box.centre();
     float s = 1.0f / longest;  // uniform: normals keep their directions
     for (Mesh* m : meshes)
         for (Vertex& v : m->vertices) v.position = (v.position - centre) * s;

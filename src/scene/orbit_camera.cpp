@@ -137,12 +137,9 @@ Camera FlyCamera::camera() const {
 
 BoundingSphere bounding_sphere(const std::vector<glm::vec3>& points) {
     if (points.empty()) return {};
-    glm::vec3 lo = points[0], hi = points[0];
-    for (const glm::vec3& p : points) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    BoundingSphere s{(lo + hi) * 0.5f, 0.0f};
+    Box box;
+    for (const glm::vec3& p : points) box.add(p);
+    BoundingSphere s{box.centre(), 0.0f};
     for (const glm::vec3& p : points) s.radius = std::max(s.radius, glm::length(p - s.centre));
     if (!(s.radius > 0.0f)) s.radius = 0.5f;  // a single point: frame a small region around it
     return s;

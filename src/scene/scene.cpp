@@ -1,4 +1,4 @@
-// Camera and transform maths of the scene structs, and their names.
+// Camera and transform maths of the scene structs (their enums' names: enum_names.cpp).
 #include "scene/scene.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -47,66 +47,6 @@ void animate_lights(Scene& scene, float seconds) {
             l.direction = glm::vec3(glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0, 1, 0)) * glm::vec4(l.direction, 0.0f));
         }
     }
-}
-
-const char* to_string(ShadingMode m) {
-    switch (m) {
-        case ShadingMode::Flat: return "flat";
-        case ShadingMode::Gouraud: return "gouraud";
-        case ShadingMode::Phong: return "phong";
-    }
-    return "?";
-}
-
-const char* to_string(TermSet t) {
-    switch (t) {
-        case TermSet::A: return "a";
-        case TermSet::AD: return "ad";
-        case TermSet::ADS: return "ads";
-    }
-    return "?";
-}
-
-const char* to_string(SpecularModel s) {
-    switch (s) {
-        case SpecularModel::Phong: return "phong";
-        case SpecularModel::Blinn: return "blinn";
-        case SpecularModel::BlinnNormalized: return "blinn_normalized";
-    }
-    return "?";
-}
-
-const char* to_string(LightType t) {
-    switch (t) {
-        case LightType::Point: return "point";
-        case LightType::Directional: return "directional";
-        case LightType::Spot: return "spot";
-    }
-    return "?";
-}
-
-const char* to_string(Gamma g) { return g == Gamma::Srgb ? "srgb" : "linear"; }
-
-const char* to_string(DebugView v) {
-    switch (v) {
-        case DebugView::Shaded: return "shaded";
-        case DebugView::Di: return "di";
-        case DebugView::Si: return "si";
-        case DebugView::Normal: return "normal";
-    }
-    return "?";
-}
-
-const char* to_string(ShapeKind k) {
-    switch (k) {
-        case ShapeKind::Plane: return "plane";
-        case ShapeKind::Sphere: return "sphere";
-        case ShapeKind::Torus: return "torus";
-        case ShapeKind::Cube: return "cube";
-        case ShapeKind::Teapot: return "teapot";
-        case ShapeKind::Mesh: return "mesh";
-    }
-    return "?";
 }
 
 }  // namespace lightlab

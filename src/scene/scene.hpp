@@ -5,6 +5,7 @@
 #pragma once
 
 #include "lighting/lighting.hpp"
+#include "scene/enum_names.hpp"  // to_string() of the enums below
 
 #include <glm/glm.hpp>
 
@@ -149,13 +150,5 @@ struct ViewSettings {
 // circle from the angle it is at (snapping onto the circle); a directional
 // light's direction turns around world y, keeping its elevation.
 void animate_lights(Scene& scene, float seconds);
-
-const char* to_string(ShadingMode m);
-const char* to_string(TermSet t);
-const char* to_string(SpecularModel s);
-const char* to_string(LightType t);
-const char* to_string(Gamma g);
-const char* to_string(ShapeKind k);
-const char* to_string(DebugView v);  // "shaded", "di", "si", "normal"
 
 }  // namespace lightlab

@@ -3,7 +3,8 @@
 // See also tests/cpu/test_scene_file.cpp, which pins every message below.
 #include "scene/scene_file.hpp"
 
-#include <nlohmann/json.hpp>
+#include "scene/atomic_file.hpp"
+#include "scene/json_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -24,66 +25,19 @@
 namespace lightlab {
 namespace {
 
-using nlohmann::json;
+using namespace json_reader;  // json, Problem, fail, got, child, index, read_float, ...
 
-// Limits, documented in docs/scene-format.md.
-constexpr std::size_t max_text_bytes = 64u << 20;  // 64 MiB
-constexpr std::size_t max_depth = 64;              // nested arrays/objects
-constexpr std::size_t max_warnings = 100;          // more are counted, not listed
+// Limits, documented in docs/scene-format.md (the JSON text's own: json_reader.hpp).
 constexpr int max_slices_stacks = 2048;
 constexpr int max_subdivisions = 2048;
 constexpr int max_tessellation = 256;
 constexpr float max_shininess = 10000.0f;
-
-// A problem at `where` (a JSON path, "line L, column C", or empty); the
-// public functions prefix the file name and throw SceneError.
-struct Problem {
-    std::string where;
-    std::string what;
-};
-
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw Problem{where, what};
-}
 
 std::string errno_text(int err) { return std::generic_category().message(err); }
 
 // ---------------------------------------------------------------------------
 // Message pieces
 // ---------------------------------------------------------------------------
-
-// Cut to at most `max` bytes on a UTF-8 character boundary.
-std::string shorten(std::string s, std::size_t max) {
-    if (s.size() <= max) return s;
-    std::size_t cut = max;
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-    s.resize(cut);
-    return s + "...";
-}
-
-// The value as the user wrote it, compact and escaped (so always one line).
-std::string got(const json& v) {
-    return shorten(v.dump(-1, ' ', false, json::error_handler_t::replace), 48);
-}
-
-bool is_identifier(std::string_view key) {
-    if (key.empty() || key.size() > 64) return false;
-    if (std::isdigit(static_cast<unsigned char>(key[0]))) return false;
-    return std::all_of(key.begin(), key.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-    });
-}
-
-// Path of a member: `camera.eye`, or `objects[0]["odd key"]` for keys that
-// are not plain names (dots, spaces, control characters...).
-std::string child(const std::string& path, std::string_view key) {
-    if (is_identifier(key)) return path.empty() ? std::string(key) : path + "." + std::string(key);
-    return path + "[" + got(json(std::string(key))) + "]";
-}
-
-std::string index(const std::string& path, std::size_t i) {
-    return path + "[" + std::to_string(i) + "]";
-}
 
 // Shortest text that reads back as the same float.
 std::string float_text(float f) {
@@ -96,280 +50,10 @@ std::string vec_text(const glm::vec3& v) {
     return "[" + float_text(v.x) + "," + float_text(v.y) + "," + float_text(v.z) + "]";
 }
 
-// 1-based line and column (in characters, not bytes) of byte `offset`.
-std::string line_column(std::string_view text, std::size_t offset) {
-    offset = std::min(offset, text.size());
-    std::size_t line = 1, line_start = 0;
-    for (std::size_t i = 0; i < offset; ++i)
-        if (text[i] == '\n') ++line, line_start = i + 1;
-    std::size_t column = 1;
-    for (std::size_t i = line_start; i < offset; ++i)
-        if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-// nlohmann's what() is "[json.exception.parse_error.101] parse error at
-// line 1, column 2: syntax error ..."; keep only the problem itself.
-std::string clean_parse_message(const std::string& what) {
-    std::string s = what;
-    if (s.rfind("[json.exception.", 0) == 0) {
-        std::size_t close = s.find("] ");
-        if (close != std::string::npos) s.erase(0, close + 2);
-    }
-    if (s.rfind("parse error", 0) == 0) {
-        std::size_t colon = s.find(": ");
-        if (colon != std::string::npos) s.erase(0, colon + 2);
-    }
-    return s;
-}
-
-// Offset of the first bracket nested deeper than max_depth, or npos. Only
-// called once the parser has stopped there, so the text before it is valid
-// JSON and the string tracking is exact.
-std::size_t find_too_deep(std::string_view text) {
-    bool in_string = false, escaped = false;
-    std::size_t depth = 0;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        char c = text[i];
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > max_depth) return i;
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return std::string::npos;
-}
-
-// ---------------------------------------------------------------------------
-// Warnings
-// ---------------------------------------------------------------------------
-
-class Warnings {
-public:
-    explicit Warnings(std::string name) : name_(std::move(name)) {}
-
-    void add(const std::string& path, const std::string& what) {
-        if (lines_.size() < max_warnings) lines_.push_back(name_ + ": " + path + ": " + what);
-        else ++hidden_;
-    }
-
-    std::vector<std::string> take() {
-        if (hidden_ > 0)
-            lines_.push_back(name_ + ": " + std::to_string(hidden_) + " more warnings not shown");
-        return std::move(lines_);
-    }
-
-private:
-    std::string name_;
-    std::vector<std::string> lines_;
-    std::size_t hidden_ = 0;
-};
-
-// ---------------------------------------------------------------------------
-// Parsing: a SAX handler that builds the DOM so that it can bound the
-// nesting depth, warn about duplicate keys with their path, and learn where
-// a syntax error is (nlohmann reports number overflow, e.g. 1e999, without a
-// position otherwise).
-// ---------------------------------------------------------------------------
-
-class DomBuilder {
-public:
-    DomBuilder(json& root, Warnings& warnings) : root_(root), warnings_(warnings) {}
-
-    bool null() { return put(nullptr); }
-    bool boolean(bool b) { return put(b); }
-    bool number_integer(json::number_integer_t v) { return put(v); }
-    bool number_unsigned(json::number_unsigned_t v) { return put(v); }
-    bool number_float(json::number_float_t v, const json::string_t&) { return put(v); }
-    bool string(json::string_t& s) { return put(std::move(s)); }
-    bool binary(json::binary_t&) { return false; }  // JSON text has none
-
-    bool start_object(std::size_t) { return open(json::object()); }
-    bool start_array(std::size_t) { return open(json::array()); }
-    bool end_object() { return close(); }
-    bool end_array() { return close(); }
-
-    bool key(json::string_t& k) {
-        Frame& top = stack_.back();
-        if (top.value->contains(k))
-            warnings_.add(child(path_of_top(), k), "duplicate key (the last one is used)");
-        top.key = std::move(k);
-        return true;
-    }
-
-    bool parse_error(std::size_t position, const std::string& last_token, const json::exception& e) {
-        error_message = clean_parse_message(e.what());
-        if (e.id == 406) {
-            // Number overflow: the token is exactly the number; point at its start.
-            error_offset = position >= last_token.size() ? position - last_token.size() : 0;
-            return false;
-        }
-        error_offset = position > 0 ? position - 1 : 0;  // the last character read
-        // Drop "; last read: '...'": it holds everything since the previous
-        // token (e.g. '1,<U+000A>  x'), possibly a megabyte-long string.
-        std::string quoted = "; last read: '" + last_token + "'";
-        std::size_t at = error_message.find(quoted);
-        if (at != std::string::npos) error_message.erase(at, quoted.size());
-        error_message = shorten(error_message, 200);
-        return false;
-    }
-
-    bool too_deep = false;
-    std::size_t error_offset = 0;
-    std::string error_message;
-
-private:
-    struct Frame {
-        json* value;      // stays valid: nothing is added to a parent while a child is open
-        std::string key;  // objects: the member being read
-    };
-
-    // Stores a value where the parser is; returns where it went.
-    json* place(json&& v) {
-        if (stack_.empty()) {
-            root_ = std::move(v);
-            return &root_;
-        }
-        Frame& top = stack_.back();
-        if (top.value->is_array()) {
-            top.value->push_back(std::move(v));
-            return &top.value->back();
-        }
-        json& slot = (*top.value)[top.key];  // a duplicate key replaces the earlier value
-        slot = std::move(v);
-        return &slot;
-    }
-
-    bool put(json&& v) {
-        place(std::move(v));
-        return true;
-    }
-
-    bool open(json&& container) {
-        if (stack_.size() >= max_depth) {
-            too_deep = true;
-            return false;
-        }
-        stack_.push_back({place(std::move(container)), {}});
-        return true;
-    }
-
-    bool close() {
-        stack_.pop_back();
-        return true;
-    }
-
-    // Built only for a warning, so deep paths cost nothing otherwise.
-    std::string path_of_top() const {
-        std::string path;
-        for (std::size_t i = 0; i + 1 < stack_.size(); ++i) {
-            const Frame& f = stack_[i];
-            path = f.value->is_array() ? index(path, f.value->size() - 1) : child(path, f.key);
-        }
-        return path;
-    }
-
-    json& root_;
-    Warnings& warnings_;
-    std::vector<Frame> stack_;
-};
-
-json parse_json(std::string_view text, Warnings& warnings) {
-    if (text.size() > max_text_bytes) fail("", "too large (more than 64 MiB)");
-    json root;
-    DomBuilder builder(root, warnings);
-    if (json::sax_parse(text.begin(), text.end(), &builder, json::input_format_t::json, true, false))
-        return root;
-    if (builder.too_deep)
-        fail(line_column(text, find_too_deep(text)),
-             "nesting deeper than " + std::to_string(max_depth) + " levels");
-    fail(line_column(text, builder.error_offset), builder.error_message);
-}
-
 // ---------------------------------------------------------------------------
 // Validation: JSON values -> scene structs. Each reader names the path of
 // the value it rejects and what it expected.
 // ---------------------------------------------------------------------------
-
-const json* find(const json& object, std::string_view key) {
-    auto it = object.find(key);
-    return it == object.end() ? nullptr : &*it;
-}
-
-const json& expect_object(const json& v, const std::string& path) {
-    if (!v.is_object()) fail(path, "expected an object, got " + got(v));
-    return v;
-}
-
-const json& expect_array(const json& v, const std::string& path) {
-    if (!v.is_array()) fail(path, "expected an array, got " + got(v));
-    return v;
-}
-
-void warn_unknown(const json& object, const std::string& path, Warnings& warnings,
-                  std::initializer_list<std::string_view> known,
-                  std::span<const std::string_view> also_known = {}) {
-    for (const auto& item : object.items()) {
-        const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture those
-        auto is = [&](std::string_view k) { return k == key; };
-        if (std::none_of(known.begin(), known.end(), is) &&
-            std::none_of(also_known.begin(), also_known.end(), is))
-            warnings.add(child(path, key), "unknown key (ignored)");
-    }
-}
-
-// Any number that fits a float; `expected` words the rejection of a
-// non-number (e.g. "a number > 0").
-float read_float(const json& v, const std::string& path, const std::string& expected) {
-    if (!v.is_number()) fail(path, "expected " + expected + ", got " + got(v));
-    double d = v.get<double>();
-    // Up to half a float ulp beyond FLT_MAX still rounds to FLT_MAX (its
-    // shortest text, 3.4028235e+38, is such a number); beyond that, inf.
-    constexpr double float_limit = 0x1.ffffffp+127;
-    if (!(std::abs(d) < float_limit))
-        fail(path, "expected a number between -3.4e38 and 3.4e38, got " + got(v));
-    return static_cast<float>(d);
-}
-
-// Checked after the conversion to float, so 1e-50 (0 as a float) is not > 0.
-float read_positive(const json& v, const std::string& path) {
-    float x = read_float(v, path, "a number > 0");
-    if (!(x > 0.0f)) fail(path, "expected a number > 0, got " + got(v));
-    return x;
-}
-
-float read_non_negative(const json& v, const std::string& path) {
-    float x = read_float(v, path, "a number >= 0");
-    if (!(x >= 0.0f)) fail(path, "expected a number >= 0, got " + got(v));
-    return x;
-}
-
-// A whole number (3 and 3.0 alike) >= min; `limit` bounds allocations.
-int read_int(const json& v, const std::string& path, int min, int limit) {
-    std::string expected = "an integer >= " + std::to_string(min);
-    if (!v.is_number()) fail(path, "expected " + expected + ", got " + got(v));
-    double d = v.get<double>();
-    if (!std::isfinite(d) || std::floor(d) != d || d < min)
-        fail(path, "expected " + expected + ", got " + got(v));
-    if (d > limit) fail(path, "expected an integer <= " + std::to_string(limit) + ", got " + got(v));
-    return static_cast<int>(d);
-}
-
-bool read_bool(const json& v, const std::string& path) {
-    if (!v.is_boolean()) fail(path, "expected true or false, got " + got(v));
-    return v.get<bool>();
-}
-
-std::string read_string(const json& v, const std::string& path) {
-    if (!v.is_string()) fail(path, "expected a string, got " + got(v));
-    return v.get<std::string>();
-}
 
 glm::vec3 read_vec3(const json& v, const std::string& path) {
     if (!v.is_array() || v.size() != 3) fail(path, "expected an array of 3 numbers, got " + got(v));
@@ -396,36 +80,15 @@ glm::vec3 read_colour(const json& v, const std::string& path) {
     return r;
 }
 
+// One of the enum's names (scene/enum_names.hpp).
 template <class E>
-using Choices = std::initializer_list<std::pair<std::string_view, E>>;
-
-template <class E>
-E read_choice(const json& v, const std::string& path, Choices<E> choices) {
-    if (v.is_string()) {
-        const auto& s = v.get_ref<const std::string&>();
-        for (const auto& [name, value] : choices)
-            if (s == name) return value;
-    }
+E read_choice(const json& v, const std::string& path, std::span<const Named<E>> choices = name_table(E{})) {
+    if (v.is_string())
+        if (std::optional<E> e = from_name(v.get_ref<const std::string&>(), choices)) return *e;
     std::string list;
-    for (const auto& [name, value] : choices) list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    for (const Named<E>& c : choices) list += (list.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
     fail(path, "expected one of " + list + ", got " + got(v));
 }
-
-const Choices<ShadingMode> shading_names = {
-    {"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}};
-const Choices<TermSet> term_names = {{"a", TermSet::A}, {"ad", TermSet::AD}, {"ads", TermSet::ADS}};
-const Choices<SpecularModel> specular_names = {{"phong", SpecularModel::Phong},
-                                               {"blinn", SpecularModel::Blinn},
-                                               {"blinn_normalized", SpecularModel::BlinnNormalized}};
-const Choices<LightType> light_names = {{"point", LightType::Point},
-                                        {"directional", LightType::Directional},
-                                        {"spot", LightType::Spot}};
-const Choices<Gamma> gamma_names = {{"linear", Gamma::Linear}, {"srgb", Gamma::Srgb}};
-const Choices<ShapeKind> shape_names = {{"plane", ShapeKind::Plane},
-                                        {"sphere", ShapeKind::Sphere},
-                                        {"torus", ShapeKind::Torus},
-                                        {"cube", ShapeKind::Cube},
-                                        {"teapot", ShapeKind::Teapot}};
 
 // The parameters each shape reads; the others are unknown keys for it.
 std::span<const std::string_view> shape_param_keys(ShapeKind kind) {
@@ -510,7 +173,7 @@ Light read_light(const json& v, const std::string& path, Warnings& warnings, Lig
     Light l;
     // Every value is checked whatever the type, so switching the type (in
     // the UI) never exposes an invalid one.
-    if (auto* x = find(o, "type")) l.type = read_choice(*x, child(path, "type"), light_names);
+    if (auto* x = find(o, "type")) l.type = read_choice<LightType>(*x, child(path, "type"));
     if (auto* x = find(o, "position")) l.position = read_vec3(*x, child(path, "position"));
     if (auto* x = find(o, "direction")) l.direction = read_direction(*x, child(path, "direction"));
     if (auto* x = find(o, "diffuse")) l.diffuse = read_colour(*x, child(path, "diffuse"));
@@ -625,7 +288,7 @@ Object read_object(const json& v, const std::string& path, Warnings& warnings) {
             fail(p, "expected a non-empty path string, got " + got(*mesh));
         obj.params.mesh = mesh->get<std::string>();
     } else {
-        obj.shape = read_choice(*shape, child(path, "shape"), shape_names);
+        obj.shape = read_choice(*shape, child(path, "shape"), shape_key_names());
     }
 
     auto own_keys = shape_param_keys(obj.shape);
@@ -698,11 +361,11 @@ Scene read_scene(const json& root, Warnings& warnings) {
         for (std::size_t i = 0; i < a.size(); ++i)
             scene.objects.push_back(read_object(a[i], index("objects", i), warnings));
     }
-    if (auto* x = find(root, "shading")) scene.shading = read_choice(*x, "shading", shading_names);
-    if (auto* x = find(root, "terms")) scene.terms = read_choice(*x, "terms", term_names);
+    if (auto* x = find(root, "shading")) scene.shading = read_choice<ShadingMode>(*x, "shading");
+    if (auto* x = find(root, "terms")) scene.terms = read_choice<TermSet>(*x, "terms");
     if (auto* x = find(root, "specular_model"))
-        scene.specular_model = read_choice(*x, "specular_model", specular_names);
-    if (auto* x = find(root, "gamma")) scene.gamma = read_choice(*x, "gamma", gamma_names);
+        scene.specular_model = read_choice<SpecularModel>(*x, "specular_model");
+    if (auto* x = find(root, "gamma")) scene.gamma = read_choice<Gamma>(*x, "gamma");
     if (auto* x = find(root, "shadows")) scene.shadows = read_bool(*x, "shadows");
     if (auto* x = find(root, "normal_maps")) scene.normal_maps = read_bool(*x, "normal_maps");
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -857,13 +520,13 @@ SceneLoadResult load_scene_file(const std::string& path) {
         problem = "cannot read: " + errno_text(errno);
     } else if (S_ISDIR(st.st_mode)) {
         problem = "is a directory";
-    } else if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > max_text_bytes) {
+    } else if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > json_reader::max_text_bytes) {
         problem = "too large (more than 64 MiB)";
     } else {
         // Read to the limit and one byte past it, so pipes and devices
         // (no size to ask) are bounded too.
         char buf[1 << 16];
-        while (text.size() <= max_text_bytes) {
+        while (text.size() <= json_reader::max_text_bytes) {
             ssize_t n = ::read(fd, buf, sizeof buf);
             if (n < 0 && errno == EINTR) continue;
             if (n < 0) {
@@ -873,7 +536,7 @@ SceneLoadResult load_scene_file(const std::string& path) {
             if (n == 0) break;
             text.append(buf, static_cast<std::size_t>(n));
         }
-        if (problem.empty() && text.size() > max_text_bytes) problem = "too large (more than 64 MiB)";
+        if (problem.empty() && text.size() > json_reader::max_text_bytes) problem = "too large (more than 64 MiB)";
         if (problem.empty() && text.empty()) problem = "empty file";
     }
     ::close(fd);
@@ -917,35 +580,11 @@ void save_scene_file(const Scene& scene, const std::string& path) {
         throw SceneError(message(path + ": cannot write: invalid scene", p));
     }
 
-    std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    auto failed = [&](const std::string& reason) {
-        ::unlink(tmp.c_str());
-        return SceneError(path + ": cannot write: " + reason);
-    };
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0) throw SceneError(path + ": cannot write: " + errno_text(errno));
-    std::size_t done = 0;
-    while (done < text.size()) {
-        ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            int err = errno;
-            ::close(fd);
-            throw failed(errno_text(err));
-        }
-        done += static_cast<std::size_t>(n);
+    try {
+        write_file_atomically(path, text);
+    } catch (const FileWriteError& e) {
+        throw SceneError(path + ": cannot write: " + e.what());
     }
-    // On disk before the rename, so a crash leaves the old file or the new,
-    // never an empty one.
-    if (::fsync(fd) != 0) {
-        int err = errno;
-        ::close(fd);
-        throw failed(errno_text(err));
-    }
-    if (::close(fd) != 0) throw failed(errno_text(errno));
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw failed(ec.message());
 }
 
 }  // namespace lightlab

@@ -33,8 +33,9 @@ SceneLoadResult load_scene_file(const std::string& path);
 // Serialize every key (so a loaded and saved scene round-trips).
 std::string scene_to_json(const Scene& scene);
 
-// Write atomically: a temporary file beside `path`, then rename. Paths in
-// the scene are written as they are held. Throws SceneError.
+// Write atomically (scene/atomic_file.hpp: the old file stays whole until
+// the new one is). Paths in the scene are written as they are held. Throws
+// SceneError.
 void save_scene_file(const Scene& scene, const std::string& path);
 
 }  // namespace lightlab

@@ -284,12 +284,8 @@ Mesh make_teapot(float size, int tessellation) {
     }
 
     // Place: base on y = 0, bounding box centred on the y axis.
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-    for (const Vertex& vx : mesh.vertices) {
-        lo = glm::min(lo, vx.position);
-        hi = glm::max(hi, vx.position);
-    }
-    const glm::vec3 offset(-0.5f * (lo.x + hi.x), -lo.y, -0.5f * (lo.z + hi.z));
+    const Box box = bounds(mesh);
+    const glm::vec3 offset(-0.5f * (box.lo.x + box.hi.x), -box.lo.y, -0.5f * (box.lo.z + box.hi.z));
     for (Vertex& vx : mesh.vertices) vx.position += offset;
     return mesh;
 }

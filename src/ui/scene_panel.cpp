@@ -425,14 +425,12 @@ void lights_section(Scene& scene, PanelState& st) {
 
 }  // namespace
 
-const char* to_string(ViewLayout l) {
-    switch (l) {
-        case ViewLayout::Single: return "single";
-        case ViewLayout::Grid: return "grid";
-        case ViewLayout::Row: return "row";
-        case ViewLayout::PitfallSplit: return "pitfall-split";
-    }
-    return "?";
+std::span<const Named<ViewLayout>> name_table(ViewLayout) {
+    static constexpr Named<ViewLayout> names[] = {{"single", ViewLayout::Single},
+                                                  {"grid", ViewLayout::Grid},
+                                                  {"row", ViewLayout::Row},
+                                                  {"pitfall-split", ViewLayout::PitfallSplit}};
+    return names;
 }
 
 Object make_object(ShapeKind kind, int serial) {

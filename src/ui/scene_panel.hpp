@@ -9,6 +9,7 @@
 #include "scene/scene.hpp"
 
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ enum class ViewLayout {
     Row,           // 1x3: flat/Gouraud/Phong with the scene's terms
     PitfallSplit,  // the right picture beside the one with the pitfalls on
 };
-const char* to_string(ViewLayout l);  // "single", "grid", "row", "pitfall-split"
+// "single", "grid", "row", "pitfall-split" (the --view option); to_string()
+// and from_name() of scene/enum_names.hpp read it.
+std::span<const Named<ViewLayout>> name_table(ViewLayout);
 
 // A line on screen: an error stays until dismissed, info fades with time.
 struct PanelMessage {

@@ -1,17 +1,15 @@
 // Spinning objects and lights that follow them, posed at a time.
 #include "scene/animation.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 using namespace lightlab;
 
 namespace {
 
-void expect_near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
-}
+using lightlab::test::expect_near;
 
 Scene saber() {
     Scene s;

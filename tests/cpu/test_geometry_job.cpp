@@ -6,6 +6,8 @@
 #include "scene/geometry_job.hpp"
 #include "scene/model_loader.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -20,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
+using lightlab::test::data;
 
 Object mesh_object(const std::string& path, bool fit = false) {
     Object o;

@@ -2,6 +2,8 @@
 // format and kind, and the broken ones refused with one line naming them.
 #include "scene/image.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,7 +11,7 @@
 namespace lightlab {
 namespace {
 
-std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
+using lightlab::test::data;
 
 TEST(ImageFiles, EveryFormatGivesTheSameChecker) {
     Image png = load_image(data("textures/checker.png"));
@@ -45,16 +47,7 @@ TEST(ImageFiles, GreyAlphaAndOddSizesBecomeRgba) {
 }
 
 void expect_refused(const std::string& rel, const std::string& problem) {
-    const std::string path = data(rel);
-    try {
-        load_image(path);
-        ADD_FAILURE() << rel << " was accepted";
-    } catch (const ImageError& e) {
-        std::string what = e.what();
-        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-        EXPECT_NE(what.find(problem), std::string::npos) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    test::expect_refused<ImageError>([](const std::string& path) { load_image(path); }, data(rel), problem);
 }
 
 TEST(ImageFiles, BrokenImagesAreRefusedWithTheFileName) {

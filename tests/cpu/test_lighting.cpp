@@ -3,6 +3,8 @@
 #include "lighting/lighting.hpp"
 
 #include <glm/gtc/constants.hpp>
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,11 +16,7 @@ namespace {
 
 constexpr float kEps = 1e-5f;
 
-void expect_vec3(const vec3& a, const vec3& b, float eps = kEps) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
-}
+void expect_vec3(const vec3& a, const vec3& b, float eps = kEps) { lightlab::test::expect_near(a, b, eps); }
 
 Material test_material() {
     Material m;

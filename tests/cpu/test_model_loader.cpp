@@ -5,6 +5,8 @@
 #include "scene/model_loader.hpp"
 #include "scene/scene_file.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
@@ -17,7 +19,7 @@
 namespace lightlab {
 namespace {
 
-std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
+using lightlab::test::data;
 
 std::size_t triangles(const ObjectGeometry& g) {
     std::size_t n = 0;
@@ -47,16 +49,7 @@ void expect_outward(const ObjectGeometry& g) {
 
 // The message is one line, names the file and says what is wrong.
 void expect_refused(const std::string& rel, const std::string& problem) {
-    const std::string path = data(rel);
-    try {
-        load_model(path);
-        ADD_FAILURE() << rel << " was accepted";
-    } catch (const GeometryError& e) {
-        std::string what = e.what();
-        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-        EXPECT_NE(what.find(problem), std::string::npos) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    test::expect_refused<GeometryError>([](const std::string& path) { load_model(path); }, data(rel), problem);
 }
 
 // --- Real files ---

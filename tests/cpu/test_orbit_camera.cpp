@@ -4,6 +4,8 @@
 #include "scene/orbit_camera.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,11 +15,7 @@ namespace {
 
 constexpr float kEps = 1e-4f;
 
-void expect_near(const glm::vec3& a, const glm::vec3& b, float eps = kEps) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
-}
+using test::expect_near;  // eps 1e-4 = kEps
 
 Camera start_camera() {
     Camera c;

@@ -4,6 +4,8 @@
 #include "reference/rasterizer.hpp"
 #include "ui/probe.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,11 +63,7 @@ Scene plane_scene() {
     return s;
 }
 
-void expect_near(const glm::vec3& a, const glm::vec3& b, float eps, const char* what) {
-    EXPECT_NEAR(a.x, b.x, eps) << what;
-    EXPECT_NEAR(a.y, b.y, eps) << what;
-    EXPECT_NEAR(a.z, b.z, eps) << what;
-}
+using lightlab::test::expect_near;
 
 class EveryMode : public ::testing::TestWithParam<ShadingMode> {};
 
@@ -148,7 +146,7 @@ TEST_P(EveryMode, NumbersAddUpToTheColour) {
 
 INSTANTIATE_TEST_SUITE_P(Probe, EveryMode,
                          ::testing::Values(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 TEST(Probe, KnownAnswersAtThePlaneCentre) {
     Scene scene = plane_scene();

@@ -4,6 +4,8 @@
 // empty, BOM, atomic save). No GL needed.
 #include "scene/scene_file.hpp"
 
+#include "cpu_test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -248,42 +250,19 @@ Scene rich_scene() {
     return s;
 }
 
-// A unique folder under /tmp, removed with everything in it.
+// A unique folder under /tmp (tests/cpu/cpu_test_support.hpp).
 class SceneFileOnDisk : public ::testing::Test {
 protected:
-    void SetUp() override {
-        char name[] = "/tmp/lightlab-test-scene-file-XXXXXX";
-        ASSERT_NE(::mkdtemp(name), nullptr);
-        dir = name;
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);
-        fs::remove_all(dir, ec);
-    }
-
     std::string write(const std::string& name, const std::string& text) {
-        std::string path = (fs::path(dir) / name).string();
-        std::ofstream(path, std::ios::binary) << text;
+        std::string path = tmp / name;
+        test::write_file(path, text);
         return path;
     }
+    static std::string read(const std::string& path) { return test::read_file(path); }
+    static std::vector<std::string> listing(const std::string& folder) { return test::listing(folder); }
 
-    static std::string read(const std::string& path) {
-        std::ifstream in(path, std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
-
-    // The file names in `folder`, sorted.
-    static std::vector<std::string> listing(const std::string& folder) {
-        std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-
-    std::string dir;
+    test::TempDir tmp{"lightlab-test-scene-file"};
+    const std::string dir = tmp.path();
 };
 
 // ---------------------------------------------------------------------------

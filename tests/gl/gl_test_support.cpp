@@ -1,6 +1,8 @@
 // GL test support (see gl_test_support.hpp).
 #include "gl_test_support.hpp"
 
+#include "scene/percentile.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -62,10 +64,9 @@ DiffStats diff_images(const Image& a, const Image& b, const std::vector<std::uin
     s.compared = int(s.per_pixel.size());
     if (s.compared == 0) return s;
     s.mean = double(sum) / s.compared;
-    std::vector<int> sorted = s.per_pixel;
-    std::sort(sorted.begin(), sorted.end());
-    s.p99 = sorted[std::min<std::size_t>(sorted.size() - 1, std::size_t(std::ceil(0.99 * sorted.size())) - 1)];
-    s.max = sorted.back();
+    const std::vector<double> levels(s.per_pixel.begin(), s.per_pixel.end());
+    s.p99 = int(percentile(levels, 99));  // the nearest rank, as bench's timings
+    s.max = *std::max_element(s.per_pixel.begin(), s.per_pixel.end());
     return s;
 }
 
@@ -129,6 +130,13 @@ std::vector<std::uint8_t> comparable_mask(const ReferenceImage& ref) {
     std::vector<std::uint8_t> mask(ref.covered.size());
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !ref.ambiguous[i];
     return mask;
+}
+
+std::string save_test_png(const Image& img, const std::string& name) {
+    std::filesystem::create_directories(LIGHTLAB_TEST_OUT);
+    std::string path = std::string(LIGHTLAB_TEST_OUT) + "/" + name;
+    write_png(img, path);
+    return path;
 }
 
 Scene sphere_scene(LightType light_type, int slices, int stacks) {

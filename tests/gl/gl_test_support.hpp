@@ -12,6 +12,8 @@
 #include "scene/image.hpp"
 #include "scene/scene.hpp"
 
+#include "../cpu/cpu_test_support.hpp"  // TempDir, read_file, expect_near, enum_param_name, ...
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -84,6 +86,8 @@ void expect_matches_reference(const Rendered& r, const std::string& name, Tolera
 Scene sphere_scene(LightType light_type, int slices = 48, int stacks = 24);
 Scene plane_scene(int subdivisions);
 
+// Write `img` as build/test-out/<name> (a texture a test scene reads); returns the path.
+std::string save_test_png(const Image& img, const std::string& name);
 std::string test_name();  // "Suite.Name" of the running test, for file names
 
 }  // namespace lightlab::test

@@ -27,10 +27,7 @@ using Combo = std::tuple<ShadingMode, DebugView, SpecularModel>;
 
 class FalseColour : public GlTest, public ::testing::WithParamInterface<Combo> {};
 
-std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
-    auto [s, d, m] = info.param;
-    return std::string(to_string(s)) + "_" + to_string(d) + "_" + to_string(m);
-}
+std::string combo_name(const ::testing::TestParamInfo<Combo>& info) { return enum_param_name(info); }
 
 }  // namespace
 

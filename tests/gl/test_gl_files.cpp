@@ -20,8 +20,6 @@ using namespace lightlab::test;
 
 namespace {
 
-std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
-
 constexpr Tolerance kUntextured{};
 
 

@@ -27,10 +27,7 @@ namespace {
 
 using Combo = std::tuple<ShadingMode, TermSet, SpecularModel, LightType>;
 
-std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
-    auto [s, t, m, l] = info.param;
-    return std::string(to_string(s)) + "_" + to_string(t) + "_" + to_string(m) + "_" + to_string(l);
-}
+std::string combo_name(const ::testing::TestParamInfo<Combo>& info) { return enum_param_name(info); }
 
 class EveryCombination : public GlTest, public ::testing::WithParamInterface<Combo> {};
 

@@ -13,15 +13,7 @@ using namespace lightlab::test;
 
 namespace {
 
-class GlLightingMaps : public GlTest {
-protected:
-    std::string save(const Image& img, const std::string& name) {
-        std::filesystem::create_directories(LIGHTLAB_TEST_OUT);
-        std::string path = std::string(LIGHTLAB_TEST_OUT) + "/" + name;
-        write_png(img, path);
-        return path;
-    }
-};
+class GlLightingMaps : public GlTest {};
 
 Image pattern(int size, auto texel) {
     Image img(size, size, 4);
@@ -68,9 +60,9 @@ void expect_close(const Rendered& r, const std::string& name, int max_levels = 4
 TEST_F(GlLightingMaps, DiffuseSpecularAndEmissionMapsVaryTheMaterial) {
     Scene scene = map_scene();
     MaterialMaps& m = scene.objects[0].material.maps;
-    m.diffuse = save(pattern(4, [](int x, int y) { return glm::vec3(x / 3.0f, y / 3.0f, 0.5f); }), "diffuse4.png");
-    m.specular = save(pattern(4, [](int x, int) { return glm::vec3(x % 2 ? 1.0f : 0.1f); }), "specular4.png");
-    m.emission = save(pattern(4, [](int x, int y) { return glm::vec3((x + y) % 3 == 0 ? 0.3f : 0.0f, 0, 0); }),
+    m.diffuse = save_test_png(pattern(4, [](int x, int y) { return glm::vec3(x / 3.0f, y / 3.0f, 0.5f); }), "diffuse4.png");
+    m.specular = save_test_png(pattern(4, [](int x, int) { return glm::vec3(x % 2 ? 1.0f : 0.1f); }), "specular4.png");
+    m.emission = save_test_png(pattern(4, [](int x, int y) { return glm::vec3((x + y) % 3 == 0 ? 0.3f : 0.0f, 0, 0); }),
                       "emission4.png");
     ViewSettings v{ShadingMode::Phong, TermSet::ADS, SpecularModel::Phong, {}};
     Rendered r = render_both(scene, v, 96, 96);
@@ -82,7 +74,7 @@ TEST_F(GlLightingMaps, DiffuseSpecularAndEmissionMapsVaryTheMaterial) {
 
 TEST_F(GlLightingMaps, NormalMapBendsTheLightingAndCanBeSwitchedOff) {
     Scene scene = map_scene();
-    scene.objects[0].material.maps.normal = save(bump_map(), "bumps8.png");
+    scene.objects[0].material.maps.normal = save_test_png(bump_map(), "bumps8.png");
     ViewSettings on{ShadingMode::Phong, TermSet::ADS, SpecularModel::Phong, {}};
     Rendered bumpy = render_both(scene, on, 96, 96);
     // A normal from 8-bit-weighted texels, then raised to the 30th power by

@@ -19,10 +19,7 @@ using Combo = std::tuple<ShadingMode, SpecularModel, DebugView>;
 class ProbeAgainstGpu : public GlTest, public ::testing::WithParamInterface<Combo> {};
 class GlProbe : public GlTest {};
 
-std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
-    auto [s, m, d] = info.param;
-    return std::string(to_string(s)) + "_" + to_string(m) + "_" + to_string(d);
-}
+std::string combo_name(const ::testing::TestParamInfo<Combo>& info) { return enum_param_name(info); }
 
 }  // namespace
 

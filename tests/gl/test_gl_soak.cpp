@@ -14,8 +14,6 @@ using namespace lightlab::test;
 
 namespace {
 
-std::string data(const std::string& rel) { return std::string(LIGHTLAB_TEST_DATA) + "/" + rel; }
-
 // Resident set size in bytes, from /proc/self/statm (second field, pages).
 long long resident_bytes() {
     std::ifstream statm("/proc/self/statm");

@@ -32,29 +32,22 @@ Image solid(glm::vec3 c) {
     return img;
 }
 
-std::string save(const Image& img, const std::string& name) {
-    std::filesystem::create_directories(LIGHTLAB_TEST_OUT);
-    std::string path = std::string(LIGHTLAB_TEST_OUT) + "/" + name;
-    write_png(img, path);
-    return path;
-}
-
 // Every kind of light (one of them off, one casting shadows) over a floor
 // with all four lighting maps, a textured sphere and an unlit ball.
 Scene mixed_scene() {
     Scene s = plane_scene(8);
     s.camera.eye = {0.0f, 2.5f, 2.6f};
     s.camera.target = {0.0f, 0.2f, 0.0f};
-    s.objects[0].material.maps.diffuse = save(solid({0.9f, 0.7f, 0.5f}), "spec-diffuse.png");
-    s.objects[0].material.maps.specular = save(solid({0.5f, 0.5f, 0.5f}), "spec-specular.png");
-    s.objects[0].material.maps.emission = save(solid({0.05f, 0.0f, 0.1f}), "spec-emission.png");
-    s.objects[0].material.maps.normal = save(solid({0.5f, 0.6f, 0.9f}), "spec-normal.png");
+    s.objects[0].material.maps.diffuse = save_test_png(solid({0.9f, 0.7f, 0.5f}), "spec-diffuse.png");
+    s.objects[0].material.maps.specular = save_test_png(solid({0.5f, 0.5f, 0.5f}), "spec-specular.png");
+    s.objects[0].material.maps.emission = save_test_png(solid({0.05f, 0.0f, 0.1f}), "spec-emission.png");
+    s.objects[0].material.maps.normal = save_test_png(solid({0.5f, 0.6f, 0.9f}), "spec-normal.png");
     Object ball;
     ball.shape = ShapeKind::Sphere;
     ball.params.radius = 0.4f;
     ball.transform.translate = {-0.3f, 0.4f, 0.1f};
     ball.has_material = true;
-    ball.material.texture = save(solid({0.8f, 0.9f, 0.6f}), "spec-texture.png");
+    ball.material.texture = save_test_png(solid({0.8f, 0.9f, 0.6f}), "spec-texture.png");
     s.objects.push_back(ball);
     Object glow = ball;
     glow.transform.translate = {0.6f, 0.3f, -0.3f};
