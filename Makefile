@@ -3,6 +3,11 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# WERROR=1: compiler warnings are errors (CMakeLists.txt LIGHTLAB_WERROR;
+# .ci/run sets it). Like CMAKE_FLAGS it takes effect when a build folder is
+# configured.
+WERROR ?= 0
+WERROR_FLAG = $(if $(filter 1,$(WERROR)),-DLIGHTLAB_WERROR=ON,)
 
 .PHONY: all deps configure build run test test-asan fuzz bench clean
 
@@ -12,7 +17,7 @@ deps:
 	@./scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) $(WERROR_FLAG)
 
 configure: $(BUILD)/CMakeCache.txt
 
@@ -56,7 +61,7 @@ ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0:abort_on_error=1
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_SANITIZE=ON
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_SANITIZE=ON $(WERROR_FLAG)
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	$(ASAN_ENV) MESA_SHADER_CACHE_DISABLE=true \
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --repeat until-pass:2 -R '^(gl|cli)\.'
@@ -67,7 +72,7 @@ test-asan: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_FUZZ=ON
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_FUZZ=ON $(WERROR_FLAG)
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_file fuzz_model_import
 	./scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 

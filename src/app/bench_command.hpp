@@ -23,7 +23,7 @@ namespace lightlab {
 struct BenchConfig {
     std::string scene_path;  // empty: the default scene
     int width = 1280, height = 720;
-    int frames = 100;  // measured, after kWarmupFrames
+    int frames = 100;  // measured, after kBenchWarmupFrames
     int msaa = 0;      // 0: one sample per pixel, as the baseline
     std::optional<ShadingMode> shading;
     bool grid = false;              // the 3x3 comparison table in one frame of width x height

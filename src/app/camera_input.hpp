@@ -29,7 +29,6 @@ public:
 
     Camera camera() const;
     CameraMode mode() const { return mode_; }
-    bool dragging() const { return orbit_drag_ || pan_drag_; }
 
     bool auto_orbit = false;
     float auto_orbit_degrees_per_second = 20.0f;

@@ -71,8 +71,8 @@ GridImage render_grid(Renderer& renderer, const Scene& scene, const ViewSettings
     }
     for (int r = 0; r < 3; ++r) {
         const char* text = grid_row_label(kGridRows[r]);
-        float y = g.label_height + r * (cell_height + g.gap) + (cell_height - px * 1.2f) / 2;
-        font.draw(g.composed, 8, y, text, px, ink);
+        float label_y = g.label_height + r * (cell_height + g.gap) + (cell_height - px * 1.2f) / 2;
+        font.draw(g.composed, 8, label_y, text, px, ink);
         for (int c = 0; c < 3; ++c) {
             const Image& cell = g.cells[r * 3 + c];
             int ox = g.label_width + c * (cell_width + g.gap), oy = g.label_height + r * (cell_height + g.gap);

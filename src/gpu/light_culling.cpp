@@ -141,11 +141,11 @@ bool LightClusters::build(std::span<const Light> lights, const ClusterView& view
     // The side planes through the eye at each tile edge, x = ndc * ax * depth
     // (view space, depth = -z): unit normals of (1, ndc * ax) in (x, z).
     for (int k = 0; k <= kTilesX; ++k) {
-        const float n = 2.0f * float(k) / kTilesX - 1.0f, nz = n * ndc_to_view_.x;
+        const float ndc = 2.0f * float(k) / kTilesX - 1.0f, nz = ndc * ndc_to_view_.x;
         plane_x_[std::size_t(k)] = glm::vec2(1.0f, nz) / std::sqrt(1.0f + nz * nz);
     }
     for (int k = 0; k <= kTilesY; ++k) {
-        const float n = 2.0f * float(k) / kTilesY - 1.0f, nz = n * ndc_to_view_.y;
+        const float ndc = 2.0f * float(k) / kTilesY - 1.0f, nz = ndc * ndc_to_view_.y;
         plane_y_[std::size_t(k)] = glm::vec2(1.0f, nz) / std::sqrt(1.0f + nz * nz);
     }
     for (std::size_t i = 0; i < n; ++i) {

@@ -19,8 +19,8 @@ int loaded_objects_named(const char* part) {
     } q{part, 0};
     dl_iterate_phdr(
         [](dl_phdr_info* info, size_t, void* data) {
-            auto* q = static_cast<Q*>(data);
-            if (info->dlpi_name && std::strstr(info->dlpi_name, q->part)) ++q->n;
+            auto* query = static_cast<Q*>(data);
+            if (info->dlpi_name && std::strstr(info->dlpi_name, query->part)) ++query->n;
             return 0;
         },
         &q);

@@ -35,7 +35,8 @@ Scene occluder_scene(LightType type) {
     return s;
 }
 
-// Pixels where the reference's shadow changes within `radius` pixels.
+// 1 for the pixels where the reference's shadow does not change within
+// `radius` pixels (and the reference is not ambiguous); 0 near a shadow edge.
 std::vector<std::uint8_t> away_from_shadow_edges(const ReferenceImage& with, const ReferenceImage& without,
                                                  int radius) {
     const int W = with.width, H = with.height;
