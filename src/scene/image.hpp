@@ -45,8 +45,8 @@ Image load_image(const std::string& path);
 // fuzzer; a browser's file input). `name` names it in messages.
 Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes);
 
-// Write a PNG atomically: into a temporary file beside `path`, then rename,
-// so a reader never sees a half-written file. Throws ImageError.
+// Write a PNG atomically (scene/atomic_file.hpp), so a reader never sees a
+// half-written file. Throws ImageError.
 void write_png(const Image& image, const std::string& path);
 
 // Scale down (box-filtered, stb_image_resize) so neither side exceeds
