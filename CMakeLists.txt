@@ -53,6 +53,7 @@ add_library(lightlab_core STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/mesh_cache.cpp
+  src/scene/asset_cache.cpp
   src/scene/embedded_texture.cpp
   src/scene/geometry_job.cpp
   src/scene/mesh_repair.cpp

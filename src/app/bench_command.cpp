@@ -9,6 +9,7 @@
 #include "gpu/framebuffer.hpp"
 #include "platform/egl_context.hpp"
 #include "platform/process_time.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -133,7 +134,9 @@ int run_bench(const BenchConfig& cfg) {
     HeadlessContext context;
     Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);
     renderer.set_light_culling(cfg.culling);
-    for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    AssetCache assets;
+    for (const std::string& w : assets.update(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : renderer.sync(scene, assets)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     Framebuffer target(cfg.width, cfg.height, cfg.msaa);
     const ViewSettings base = ViewSettings::from_scene(scene);
 

@@ -11,6 +11,7 @@
 #include "scene/animation.hpp"
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene_file.hpp"
 
@@ -54,8 +55,9 @@ int run_headless(const RunConfig& cfg) {
     if (gl_fatal) install_gl_debug_output(true);
     Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);  // one frame: build only what it uses
     StderrLoadProgress progress;
-    for (const std::string& w : renderer.sync(scene, std::ref(progress)))
-        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    AssetCache assets;
+    for (const std::string& w : assets.update(scene, std::ref(progress))) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : renderer.sync(scene, assets)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     ViewSettings view = ViewSettings::from_scene(scene);
     Image image = cfg.command == Command::Grid
                       ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed

@@ -357,6 +357,14 @@ int run_window(const RunConfig& cfg) {
     // faster fixed-count program is built once the lights are left alone.
     renderer.set_specialisation_delay(std::chrono::milliseconds(500));
     OverlayRenderer overlays(shader_dir());
+    // The scene's files read and decoded (scene/asset_cache.hpp), then
+    // uploaded; throws GeometryError before changing anything.
+    AssetCache assets;
+    auto sync_scene = [&](const Scene& s) {
+        std::vector<std::string> warnings = assets.update(s);
+        for (std::string& w : renderer.sync(s, assets)) warnings.push_back(std::move(w));
+        return warnings;
+    };
     GeometryCache geometry;
     OverlaySettings overlay_settings;
     DebugView debug_view = DebugView::Shaded;
@@ -364,11 +372,11 @@ int run_window(const RunConfig& cfg) {
     ProbeState probe;
     TextureCache probe_textures;  // decoded once across probes (keyed by path)
     for (auto& [key, g] : first_models) {
-        renderer.provide_geometry(key, g);
+        assets.provide(key, g);
         geometry.provide(key, std::move(g));
     }
     first_models.clear();
-    for (const std::string& w : renderer.sync(scene)) {  // a GeometryError here is a bad scene: exit 2
+    for (const std::string& w : sync_scene(scene)) {  // a GeometryError here is a bad scene: exit 2
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st.error(w, 0.0);
     }
@@ -456,13 +464,13 @@ int run_window(const RunConfig& cfg) {
     std::vector<std::unique_ptr<GeometryJob>> cancelled;  // told to stop; dropped once they have
     auto give_geometry = [&](std::map<std::string, ObjectGeometry>& built) {
         for (auto& [key, g] : built) {
-            renderer.provide_geometry(key, g);
+            assets.provide(key, g);
             geometry.provide(key, std::move(g));
         }
     };
     auto apply_scene = [&](SceneLoadResult r, const std::string& path) {
         try {
-            std::vector<std::string> warnings = renderer.sync(r.scene);  // throws before changing anything
+            std::vector<std::string> warnings = sync_scene(r.scene);  // throws before changing anything
             geometry.update(r.scene);
             scene = std::move(r.scene);
             probe = ProbeState{};
@@ -497,7 +505,7 @@ int run_window(const RunConfig& cfg) {
                 scene.objects.push_back(o);
             }
             try {
-                for (const std::string& w : renderer.sync(scene)) message_error(w);
+                for (const std::string& w : sync_scene(scene)) message_error(w);
                 geometry.update(scene);
                 if (!done.added.empty()) st.selected_object = int(scene.objects.size()) - 1;
                 for (const Object& o : done.added) message_info("loaded " + scene.resolve(o.params.mesh));
@@ -805,7 +813,7 @@ int run_window(const RunConfig& cfg) {
             draw_load_progress(loads.front().job->progress(), loads.size() - 1, area.x / pixel_scale, 32.0f,
                                area.width / pixel_scale);
         try {
-            for (const std::string& w : renderer.sync(scene)) message_error(w);
+            for (const std::string& w : sync_scene(scene)) message_error(w);
             geometry.update(scene);
         } catch (const std::exception& ex) {  // GeometryError: keep the scene as it was
             message_error(ex.what());

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 
 namespace lightlab {
 
@@ -425,74 +426,52 @@ std::vector<std::string> Renderer::shader_files() const {
     return all;
 }
 
-const TexturePair* Renderer::textures_for(const std::string& path, std::vector<std::string>& warnings) {
+const TexturePair* Renderer::textures_for(const std::string& path, const AssetCache& assets,
+                                         std::vector<std::string>& warnings) {
     auto it = textures_.find(path);
     if (it != textures_.end()) return &it->second;
-    Image img;
-    try {
-        img = load_image(path);
-    } catch (const ImageError& e) {
-        warnings.push_back(std::string(e.what()) + " (showing a checker instead)");
-        img = checker_image();
-    }
+    const Image& img = assets.image(path);
     const int limit = Texture::max_side();
     if (img.width > limit || img.height > limit) {
         warnings.push_back(path + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                            " is larger than this GPU's limit of " + std::to_string(limit) + " (scaled down)");
-        img = resize_to_fit(img, limit);
+        return &textures_.emplace(path, TexturePair(resize_to_fit(img, limit))).first->second;
     }
     return &textures_.emplace(path, TexturePair(img)).first->second;
 }
 
-std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgress& progress) {
+std::vector<std::string> Renderer::sync(const Scene& scene, const AssetCache& assets) {
     std::vector<std::string> warnings;
     shadow_valid_ = false;  // geometry or materials (opacity) may have changed
-    // Build all changed geometry on the CPU first: a failure leaves us as we were.
-    std::vector<std::string> keys(scene.objects.size());
-    std::vector<std::unique_ptr<ObjectGeometry>> fresh(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        keys[i] = geometry_key(scene, scene.objects[i]);
-        bool same = i < objects_.size() && objects_[i].key == keys[i];
-        if (same) continue;
-        auto given = provided_.find(keys[i]);
-        fresh[i] = std::make_unique<ObjectGeometry>(
-            given != provided_.end() ? given->second : build_geometry(scene, scene.objects[i], progress));
-    }
-    provided_.clear();
-    objects_.resize(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::vector<ObjectGeometry>& geometry = assets.geometry();
+    if (geometry.size() != scene.objects.size())
+        throw std::invalid_argument("Renderer::sync: the assets were not updated for this scene");
+    objects_.resize(geometry.size());
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
         GpuObject& o = objects_[i];
-        if (fresh[i]) {
-            warnings.insert(warnings.end(), fresh[i]->warnings.begin(), fresh[i]->warnings.end());
-            o.key = keys[i];
+        const std::vector<Part>& parts = geometry[i].parts;
+        if (o.key != assets.keys()[i]) {  // new geometry: upload it
+            o.key = assets.keys()[i];
             o.parts.clear();
+            o.parts.resize(parts.size());
             o.centres.clear();
             o.bounds.clear();
-            for (Part& part : fresh[i]->parts) {
-                o.centres.push_back(bounding_box_centre(part.mesh));
+            for (std::size_t p = 0; p < parts.size(); ++p) {
+                o.centres.push_back(bounding_box_centre(parts[p].mesh));
                 glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-                for (const Vertex& v : part.mesh.vertices) {
+                for (const Vertex& v : parts[p].mesh.vertices) {
                     lo = glm::min(lo, v.position);
                     hi = glm::max(hi, v.position);
                 }
                 o.bounds.emplace_back(lo, hi);
-                GpuPart gp;
-                gp.mesh = MeshBuffer(part.mesh);
-                gp.material = part.material;
-                gp.texture = textures_for(part.texture, warnings);
-                assign_maps(gp, part.maps, warnings);
-                o.parts.push_back(std::move(gp));
+                o.parts[p].mesh = MeshBuffer(parts[p].mesh);
             }
-        } else if (scene.objects[i].shape != ShapeKind::Mesh || scene.objects[i].has_material) {
-            // Same geometry; the material may have been edited.
-            for (GpuPart& gp : o.parts) {
-                gp.material = scene.objects[i].material.lighting;
-                gp.texture = textures_for(scene.resolve(scene.objects[i].material.texture), warnings);
-                const MaterialMaps& m = scene.objects[i].material.maps;
-                assign_maps(gp, {scene.resolve(m.diffuse), scene.resolve(m.specular), scene.resolve(m.emission),
-                                 scene.resolve(m.normal)},
-                            warnings);
-            }
+        }
+        for (std::size_t p = 0; p < parts.size(); ++p) {  // materials every time: they are edited live
+            GpuPart& gp = o.parts[p];
+            gp.material = parts[p].material;
+            gp.texture = textures_for(parts[p].texture, assets, warnings);
+            assign_maps(gp, parts[p].maps, assets, warnings);
         }
     }
     centres_.resize(objects_.size());
@@ -518,11 +497,12 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const GeometryProgre
     return warnings;
 }
 
-void Renderer::assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings) {
-    gp.diffuse_map = textures_for(maps.diffuse, warnings);  // "" is white
-    gp.specular_map = &textures_for(maps.specular, warnings)->linear();
-    gp.emission_map = maps.emission.empty() ? black_ : textures_for(maps.emission, warnings);
-    gp.normal_map = maps.normal.empty() ? nullptr : &textures_for(maps.normal, warnings)->linear();
+void Renderer::assign_maps(GpuPart& gp, const MaterialMaps& maps, const AssetCache& assets,
+                           std::vector<std::string>& warnings) {
+    gp.diffuse_map = textures_for(maps.diffuse, assets, warnings);  // "" is white
+    gp.specular_map = &textures_for(maps.specular, assets, warnings)->linear();
+    gp.emission_map = maps.emission.empty() ? black_ : textures_for(maps.emission, assets, warnings);
+    gp.normal_map = maps.normal.empty() ? nullptr : &textures_for(maps.normal, assets, warnings)->linear();
 }
 
 std::size_t Renderer::triangle_count() const {

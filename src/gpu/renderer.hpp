@@ -1,6 +1,7 @@
 // Draws a Scene with OpenGL: the only place that knows how scene structs
-// become GL state. GPU copies of meshes and textures are cached and rebuilt
-// only when an object's geometry changes (scene/geometry.hpp's key).
+// become GL state. GPU copies of the meshes and images of an AssetCache
+// (scene/asset_cache.hpp, where the files are read) are kept and uploaded
+// again only when an object's geometry changes (scene/geometry.hpp's key).
 #pragma once
 
 #include "gpu/light_culling.hpp"
@@ -8,6 +9,7 @@
 #include "gpu/shader_program.hpp"
 #include "gpu/texture.hpp"
 #include "scene/draw_order.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene.hpp"
 
@@ -49,18 +51,14 @@ public:
     explicit Renderer(std::string shader_dir, GenericPrograms generics = GenericPrograms::AtStart);
     ~Renderer();
 
-    // Bring the GPU copies up to date with the scene. Builds everything new
-    // before replacing anything, so on an error (GeometryError, naming the
-    // file) the previous state is intact. Returns warnings, one line each
-    // (a texture that cannot be read is shown as a checker, one larger than
-    // the GPU allows is scaled down; a model's clean-up is reported).
-    // `progress` hears about model files while they load. Textures no object
-    // uses any more are freed.
-    std::vector<std::string> sync(const Scene& scene, const GeometryProgress& progress = {});
-    // Geometry built elsewhere (the window's background load,
-    // scene/geometry_job.hpp) for objects whose geometry_key is `key`: the
-    // next sync() uses it instead of building it. sync() forgets what it was given.
-    void provide_geometry(const std::string& key, ObjectGeometry geometry) { provided_[key] = std::move(geometry); }
+    // Bring the GPU copies up to date with `assets`, which update(scene)
+    // has just brought up to date with `scene` (scene/asset_cache.hpp: the
+    // files are read and decoded there; this only uploads). Meshes are
+    // uploaded where an object's geometry key changed, materials and
+    // textures taken every time. Returns warnings, one line each (a
+    // texture larger than the GPU allows is scaled down). Textures no
+    // object uses any more are freed.
+    std::vector<std::string> sync(const Scene& scene, const AssetCache& assets);
 
     // Clear the viewport to the background and draw the scene into the
     // bound framebuffer. sync() must have seen this scene's objects.
@@ -125,7 +123,8 @@ private:
         std::vector<glm::vec3> centres;  // per part, object space
         std::vector<std::pair<glm::vec3, glm::vec3>> bounds;  // per part: object-space box
     };
-    void assign_maps(GpuPart& gp, const MaterialMaps& maps, std::vector<std::string>& warnings);
+    void assign_maps(GpuPart& gp, const MaterialMaps& maps, const AssetCache& assets,
+                     std::vector<std::string>& warnings);
     // Uniform locations resolved once per program, so a frame builds no
     // string and looks nothing up (-1: not in this program; GL ignores it).
     struct Uniforms {
@@ -169,8 +168,9 @@ private:
     ShaderProgram& shadow_program();   // likewise
     // Clusters of the packed point lights (point_lights_), uploaded; false: too many to list.
     bool upload_clusters(const Scene& scene, int point_count, const glm::mat4& projection, const Viewport& vp);
-    // A texture in both decodings (linear, sRGB-decoded), loaded once.
-    const TexturePair* textures_for(const std::string& path, std::vector<std::string>& warnings);
+    // A texture in both decodings (linear, sRGB-decoded), uploaded once from `assets`.
+    const TexturePair* textures_for(const std::string& path, const AssetCache& assets,
+                                    std::vector<std::string>& warnings);
     // Draws the opaque parts' depth from `light` into the shadow map and
     // returns world -> shadow map coordinates. Restores framebuffer and viewport.
     glm::mat4 draw_shadow_map(const Scene& scene, const Light& light);
@@ -188,7 +188,6 @@ private:
     const TexturePair* white_ = nullptr;  // the texture and map of parts without one
     const TexturePair* black_ = nullptr;  // the emission map of parts without one
     std::vector<GpuObject> objects_;
-    std::map<std::string, ObjectGeometry> provided_;  // provide_geometry(), until the next sync()
     std::map<std::string, TexturePair> textures_;  // by resolved path; "" is white
     GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
     bool shadow_drawn_ = false;

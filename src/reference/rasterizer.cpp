@@ -56,23 +56,6 @@ bool outside_region(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, 
 
 }  // namespace
 
-const Image& TextureCache::get(const std::string& path) {
-    auto it = images_.find(path);
-    if (it != images_.end()) return it->second;
-    Image img;
-    if (path.empty()) {
-        img = Image(1, 1, 4);
-        std::fill(img.pixels.begin(), img.pixels.end(), 255);
-    } else {
-        try {
-            img = load_image(path);
-        } catch (const ImageError&) {
-            img = checker_image();  // as the GPU renderer does
-        }
-    }
-    return images_.emplace(path, std::move(img)).first->second;
-}
-
 Image ReferenceImage::to_image() const {
     Image img(width, height, 3);
     for (std::size_t i = 0; i < color.size(); ++i)

@@ -9,6 +9,7 @@
 // Keep in sync with shaders/*.vert, *.geom, *.frag.
 #pragma once
 
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
 #include "scene/scene.hpp"
@@ -34,21 +35,10 @@ struct ReferenceImage {
     Image to_image() const;                // round(c * 255), RGB
 };
 
-// Decoded textures by resolved path ("" is white; an unreadable file is the
-// GPU renderer's checker). Keep one across calls to skip decoding again.
-class TextureCache {
-public:
-    const Image& get(const std::string& path);
-    void clear() { images_.clear(); }  // after a texture file changed
-
-private:
-    std::map<std::string, Image> images_;
-};
-
 struct ReferenceOptions {
     int width = 64, height = 64;
     float edge_margin = 1.0f / 32.0f;  // pixels; llvmpipe snaps vertices to 1/256 px
-    TextureCache* textures = nullptr;  // null: decode this call's textures afresh
+    TextureCache* textures = nullptr;  // null: decode this call's textures afresh (scene/asset_cache.hpp)
 };
 
 // A vertex after the vertex stage: clip position plus everything interpolated.

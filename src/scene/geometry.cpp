@@ -25,12 +25,7 @@ ObjectGeometry build_geometry(const Scene& scene, const Object& object, const Ge
         options.progress = progress;
         options.cancel = cancel;
         g = load_model_cached(scene.resolve(p.mesh), options);  // load_model, cached by file (mesh_cache.hpp)
-        if (object.has_material)
-            for (Part& part : g.parts) {
-                part.material = object.material.lighting;
-                part.texture = scene.resolve(object.material.texture);
-                part.maps = resolve_maps(scene, object.material.maps);
-            }
+        apply_scene_material(scene, object, g);
         for (Part& part : g.parts)
             if (!part.maps.normal.empty()) compute_tangents(part.mesh);
         return g;
@@ -48,12 +43,19 @@ ObjectGeometry build_geometry(const Scene& scene, const Object& object, const Ge
     } catch (const std::invalid_argument& e) {
         throw GeometryError(std::string(to_string(object.shape)) + ": " + e.what());
     }
-    part.material = object.material.lighting;
-    part.texture = scene.resolve(object.material.texture);
-    part.maps = resolve_maps(scene, object.material.maps);
-    if (!part.maps.normal.empty()) compute_tangents(part.mesh);
     g.parts.push_back(std::move(part));
+    apply_scene_material(scene, object, g);
+    if (!g.parts[0].maps.normal.empty()) compute_tangents(g.parts[0].mesh);
     return g;
+}
+
+void apply_scene_material(const Scene& scene, const Object& object, ObjectGeometry& geometry) {
+    if (object.shape == ShapeKind::Mesh && !object.has_material) return;  // the model file's own
+    for (Part& part : geometry.parts) {
+        part.material = object.material.lighting;
+        part.texture = scene.resolve(object.material.texture);
+        part.maps = resolve_maps(scene, object.material.maps);
+    }
 }
 
 void compute_tangents(Mesh& mesh) {

@@ -42,6 +42,11 @@ using GeometryProgress = std::function<void(const std::string& path, float fract
 ObjectGeometry build_geometry(const Scene& scene, const Object& object, const GeometryProgress& progress = {},
                               const std::atomic<bool>* cancel = nullptr);
 
+// The scene's material on an object's parts, as build_geometry puts it
+// there (a built-in shape's always, a model's when the scene gives one);
+// for geometry kept while the material is edited.
+void apply_scene_material(const Scene& scene, const Object& object, ObjectGeometry& geometry);
+
 // A key that changes whenever build_geometry's result would: the shape and
 // its parameters, the model path and its fit option. Renderers cache meshes by it.
 std::string geometry_key(const Scene& scene, const Object& object);

@@ -3,7 +3,8 @@
 // of build_geometry (scene/geometry.hpp) for a list of objects, with its
 // progress readable from the frame loop and the result handed over once
 // done. No GL here: the caller uploads on its own thread (the window gives
-// the result to Renderer::provide_geometry before Renderer::sync).
+// the result to AssetCache::provide, scene/asset_cache.hpp, before
+// AssetCache::update and Renderer::sync).
 // See also app/load_progress.hpp, the command line's synchronous twin.
 #pragma once
 

@@ -11,6 +11,7 @@ namespace lightlab::test {
 namespace {
 std::unique_ptr<HeadlessContext> g_context;
 std::unique_ptr<Renderer> g_renderer;
+AssetCache g_assets;
 }  // namespace
 
 void GlTest::SetUpTestSuite() {
@@ -27,6 +28,15 @@ void GlTest::TearDown() {
 
 HeadlessContext& GlTest::context() { return *g_context; }
 Renderer& GlTest::renderer() { return *g_renderer; }
+AssetCache& GlTest::assets() { return g_assets; }
+
+std::vector<std::string> sync_scene(Renderer& r, const Scene& scene) {
+    std::vector<std::string> warnings = g_assets.update(scene);
+    for (std::string& w : r.sync(scene, g_assets)) warnings.push_back(std::move(w));
+    return warnings;
+}
+
+std::vector<std::string> sync_scene(const Scene& scene) { return sync_scene(*g_renderer, scene); }
 
 std::string test_name() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -102,7 +112,7 @@ void write_failure_images(const std::string& name, const Image& actual, const Im
 
 Rendered render_both(const Scene& scene, const ViewSettings& view, int width, int height) {
     Renderer& r = *g_renderer;
-    r.sync(scene);
+    sync_scene(r, scene);
     Rendered out;
     out.gpu = render_view(r, scene, view, width, height, /*msaa=*/0);
     std::vector<ObjectGeometry> geometry;

@@ -8,6 +8,7 @@
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
 #include "reference/rasterizer.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
 #include "scene/scene.hpp"
@@ -27,7 +28,13 @@ protected:
     void TearDown() override;
     static HeadlessContext& context();
     static Renderer& renderer();
+    static AssetCache& assets();  // the files the renderers upload, read once per process
 };
+
+// assets().update(scene), then `r` (default: the shared renderer) synced
+// from it: the warnings of both. Throws GeometryError as update() does.
+std::vector<std::string> sync_scene(Renderer& r, const Scene& scene);
+std::vector<std::string> sync_scene(const Scene& scene);
 
 struct DiffStats {
     int compared = 0;   // pixels inside the mask

@@ -93,7 +93,7 @@ TEST_F(GlFiles, EmbeddedGltfTexturesMatchTheReference) {
         SCOPED_TRACE(rel);
         Scene s = model_scene(data(rel));
         s.objects[0].transform.rotate_degrees = 20.0f;
-        std::vector<std::string> warnings = renderer().sync(s);
+        std::vector<std::string> warnings = sync_scene(s);
         EXPECT_TRUE(warnings.empty()) << warnings[0];
         // Magnified, as the other textured tests (the reference samples the base level).
         Rendered r = render_both(s, ViewSettings::from_scene(s), 240, 180);
@@ -116,11 +116,11 @@ TEST_F(GlFiles, EmbeddedGltfTexturesMatchTheReference) {
 // (here one that does not exist), once.
 TEST_F(GlFiles, ProvidedGeometryIsUsedInsteadOfLoadingTheFile) {
     Scene s = model_scene(data("models/nosuch.obj"), false);
-    renderer().provide_geometry(geometry_key(s, s.objects[0]), load_model(data("models/cube.obj")));
-    EXPECT_NO_THROW(renderer().sync(s));
+    assets().provide(geometry_key(s, s.objects[0]), load_model(data("models/cube.obj")));
+    EXPECT_NO_THROW(sync_scene(s));
     EXPECT_EQ(renderer().triangle_count(), 12u);
     s.objects[0].params.fit = true;  // another key: nothing given for it, so the file is read (and missing)
-    EXPECT_THROW(renderer().sync(s), GeometryError);
+    EXPECT_THROW(sync_scene(s), GeometryError);
     EXPECT_EQ(renderer().triangle_count(), 12u) << "the previous state stays";
 }
 
@@ -132,7 +132,7 @@ TEST_F(GlFiles, TexturesOfEveryFormatAndKind) {
         Scene s = plane_scene(1);
         s.objects[0].material.texture = data(rel);
         s.objects[0].material.lighting.ambient = glm::vec3(0.6f);
-        EXPECT_TRUE(renderer().sync(s).empty()) << "no warning for a good texture";
+        EXPECT_TRUE(sync_scene(s).empty()) << "no warning for a good texture";
         Rendered r = render_both(s, ViewSettings::from_scene(s), 64, 64);
         expect_matches_reference(r, test_name() + "-" + std::filesystem::path(rel).filename().string(), kTextured);
     }
@@ -141,7 +141,7 @@ TEST_F(GlFiles, TexturesOfEveryFormatAndKind) {
 TEST_F(GlFiles, MissingTextureWarnsAndShowsTheChecker) {
     Scene s = plane_scene(1);
     s.objects[0].material.texture = data("textures/nosuch.png");
-    std::vector<std::string> w = renderer().sync(s);
+    std::vector<std::string> w = sync_scene(s);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_NE(w[0].find("nosuch.png"), std::string::npos) << w[0];
     EXPECT_NE(w[0].find("checker"), std::string::npos) << w[0];
@@ -165,7 +165,7 @@ TEST_F(GlFiles, TextureLargerThanTheGpuLimitIsScaledWithAWarning) {
     write_png(tall, path);
     Scene s = plane_scene(1);
     s.objects[0].material.texture = path;
-    std::vector<std::string> w = renderer().sync(s);
+    std::vector<std::string> w = sync_scene(s);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_NE(w[0].find("larger than this GPU's limit"), std::string::npos) << w[0];
     EXPECT_NE(w[0].find("scaled down"), std::string::npos) << w[0];

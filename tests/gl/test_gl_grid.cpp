@@ -29,7 +29,7 @@ int ink_pixels(const Image& img, int x0, int y0, int x1, int y1) {
 
 TEST_F(GlGrid, NineCellsDifferAsTheSheetSays) {
     Scene scene = sphere_scene(LightType::Point, 16, 8);  // coarse, so the rows differ
-    renderer().sync(scene);
+    sync_scene(scene);
     GridImage g = render_grid(renderer(), scene, ViewSettings::from_scene(scene), 96, 72, 0);
     ASSERT_EQ(g.cells.size(), 9u);
     auto cell = [&](int row, int col) -> const Image& { return g.cells[row * 3 + col]; };

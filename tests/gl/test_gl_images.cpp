@@ -192,7 +192,7 @@ TEST_F(GlImages, SeveralLightsAddUp) {
 TEST_F(GlImages, MultisamplingSmoothsEdgesOnly) {
     Scene scene = sphere_scene(LightType::Point, 48, 24);
     ViewSettings v = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     Image one = render_view(renderer(), scene, v, 96, 96, 0);
     Image four = render_view(renderer(), scene, v, 96, 96, 4);
     DiffStats d = diff_images(one, four, {});

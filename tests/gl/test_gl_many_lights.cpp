@@ -74,7 +74,7 @@ TEST_F(GlManyLights, CulledPhongMatchesTheReference) {
 TEST_F(GlManyLights, CullingChangesNoPixel) {
     Scene scene = many_lights_scene(100);
     ViewSettings v = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     renderer().set_light_culling(LightCulling::Off);
     Image all = render_view(renderer(), scene, v, 160, 90, 0);
     EXPECT_FALSE(renderer().last_draw_culled());
@@ -122,7 +122,7 @@ TEST_F(GlManyLights, EyeInsideALightsRange) {
 TEST_F(GlManyLights, OffsetViewportFindsItsClusters) {
     Scene scene = many_lights_scene(144);
     ViewSettings v = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     renderer().set_light_culling(LightCulling::On);
     const int w = 160, h = 90;
     Image alone = render_view(renderer(), scene, v, w, h, 0);

@@ -31,7 +31,7 @@ protected:
 
     Image render(const Scene& scene, const OverlaySettings& settings, const std::optional<ProbeResult>& probe = {}) {
         const ViewSettings view = ViewSettings::from_scene(scene);
-        renderer().sync(scene);
+        sync_scene(scene);
         geometry_.clear();
         for (const Object& o : scene.objects) geometry_.push_back(build_geometry(scene, o));
         Framebuffer target(W, H, 0);
@@ -93,7 +93,7 @@ protected:
 
 TEST_F(GlOverlays, AllOffLeavesTheSceneAsItWas) {
     Scene scene = sphere_scene(LightType::Point, 24, 12);
-    renderer().sync(scene);
+    sync_scene(scene);
     Image plain = render_view(renderer(), scene, ViewSettings::from_scene(scene), W, H, 0);
     Image with = render(scene, none());
     EXPECT_EQ(diff_images(plain, with, {}).max, 0);

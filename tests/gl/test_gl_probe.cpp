@@ -36,7 +36,7 @@ TEST_P(ProbeAgainstGpu, FinalColourIsTheGpuPixel) {
     scene.lights.push_back(sun);
     ViewSettings view{shading, TermSet::ADS, model, {}, debug};
     const int W = 80, H = 72;
-    renderer().sync(scene);
+    sync_scene(scene);
     Image gpu = render_view(renderer(), scene, view, W, H, /*msaa=*/0);
     std::vector<ObjectGeometry> geometry;
     for (const Object& o : scene.objects) geometry.push_back(build_geometry(scene, o));
@@ -69,7 +69,7 @@ TEST_F(GlProbe, ReadPixelIsTheImagePixelInAGridCell) {
     // window's grid does: read_pixel counts from that viewport's top left.
     Scene scene = sphere_scene(LightType::Point, 24, 12);
     ViewSettings view = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     const int W = 64, H = 48;
     Image alone = render_view(renderer(), scene, view, W, H, 0);
     Framebuffer target(2 * W, H, 0);

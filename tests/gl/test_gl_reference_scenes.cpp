@@ -56,7 +56,7 @@ TEST_P(ReferenceScene, MatchesTheRayTracer) {
     for (int y = 0; y < 240; ++y)
         for (int x = 0; x < 320; ++x) mask[std::size_t(y) * 320 + x] = mask_image.at(x, y)[0] > 127;
 
-    renderer().sync(scene);
+    sync_scene(scene);
     Image actual = render_view(renderer(), scene, ViewSettings::from_scene(scene), 320, 240, 0);
     DiffStats d = diff_images(actual, expected, mask);
     RecordProperty("mean", std::to_string(d.mean));

@@ -26,7 +26,7 @@ TEST_F(GlScenes, EveryShippedSceneRendersWithoutWarnings) {
         SceneLoadResult r = load_scene_file(entry.path().string());
         EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
         Scene s = posed(r.scene, 0.0);
-        EXPECT_TRUE(renderer().sync(s).empty()) << "texture warnings";
+        EXPECT_TRUE(sync_scene(s).empty()) << "texture warnings";
         Image img = render_view(renderer(), s, ViewSettings::from_scene(s), 64, 48, 0);
         DiffStats d = diff_images(img, img, {});
         EXPECT_EQ(d.compared, 64 * 48);

@@ -60,7 +60,7 @@ TEST_F(GlShaders, FailedReloadKeepsTheLastGoodPrograms) {
         std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
     Renderer r(dir_.string());
     Scene scene = sphere_scene(LightType::Point);
-    r.sync(scene);
+    sync_scene(r, scene);
     Image before = render_view(r, scene, ViewSettings::from_scene(scene), 64, 64, 0);
 
     write("phong.frag", "#version 330 core\nvoid main() { broken }\n");
@@ -86,7 +86,7 @@ TEST_F(GlShaders, ASpecialisedProgramThatFailsFallsBackToTheGenericOne) {
         std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
     Renderer r(dir_.string());
     Scene scene = sphere_scene(LightType::Point);
-    r.sync(scene);
+    sync_scene(r, scene);
     ViewSettings ads = ViewSettings::from_scene(scene);
     Image before = render_view(r, scene, ads, 64, 64, 0);  // compiles the ads variant
 
@@ -115,7 +115,7 @@ TEST_F(GlShaders, OnDemandGenericProgramsAreBuiltOnlyWhenADrawNeedsOne) {
     Renderer r(shader_dir(), Renderer::GenericPrograms::OnDemand);
     EXPECT_EQ(r.generic_programs_built(), 0u);
     Scene scene = sphere_scene(LightType::Point);
-    r.sync(scene);
+    sync_scene(r, scene);
     ViewSettings view = ViewSettings::from_scene(scene);
     Image specialised = render_view(r, scene, view, 64, 64, 0);
     EXPECT_EQ(r.generic_programs_built(), 0u) << "a specialised program drew it";
@@ -132,7 +132,7 @@ TEST_F(GlShaders, OnDemandBrokenFileFailsTheDrawWithFileAndLine) {
     write("phong.frag", "#version 330 core\nvoid main() { broken }\n");
     Renderer r(dir_.string(), Renderer::GenericPrograms::OnDemand);  // reads nothing yet: no throw
     Scene scene = sphere_scene(LightType::Point);
-    r.sync(scene);
+    sync_scene(r, scene);
     try {
         render_view(r, scene, ViewSettings::from_scene(scene), 64, 64, 0);
         FAIL() << "drew with a broken shader";

@@ -105,7 +105,7 @@ TEST_F(GlShadows, SwitchedOffMeansTheSheetsPicture) {
     off.shadows = false;
     Scene no_caster = scene;
     no_caster.lights[0].cast_shadows = false;
-    renderer().sync(scene);
+    sync_scene(scene);
     Image a = render_view(renderer(), scene, off, 64, 48, 0);
     Image b = render_view(renderer(), no_caster, ViewSettings::from_scene(no_caster), 64, 48, 0);
     EXPECT_EQ(diff_images(a, b, {}).max, 0);
@@ -113,7 +113,7 @@ TEST_F(GlShadows, SwitchedOffMeansTheSheetsPicture) {
 
 TEST_F(GlShadows, ShadowMapViewShowsTheOccluder) {
     Scene scene = occluder_scene(LightType::Directional);
-    renderer().sync(scene);
+    sync_scene(scene);
     render_view(renderer(), scene, ViewSettings::from_scene(scene), 32, 32, 0);
     Image map = renderer().shadow_map_image();
     ASSERT_EQ(map.width, 512);

@@ -70,7 +70,7 @@ TEST_F(GlSoak, ThousandsOfFramesWithChangingObjectsKeepMemoryFlat) {
             }
             if (step % 7 == 0 && s.objects.size() > 1 && s.objects[1].shape == ShapeKind::Mesh)
                 s.objects[1].params.fit = !s.objects[1].params.fit;  // same file, new key: reloaded
-            warnings += renderer().sync(s).size();
+            warnings += sync_scene(s).size();
         }
         // --- Draw one small frame (a fresh framebuffer each time) ---
         Image img = render_view(renderer(), s, ViewSettings::from_scene(s), 24, 24, frame % 2 ? 0 : 4);

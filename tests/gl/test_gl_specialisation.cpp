@@ -126,7 +126,7 @@ std::vector<ViewSettings> views_of(const Scene& s) {
 TEST_F(GlSpecialisation, SpecialisedProgramsDrawWhatTheGenericOnesDraw) {
     Scene s = mixed_scene();
     Renderer& r = renderer();
-    r.sync(s);
+    sync_scene(r, s);
     int index = 0;
     for (const ViewSettings& v : views_of(s)) {
         r.set_specialised_programs(true);
@@ -188,7 +188,7 @@ TEST_F(GlSpecialisation, FixedCountProgramTakesOverAfterTheDelay) {
     s.lights.push_back(sphere_scene(LightType::Directional).lights[0]);
     s.lights.back().diffuse *= 0.3f;
     ViewSettings v = ViewSettings::from_scene(s);
-    r.sync(s);
+    sync_scene(r, s);
     Image before = render_view(r, s, v, 64, 64, 0);
     EXPECT_FALSE(r.last_draw_fixed_light_counts());
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
