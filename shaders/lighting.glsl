@@ -36,9 +36,10 @@ struct Light {
 
 #include "switches.glsl"
 
-// The renderer packs the enabled lights in this order (shading_order() in
-// src/lighting/lighting.hpp): the shadow-casting light, if any, in slot 0,
-// then the point, spot and directional lights, each in scene order.
+// The renderer packs the enabled lights in this order
+// (for_each_in_shading_order() in src/lighting/lighting.hpp): the
+// shadow-casting light, if any, in slot 0, then the point, spot and
+// directional lights, each in scene order.
 // light_ends.x, .y, .z, .w are where the shadow slot, the points, the spots
 // and the directionals end. Each kind has its own loop, so a light runs only
 // its own kind's code. The ends are a uniform: lights come and go without
@@ -87,9 +88,9 @@ uniform float material_shininess;
 uniform vec3 material_emission;  // added unlit
 
 // The material at the point being shaded: the uniforms, varied by the
-// lighting maps in Phong shading (phong.frag sets these; the other modes
-// call surface_from_material()). Keep in sync with apply_maps() in
-// src/reference/rasterizer.cpp.
+// lighting maps in Phong shading (phong_surface.glsl sets these; the other modes
+// call surface_from_material()). Keep in sync with the lighting-maps step
+// of rasterize() in src/reference/rasterizer.cpp.
 vec3 surface_diffuse;   // Kd
 vec3 surface_specular;  // Ks
 vec3 surface_emission;
