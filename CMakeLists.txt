@@ -40,9 +40,21 @@ find_package(Threads REQUIRED)
 # build tree; LIGHTLAB_DATA_DIR in the environment overrides it.
 set(LIGHTLAB_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# --- lightlab_core: pure C++ (lighting maths, scene, CPU reference); no GL ---
-add_library(lightlab_core STATIC
+# --- The libraries: one per folder of src/, linked one way, includes too:
+#   lighting <- scene <- reference <- ui <- app;  scene <- gpu <- app;  platform <- app.
+# SDL2 only in the window's libraries: headless builds and tests do not link it.
+
+# lighting: the lab's equations and the cluster maths, pure C++
+add_library(lightlab_lighting STATIC
   src/lighting/lighting.cpp
+  src/lighting/light_culling.cpp
+)
+target_include_directories(lightlab_lighting PUBLIC src)
+target_compile_definitions(lightlab_lighting PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
+target_link_libraries(lightlab_lighting PUBLIC glm::glm)
+
+# scene: meshes, shapes, the scene file, model and image files, the asset cache
+add_library(lightlab_scene STATIC
   src/scene/scene.cpp
   src/scene/shapes.cpp
   src/scene/teapot_data.cpp
@@ -59,67 +71,89 @@ add_library(lightlab_core STATIC
   src/scene/mesh_repair.cpp
   src/scene/image.cpp
   src/scene/orbit_camera.cpp
+)
+target_link_libraries(lightlab_scene PUBLIC lightlab_lighting nlohmann_json::nlohmann_json PkgConfig::STB
+                      PkgConfig::ASSIMP Threads::Threads)
+
+# reference: the CPU rasterizer the GPU images are compared with
+add_library(lightlab_reference STATIC
   src/reference/rasterizer.cpp
   src/reference/shadow_rays.cpp
-  src/ui/probe.cpp
-  src/ui/strings.cpp
-  src/ui/overlay.cpp
-  src/gpu/light_culling.cpp   # pure maths (no GL) beside the renderer that uploads it; tests/cpu checks it
 )
-target_include_directories(lightlab_core PUBLIC src)
-target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
-target_link_libraries(lightlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::ASSIMP Threads::Threads)
+target_link_libraries(lightlab_reference PUBLIC lightlab_scene)
 
-# --- lightlab_gpu: the only code that calls GL, plus the platform contexts ---
+# gpu: the only code that calls GL (shader programs, buffers, the renderer)
 add_library(lightlab_gpu STATIC
-  src/platform/egl_context.cpp
-  src/platform/driver_pin.cpp
   src/gpu/shader_program.cpp
   src/gpu/mesh_buffer.cpp
   src/gpu/texture.cpp
+  src/gpu/texture_buffer.cpp
   src/gpu/framebuffer.cpp
+  src/gpu/program_variants.cpp
+  src/gpu/program_cache.cpp
+  src/gpu/light_buffer.cpp
+  src/gpu/shadow_pass.cpp
+  src/gpu/cluster_upload.cpp
   src/gpu/renderer.cpp
   src/gpu/screen_capture.cpp
-  src/platform/sdl_window.cpp
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_gpu PUBLIC lightlab_scene PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 
-# --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
+# platform: GL contexts; the headless EGL one here, the SDL2 window in lightlab_platform_window
+add_library(lightlab_platform STATIC
+  src/platform/egl_context.cpp
+  src/platform/driver_pin.cpp
+)
+target_include_directories(lightlab_platform PUBLIC src)
+target_link_libraries(lightlab_platform PUBLIC PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+add_library(lightlab_platform_window STATIC
+  src/platform/sdl_window.cpp
+)
+target_link_libraries(lightlab_platform_window PUBLIC lightlab_platform PkgConfig::SDL2)
+
+# ui: Dear ImGui panels, the probe and the overlays' lists; edit structs, call no GL
 add_library(lightlab_ui STATIC
+  src/ui/probe.cpp
+  src/ui/strings.cpp
+  src/ui/overlay.cpp
   src/ui/ui_font.cpp
   src/ui/probe_panel.cpp
   src/ui/overlay_panel.cpp
+  src/ui/scene_panel.cpp
 )
-target_link_libraries(lightlab_ui PUBLIC lightlab_core PkgConfig::IMGUI)
+target_link_libraries(lightlab_ui PUBLIC lightlab_reference PkgConfig::IMGUI)
 
-# --- lightlab_app: the commands (render, grid, window, bench) ---
+# app: the commands (render, grid, bench); the window in lightlab_app_window
 add_library(lightlab_app STATIC
   src/app/data_dir.cpp
   src/app/render_job.cpp
   src/app/label_text.cpp
-  src/app/cli.cpp
-  src/app/camera_input.cpp
-  src/app/window_app.cpp
-  src/ui/scene_panel.cpp
   src/app/bench_command.cpp
   src/app/alloc_counter.cpp
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
+  src/app/size_option.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
+add_library(lightlab_app_window STATIC
+  src/app/window_app.cpp
+  src/app/camera_input.cpp
+)
+target_link_libraries(lightlab_app_window PUBLIC lightlab_app lightlab_platform_window)
 
-add_executable(lightlab src/app/main.cpp)
-target_link_libraries(lightlab PRIVATE lightlab_app)
+# The command line (app/cli.hpp) dispatches to every command, the window's too.
+add_executable(lightlab src/app/main.cpp src/app/cli.cpp)
+target_link_libraries(lightlab PRIVATE lightlab_app_window)
 
 # --- tests ---
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 add_executable(test_cpu ${CPU_TEST_SOURCES})
-target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
+target_link_libraries(test_cpu PRIVATE lightlab_ui GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 # Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.
 set(LIGHTLAB_TEST_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
@@ -151,21 +185,21 @@ endforeach()
 # --- bench/: the baseline (the floor), model loading, the CPU benchmarks, the
 # plot. Built by `make bench` only (bench/run.sh; docs/performance.md). ---
 add_executable(lightlab_baseline EXCLUDE_FROM_ALL bench/baseline.cpp)
-target_link_libraries(lightlab_baseline PRIVATE lightlab_core PkgConfig::EPOXY)
+target_link_libraries(lightlab_baseline PRIVATE lightlab_scene lightlab_platform PkgConfig::EPOXY)
 add_executable(load_bench EXCLUDE_FROM_ALL bench/load_bench.cpp)
-target_link_libraries(load_bench PRIVATE lightlab_core)
+target_link_libraries(load_bench PRIVATE lightlab_scene)
 add_executable(bench_plot EXCLUDE_FROM_ALL bench/plot.cpp)
 target_link_libraries(bench_plot PRIVATE lightlab_app)
 if(benchmark_FOUND)
   add_executable(cpu_bench EXCLUDE_FROM_ALL bench/cpu_bench.cpp)
-  target_link_libraries(cpu_bench PRIVATE lightlab_core benchmark::benchmark)
+  target_link_libraries(cpu_bench PRIVATE lightlab_reference benchmark::benchmark)
 endif()
 
 # --- libFuzzer targets (`make fuzz`: clang, a separate build-fuzz/) ---
 if(LIGHTLAB_FUZZ)
   foreach(f scene_file model_import)
     add_executable(fuzz_${f} tests/fuzz/fuzz_${f}.cpp)
-    target_link_libraries(fuzz_${f} PRIVATE lightlab_core)
+    target_link_libraries(fuzz_${f} PRIVATE lightlab_scene)
     target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -2,7 +2,7 @@
 // computation (the inverse transpose per object; smooth normals of a model
 // without them, through assimp), scene load, the CPU reference rasterizer
 // and the light culling. Run by `make bench`; see docs/performance.md.
-#include "gpu/light_culling.hpp"
+#include "lighting/light_culling.hpp"
 #include "reference/rasterizer.hpp"
 #include "scene/geometry.hpp"
 #include "scene/model_loader.hpp"

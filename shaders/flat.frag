@@ -11,6 +11,6 @@ out vec4 fs_out_col;
 
 void main() {
     // debug_view (switches.glsl) 0: shaded; else a false colour, shown untextured.
-    vec3 texel = has_texture && debug_view == 0 ? texture(texImage, gs_out_tex).rgb : vec3(1.0);
+    vec3 texel = has_texture && debug_view == DEBUG_SHADED ? texture(texImage, gs_out_tex).rgb : vec3(1.0);
     fs_out_col = output_color(gs_out_color * texel);
 }

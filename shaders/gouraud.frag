@@ -12,6 +12,6 @@ out vec4 fs_out_col;
 
 void main() {
     // debug_view (switches.glsl) 0: shaded; else a false colour, shown untextured.
-    vec3 texel = has_texture && debug_view == 0 ? texture(texImage, vs_out_tex).rgb : vec3(1.0);
+    vec3 texel = has_texture && debug_view == DEBUG_SHADED ? texture(texImage, vs_out_tex).rgb : vec3(1.0);
     fs_out_col = output_color(vs_out_color * texel);
 }

@@ -1,14 +1,12 @@
 // Clustered light culling, the lookup side: which lights can reach this
-// fragment. The CPU (src/gpu/light_culling.cpp) cuts the view into screen
+// fragment. The CPU (src/lighting/light_culling.cpp) cuts the view into screen
 // tiles x depth slices and lists, per cluster, the lights whose range touches
 // it, in scene order; here a fragment finds its cluster and loops over that
 // list only. Lights beyond their range contribute exactly 0 (range_window in
 // lighting.glsl), so the result equals shade()'s loop over every light.
 // Include after lighting.glsl. Keep in sync with LightClusters::cluster_of().
-
-#define CLUSTER_TILES_X 64  // = LightClusters::kTilesX
-#define CLUSTER_TILES_Y 36  // = LightClusters::kTilesY
-#define CLUSTER_SLICES 64   // = LightClusters::kSlices
+// CLUSTER_TILES_X, CLUSTER_TILES_Y, CLUSTER_SLICES: LightClusters' grid, from
+// the program builder (shader_constant_defines(), src/gpu/program_variants.cpp).
 
 uniform usamplerBuffer cluster_lists;   // per cluster: offset, count into cluster_lights
 uniform usamplerBuffer cluster_lights;  // light indices

@@ -1,30 +1,22 @@
 // The lab sheet's lighting equations, shared by every shading mode.
 // Keep in sync with src/lighting/lighting.cpp: same names, same order, same gates.
 // Included (by the loader, src/gpu/shader_program.cpp) after the #version line.
-
-#define LIGHT_POINT 0
-#define LIGHT_DIRECTIONAL 1
-#define LIGHT_SPOT 2
-#define MAX_LIGHTS 1024  // = Renderer::kMaxLights
-
-#define TERMS_A 0
-#define TERMS_AD 1
-#define TERMS_ADS 2
-
-#define SPECULAR_PHONG 0
-#define SPECULAR_BLINN 1
-#define SPECULAR_BLINN_NORMALIZED 2
+//
+// The numbers shared with C++ are #defines the program builder puts after
+// #version (shader_constant_defines() in src/gpu/program_variants.cpp):
+// MAX_LIGHTS, MAX_UNIFORM_LIGHTS, CLUSTER_TILES_X/_Y, CLUSTER_SLICES, and the
+// values of the C++ enums: LIGHT_POINT, LIGHT_DIRECTIONAL, LIGHT_SPOT
+// (LightType), TERMS_A, TERMS_AD, TERMS_ADS (TermSet), SPECULAR_PHONG,
+// SPECULAR_BLINN, SPECULAR_BLINN_NORMALIZED (SpecularModel), DEBUG_SHADED,
+// DEBUG_DI, DEBUG_SI, DEBUG_NORMAL (DebugView, the false-colour views).
+#ifndef MAX_LIGHTS
+#error "MAX_LIGHTS and the other shared constants come from the program builder (src/gpu/program_variants.cpp)"
+#endif
 
 #define PI 3.14159265358979
 
-// The false-colour views (DebugView in src/lighting/lighting.hpp).
-#define DEBUG_SHADED 0
-#define DEBUG_DI 1
-#define DEBUG_SI 2
-#define DEBUG_NORMAL 3
-
-// Packed by src/gpu/renderer.cpp: six vec4 per light, in a uniform block
-// (up to 128 lights) or a texture buffer (up to MAX_LIGHTS).
+// Packed by src/gpu/light_buffer.cpp: six vec4 per light, in a uniform block
+// (up to MAX_UNIFORM_LIGHTS) or a texture buffer (up to MAX_LIGHTS).
 struct Light {
     vec4 position_type;      // xyz position (point, spot), w type
     vec4 direction_enabled;  // xyz direction the light travels (directional, spot), w 1 = on
@@ -67,7 +59,7 @@ uniform ivec4 light_ends;
 #endif
 #ifdef LIGHTS_IN_UNIFORM_BLOCK
 layout(std140) uniform Lights {
-    Light lights[128];  // = Renderer::kMaxUniformLights
+    Light lights[MAX_UNIFORM_LIGHTS];
 };
 Light light_at(int i) { return lights[i]; }
 #else

@@ -4,10 +4,10 @@
 // Why constants: llvmpipe (and many GPUs) run both sides of a branch on a
 // uniform, so a switch that is off still costs what it switches on (the
 // shadow taps, the false-colour loop, the lighting maps, the sRGB curve).
-// The renderer (src/gpu/renderer.cpp, program_defines()) compiles one
-// program per combination in use, on first use, with FIXED_SWITCHES and
-// the FIXED_* values defined before this file; the generic programs (no
-// defines) draw everything through uniforms and are the fallback if a
+// The renderer (program_defines() in src/gpu/program_variants.cpp;
+// gpu/program_cache.cpp compiles them) builds one program per combination
+// in use, on first use, with FIXED_SWITCHES and the FIXED_* values defined
+// before this file; the generic programs (no FIXED_* defines) draw everything through uniforms and are the fallback if a
 // specialised one fails to compile. The light count is never a constant:
 // lights change without recompiling (lighting.glsl's loops run to
 // light_ends).

@@ -876,7 +876,8 @@ int run_window(const RunConfig& cfg) {
                 probe.gpu_pixel = read_pixel(c.viewport, probe.result->x, probe.result->y);
                 probe.read_pending = false;
             }
-            overlays.draw(drawn, geometry.geometry(), c.view, overlay_settings, c.viewport, probe.result);
+            overlays.draw(build_overlay(drawn, geometry.geometry(), c.view, overlay_settings, probe.result), drawn.camera,
+                          c.viewport);
         }
         if (probe_request.report && probe.result && probe.gpu_pixel) {  // on stderr too, for scripts
             const ProbeResult& r = *probe.result;

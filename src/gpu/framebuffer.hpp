@@ -20,7 +20,6 @@ public:
     Image read_rgb();   // resolves MSAA first
     int width() const { return width_; }
     int height() const { return height_; }
-    GLuint resolved_texture() { resolve(); return resolve_color_; }  // for the window to show a cell
 
 private:
     void resolve();

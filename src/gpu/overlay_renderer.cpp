@@ -51,11 +51,8 @@ void OverlayRenderer::upload_and_draw(const std::vector<OverlayVertex>& vertices
     glDrawArrays(mode, 0, GLsizei(vertices.size()));
 }
 
-void OverlayRenderer::draw(const Scene& scene, const std::vector<ObjectGeometry>& geometry,
-                           const ViewSettings& view, const OverlaySettings& settings, const Viewport& vp,
-                           const std::optional<ProbeResult>& probe) {
+void OverlayRenderer::draw(const OverlayGeometry& lists, const Camera& camera, const Viewport& vp) {
     if (vp.width <= 0 || vp.height <= 0) return;  // a minimized window: no aspect, nothing to see
-    OverlayGeometry lists = build_overlay(scene, geometry, view, settings, probe);
     if (lists.lines.empty() && lists.triangles.empty()) return;
 
     // --- State: the scene's camera and viewport, its depth buffer kept ---
@@ -63,7 +60,7 @@ void OverlayRenderer::draw(const Scene& scene, const std::vector<ObjectGeometry>
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     program_.use();
-    program_.set("view_proj", scene.camera.projection(float(vp.width) / float(vp.height)) * scene.camera.view());
+    program_.set("view_proj", camera.projection(float(vp.width) / float(vp.height)) * camera.view());
     glBindVertexArray(vao_);
 
     // --- Solid markers first, then the lines with the bias ---

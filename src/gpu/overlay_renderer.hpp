@@ -1,20 +1,19 @@
-// Draws the overlays (ui/overlay.hpp: normals, wireframe, lights, the
-// probe's arrows) over a view the Renderer has just drawn, with the same
-// camera and depth-tested against the scene's depth, so they sit in it.
+// Draws overlay lines and triangles (scene/overlay_geometry.hpp, built by
+// ui/overlay.hpp's build_overlay(): normals, wireframe, lights, the probe's
+// arrows) over a view the Renderer has just drawn, with the same camera and
+// depth-tested against the scene's depth, so they sit in it.
 //
 // Use, per view and frame, into the same framebuffer and viewport:
 //     renderer.draw(scene, view, viewport);
-//     overlays.draw(scene, geometry, view, settings, viewport, probe);
-// `geometry[i]` is build_geometry(scene, scene.objects[i]) (the probe needs
-// the same list). draw() does not clear; it leaves depth testing on.
+//     overlays.draw(build_overlay(scene, geometry, view, settings, probe), scene.camera, viewport);
+// draw() does not clear; it leaves depth testing on.
 #pragma once
 
 #include "gpu/renderer.hpp"
 #include "gpu/shader_program.hpp"
-#include "ui/overlay.hpp"
-#include "ui/probe.hpp"
+#include "scene/overlay_geometry.hpp"
+#include "scene/scene.hpp"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +32,7 @@ public:
     OverlayRenderer(const OverlayRenderer&) = delete;
     OverlayRenderer& operator=(const OverlayRenderer&) = delete;
 
-    void draw(const Scene& scene, const std::vector<ObjectGeometry>& geometry, const ViewSettings& view,
-              const OverlaySettings& settings, const Viewport& viewport, const std::optional<ProbeResult>& probe);
+    void draw(const OverlayGeometry& lists, const Camera& camera, const Viewport& viewport);
 
     // Recompile from disk; on error keep the last good program, return false
     // with the log in `error`.

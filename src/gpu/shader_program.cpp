@@ -55,6 +55,18 @@ std::string expand(const std::string& shader_dir, const std::string& path, std::
     return out.str();
 }
 
+// The info log of a shader (glGetShaderiv, glGetShaderInfoLog) or a program
+// (glGetProgramiv, glGetProgramInfoLog), up to its terminating NUL.
+template <typename GetParameter, typename GetLog>
+std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) {
+    GLint len = 0;
+    get_parameter(object, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    get_log(object, std::max(len, 1), nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    return log;
+}
+
 GLuint compile(GLenum stage, const std::string& source, const std::vector<std::string>& files) {
     GLuint sh = glCreateShader(stage);
     const char* src = source.c_str();
@@ -63,12 +75,8 @@ GLuint compile(GLenum stage, const std::string& source, const std::vector<std::s
     GLint ok = 0;
     glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::max(len, 1), '\0');
-        glGetShaderInfoLog(sh, len, nullptr, log.data());
+        const std::string log = info_log(sh, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(sh);
-        log.resize(std::strlen(log.c_str()));
         throw ShaderError(map_log_to_files(log, files));
     }
     return sh;
@@ -138,11 +146,7 @@ ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<Sh
     GLint ok = 0;
     glGetProgramiv(program_, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::max(len, 1), '\0');
-        glGetProgramInfoLog(program_, len, nullptr, log.data());
-        log.resize(std::strlen(log.c_str()));
+        const std::string log = info_log(program_, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(program_);
         program_ = 0;
         std::string names;

@@ -103,7 +103,7 @@ glm::vec3 linear_to_srgb(const glm::vec3& c);
 // A point light's finite range R as a smooth cut-off multiplied into the
 // attenuation: (clamp(1 - (d/R)^4, 0, 1))^2. It is 1 at d = 0, falls off
 // gently (0.88 at d = 0.5 R, 0.35 at 0.8 R) and reaches exactly 0 at d = R
-// with a zero slope, so light culling (src/gpu/light_culling.hpp) can skip
+// with a zero slope, so light culling (src/lighting/light_culling.hpp) can skip
 // a light beyond its range without changing a single pixel. R = 0 means
 // unlimited: the window is exactly 1. Keep in sync with range_window() in
 // shaders/lighting.glsl.
@@ -119,7 +119,7 @@ LightContribution light_contribution(const Light& light, const Material& materia
                                      SpecularModel specular_model, Pitfalls pitfalls = {});
 
 // The order in which lights are summed, here and on the GPU (the renderer
-// packs the enabled lights so, src/gpu/renderer.cpp; shaders/lighting.glsl
+// packs the enabled lights so, src/gpu/light_buffer.cpp; shaders/lighting.glsl
 // loops over each kind on its own): the shadow-casting light (if
 // `shadow_light` >= 0 names an enabled light), then the point, the spot and
 // the directional lights, each kind in scene order. Disabled lights are

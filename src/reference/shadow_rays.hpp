@@ -1,6 +1,6 @@
 // Exact shadows for the CPU reference: a ray from the shaded point towards
 // the shadow-casting light, tested against every opaque triangle. The GPU
-// uses a shadow map instead (src/gpu/renderer.cpp); the two agree away from
+// uses a shadow map instead (src/gpu/shadow_pass.cpp); the two agree away from
 // shadow edges, which the map's resolution and filtering soften.
 #pragma once
 

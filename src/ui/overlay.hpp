@@ -7,6 +7,7 @@
 #pragma once
 
 #include "scene/geometry.hpp"
+#include "scene/overlay_geometry.hpp"
 #include "scene/scene.hpp"
 #include "ui/probe.hpp"
 
@@ -38,16 +39,6 @@ inline constexpr glm::vec3 kArrowNormal{1.0f, 1.0f, 0.0f};   // n: yellow
 inline constexpr glm::vec3 kArrowToEye{0.0f, 1.0f, 1.0f};    // e: cyan
 inline constexpr glm::vec3 kArrowToLight{1.0f, 0.5f, 0.0f};  // toLight: orange
 inline constexpr glm::vec3 kArrowMirror{1.0f, 0.0f, 1.0f};   // r or h: magenta
-
-struct OverlayVertex {
-    glm::vec3 position_world;
-    glm::vec3 colour;
-};
-
-struct OverlayGeometry {
-    std::vector<OverlayVertex> lines;      // pairs: GL_LINES
-    std::vector<OverlayVertex> triangles;  // triples: GL_TRIANGLES (spheres, arrow heads)
-};
 
 // Build the lists for `scene` (geometry[i] = build_geometry(scene, scene.objects[i])).
 // Arrows are a line and a cone head. The probe's arrows start where its

@@ -1,9 +1,9 @@
 // The maths of many lights without GL: a light's finite range
 // (range_window, lighting/lighting.hpp), the "range" key of scene files, and
-// the clustered culling (gpu/light_culling.hpp): every light that can reach
+// the clustered culling (lighting/light_culling.hpp): every light that can reach
 // a point is in that point's cluster list, lists ascend, unlimited lights
 // are everywhere and disabled ones nowhere.
-#include "gpu/light_culling.hpp"
+#include "lighting/light_culling.hpp"
 #include "lighting/lighting.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_file.hpp"

@@ -1,5 +1,5 @@
 // Many lights on the GPU (EGL, llvmpipe): the clustered light culling of
-// the Phong pass (src/gpu/light_culling.hpp, shaders/light_clusters.glsl)
+// the Phong pass (src/lighting/light_culling.hpp, shaders/light_clusters.glsl)
 // against the CPU reference, which loops over every light. Culling is exact
 // by construction (a light beyond its range adds exactly 0, lists keep scene
 // order), so the usual per-pixel tolerance of test_gl_images.cpp applies:

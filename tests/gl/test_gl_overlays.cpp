@@ -7,6 +7,7 @@
 #include "gpu/framebuffer.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "scene/shapes.hpp"
+#include "ui/overlay.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -37,7 +38,7 @@ protected:
         Framebuffer target(W, H, 0);
         target.bind();
         renderer().draw(scene, view, {0, 0, W, H});
-        overlays_->draw(scene, geometry_, view, settings, {0, 0, W, H}, probe);
+        overlays_->draw(build_overlay(scene, geometry_, view, settings, probe), scene.camera, {0, 0, W, H});
         Image img = target.read_rgb();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         shots_.push_back(img);

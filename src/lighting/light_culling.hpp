@@ -4,10 +4,10 @@
 // loops over its own cluster's lights only (shaders/light_clusters.glsl), so
 // the cost follows the lights that touch a pixel, not the number of lights.
 //
-// Pure maths, no GL: built into lightlab_core so tests/cpu can check it;
-// src/gpu/renderer.cpp uploads the lists as texture buffers.
-// Keep the grid constants and the cluster lookup in sync with
-// shaders/light_clusters.glsl.
+// Pure maths, no GL (tests/cpu checks it); src/gpu/cluster_upload.cpp
+// uploads the lists as texture buffers. The grid constants reach
+// shaders/light_clusters.glsl as #defines (shader_constant_defines(),
+// src/gpu/program_variants.cpp); keep the cluster lookup in sync with it.
 //
 // Exactness: a light beyond its range contributes exactly 0 (range_window in
 // lighting/lighting.hpp), lists are supersets of the lights that reach a
@@ -44,9 +44,9 @@ struct ClusterView {
 
 class LightClusters {
 public:
-    static constexpr int kTilesX = 64;  // = CLUSTER_TILES_X in shaders/light_clusters.glsl
-    static constexpr int kTilesY = 36;  // = CLUSTER_TILES_Y
-    static constexpr int kSlices = 64;  // = CLUSTER_SLICES; exponential in depth from near to far
+    static constexpr int kTilesX = 64;  // CLUSTER_TILES_X in shaders/light_clusters.glsl
+    static constexpr int kTilesY = 36;  // CLUSTER_TILES_Y
+    static constexpr int kSlices = 64;  // CLUSTER_SLICES; exponential in depth from near to far
     static constexpr int kClusters = kTilesX * kTilesY * kSlices;
 
     // `max_lights` bounds the lights looked at; `max_indices` bounds the

@@ -1,5 +1,5 @@
 // Clustered light culling (see light_culling.hpp).
-#include "gpu/light_culling.hpp"
+#include "lighting/light_culling.hpp"
 
 #include <algorithm>
 #include <cmath>

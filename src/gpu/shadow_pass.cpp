@@ -1,0 +1,120 @@
+// The shadow map pass.
+#include "gpu/shadow_pass.hpp"
+
+#include "scene/draw_order.hpp"
+#include "scene/shadows.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace lightlab {
+
+ShadowPass::ShadowPass() {
+    // Depth compared in the sampler (sampler2DShadow), no filtering (the
+    // shader does 3x3 PCF), lit beyond its border.
+    glGenTextures(1, &depth_);
+    glBindTexture(GL_TEXTURE_2D, depth_);
+    glTexImage2D(GL_TEXTURE_2D, 0, kDepthFormat, 1, 1, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+ShadowPass::~ShadowPass() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteTextures(1, &depth_);
+}
+
+glm::mat4 ShadowPass::draw(const Scene& scene, const Light& light, const std::vector<GpuObject>& objects,
+                           ShaderProgram& program, GLint light_mvp) {
+    const std::size_t n = std::min(objects.size(), scene.objects.size());
+    // The scene's bounding sphere, from every part's box in world space.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::mat4 world = scene.objects[i].transform.world();
+        for (const auto& [a, b] : objects[i].bounds)
+            for (int c = 0; c < 8; ++c) {
+                glm::vec3 w = glm::vec3(world * glm::vec4(box_corner(a, b, c), 1.0f));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+    }
+    const glm::mat4 light_vp = shadow_view_projection(light, (lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f);
+    bool same = valid_ && light_vp == light_vp_ && worlds_.size() == objects.size();
+    for (std::size_t i = 0; same && i < n; ++i) same = worlds_[i] == scene.objects[i].transform.world();
+    if (same) return shadow_texture_matrix(light_vp);
+    light_vp_ = light_vp;
+    worlds_.resize(objects.size());
+    for (std::size_t i = 0; i < n; ++i) worlds_[i] = scene.objects[i].transform.world();
+    valid_ = true;
+
+    if (!allocated_) {
+        glBindTexture(GL_TEXTURE_2D, depth_);
+        glTexImage2D(GL_TEXTURE_2D, 0, kDepthFormat, kMapSize, kMapSize, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT,
+                     nullptr);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        allocated_ = true;
+    }
+    GLint previous_fbo = 0, previous_viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, kMapSize, kMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);  // slope-scaled bias against shadow acne
+    program.use();
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::mat4 mvp = light_vp * scene.objects[i].transform.world();
+        glUniformMatrix4fv(light_mvp, 1, GL_FALSE, &mvp[0][0]);
+        for (const GpuPart& part : objects[i].parts)
+            if (part.material.opacity >= 1.0f) part.mesh.draw();  // translucent surfaces cast no shadow
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
+    glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+    drawn_ = true;
+    return shadow_texture_matrix(light_vp);
+}
+
+void ShadowPass::bind(GLint unit) const {
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_2D, depth_);  // always a depth texture on the shadow sampler
+    glActiveTexture(GL_TEXTURE0);
+}
+
+Image ShadowPass::image() const {
+    if (!drawn_) return {};
+    std::vector<float> depth(std::size_t(kMapSize) * kMapSize);
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glReadPixels(0, 0, kMapSize, kMapSize, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+    const int out = 512, step = kMapSize / out;  // a 512x512 view is plenty
+    Image img(out, out, 3);
+    for (int y = 0; y < out; ++y)
+        for (int x = 0; x < out; ++x) {
+            float d = depth[std::size_t((out - 1 - y) * step) * kMapSize + std::size_t(x * step)];
+            std::uint8_t v = std::uint8_t(std::lround((1.0f - d) * 255.0f));
+            std::uint8_t* p = img.at(x, y);
+            p[0] = p[1] = p[2] = v;
+        }
+    return img;
+}
+
+}  // namespace lightlab
