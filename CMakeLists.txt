@@ -40,7 +40,8 @@ find_package(Threads REQUIRED)
 # build tree; LIGHTLAB_DATA_DIR in the environment overrides it.
 set(LIGHTLAB_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# --- The libraries: one per folder of src/, linked one way, includes too:
+# --- The libraries: one per folder of src/, linked one way, includes too
+# (.ci/check-layers.sh, the lint.layers test, checks both):
 #   lighting <- scene <- reference <- ui <- app;  scene <- gpu <- app;  platform <- app.
 # SDL2 only in the window's libraries: headless builds and tests do not link it.
 
@@ -167,6 +168,9 @@ target_compile_definitions(test_gl PRIVATE
   LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
   LIGHTLAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl." PROPERTIES ENVIRONMENT "${LIGHTLAB_TEST_ENV}")
+
+# The layer check (.ci/check-layers.sh): includes and library lists one way.
+add_test(NAME lint.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-layers.sh ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Command-line and window tests drive the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
