@@ -122,7 +122,6 @@ std::size_t Renderer::triangle_count() const {
     return n;
 }
 
-
 // --- draw(): one view of the scene ---
 
 void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport& vp) {
