@@ -111,9 +111,9 @@ TEST_F(GlFiles, EmbeddedGltfTexturesMatchTheReference) {
     }
 }
 
-// The window's background load hands its geometry over (scene/geometry_job.hpp):
-// sync() uses what it was given for that key instead of reading the file
-// (here one that does not exist), once.
+// The window's background load hands its geometry over (scene/geometry_job.hpp)
+// to the asset cache: its next update() uses what it was given for that key
+// instead of reading the file (here one that does not exist), once.
 TEST_F(GlFiles, ProvidedGeometryIsUsedInsteadOfLoadingTheFile) {
     Scene s = model_scene(data("models/nosuch.obj"), false);
     assets().provide(geometry_key(s, s.objects[0]), load_model(data("models/cube.obj")));
