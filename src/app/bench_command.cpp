@@ -11,6 +11,7 @@
 #include "platform/process_time.hpp"
 #include "scene/orbit_camera.hpp"
 #include "scene/percentile.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -121,7 +122,9 @@ int run_bench(const BenchConfig& cfg) {
     HeadlessContext context;
     Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);
     renderer.set_light_culling(cfg.culling);
-    for (const std::string& w : renderer.sync(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    AssetCache assets;
+    for (const std::string& w : assets.update(scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : renderer.sync(scene, assets)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     Framebuffer target(cfg.width, cfg.height, cfg.msaa);
     const ViewSettings base = ViewSettings::from_scene(scene);
 

@@ -11,6 +11,7 @@
 #include "scene/animation.hpp"
 #include "gpu/renderer.hpp"
 #include "platform/egl_context.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene_file.hpp"
 
@@ -27,7 +28,6 @@ namespace lightlab {
 namespace {
 
 constexpr int kExitBadInput = 2;
-constexpr int kMaxSide = 16384;
 
 Scene load_scene(const RunConfig& cfg) {
     std::string path = cfg.scene_path.empty() ? default_scene_path() : cfg.scene_path;
@@ -49,8 +49,9 @@ int run_headless(const RunConfig& cfg) {
     if (gl_fatal) install_gl_debug_output(true);
     Renderer renderer(shader_dir(), Renderer::GenericPrograms::OnDemand);  // one frame: build only what it uses
     StderrLoadProgress progress;
-    for (const std::string& w : renderer.sync(scene, std::ref(progress)))
-        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    AssetCache assets;
+    for (const std::string& w : assets.update(scene, std::ref(progress))) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : renderer.sync(scene, assets)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     ViewSettings view = ViewSettings::from_scene(scene);
     Image image = cfg.command == Command::Grid
                       ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed
@@ -80,34 +81,6 @@ CLI::Option* add_enum(CLI::App* app, const char* name, std::optional<E>& target)
 }
 
 }  // namespace
-
-CLI::Validator size_validator() {
-    return CLI::Validator(
-        [](std::string& v) -> std::string {
-            try {
-                parse_size(v);
-                return "";
-            } catch (const std::invalid_argument& e) {
-                return e.what();
-            }
-        },
-        "WxH");
-}
-
-std::pair<int, int> parse_size(const std::string& text) {
-    auto x = text.find('x');
-    auto bad = [&] {
-        return std::invalid_argument("expected a size WxH with 1 <= W, H <= " + std::to_string(kMaxSide) +
-                                     ", got \"" + text + "\"");
-    };
-    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) throw bad();
-    for (std::size_t i = 0; i < text.size(); ++i)
-        if (i != x && !std::isdigit(static_cast<unsigned char>(text[i]))) throw bad();
-    if (x > 6 || text.size() - x - 1 > 6) throw bad();
-    int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
-    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide) throw bad();
-    return {w, h};
-}
 
 int run_cli(int argc, char** argv) {
     RunConfig cfg;

@@ -1,5 +1,5 @@
 // Many lights on the GPU (EGL, llvmpipe): the clustered light culling of
-// the Phong pass (src/gpu/light_culling.hpp, shaders/light_clusters.glsl)
+// the Phong pass (src/lighting/light_culling.hpp, shaders/light_clusters.glsl)
 // against the CPU reference, which loops over every light. Culling is exact
 // by construction (a light beyond its range adds exactly 0, lists keep scene
 // order), so the usual per-pixel tolerance of test_gl_images.cpp applies:
@@ -74,7 +74,7 @@ TEST_F(GlManyLights, CulledPhongMatchesTheReference) {
 TEST_F(GlManyLights, CullingChangesNoPixel) {
     Scene scene = many_lights_scene(100);
     ViewSettings v = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     renderer().set_light_culling(LightCulling::Off);
     Image all = render_view(renderer(), scene, v, 160, 90, 0);
     EXPECT_FALSE(renderer().last_draw_culled());
@@ -122,7 +122,7 @@ TEST_F(GlManyLights, EyeInsideALightsRange) {
 TEST_F(GlManyLights, OffsetViewportFindsItsClusters) {
     Scene scene = many_lights_scene(144);
     ViewSettings v = ViewSettings::from_scene(scene);
-    renderer().sync(scene);
+    sync_scene(scene);
     renderer().set_light_culling(LightCulling::On);
     const int w = 160, h = 90;
     Image alone = render_view(renderer(), scene, v, w, h, 0);

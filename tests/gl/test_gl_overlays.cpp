@@ -7,6 +7,7 @@
 #include "gpu/framebuffer.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "scene/shapes.hpp"
+#include "ui/overlay.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -31,13 +32,13 @@ protected:
 
     Image render(const Scene& scene, const OverlaySettings& settings, const std::optional<ProbeResult>& probe = {}) {
         const ViewSettings view = ViewSettings::from_scene(scene);
-        renderer().sync(scene);
+        sync_scene(scene);
         geometry_.clear();
         for (const Object& o : scene.objects) geometry_.push_back(build_geometry(scene, o));
         Framebuffer target(W, H, 0);
         target.bind();
         renderer().draw(scene, view, {0, 0, W, H});
-        overlays_->draw(scene, geometry_, view, settings, {0, 0, W, H}, probe);
+        overlays_->draw(build_overlay(scene, geometry_, view, settings, probe), scene.camera, {0, 0, W, H});
         Image img = target.read_rgb();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         shots_.push_back(img);
@@ -93,7 +94,7 @@ protected:
 
 TEST_F(GlOverlays, AllOffLeavesTheSceneAsItWas) {
     Scene scene = sphere_scene(LightType::Point, 24, 12);
-    renderer().sync(scene);
+    sync_scene(scene);
     Image plain = render_view(renderer(), scene, ViewSettings::from_scene(scene), W, H, 0);
     Image with = render(scene, none());
     EXPECT_EQ(diff_images(plain, with, {}).max, 0);

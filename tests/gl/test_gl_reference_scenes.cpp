@@ -74,7 +74,7 @@ struct CaseName {
 class ReferenceScene : public GlTest, public ::testing::WithParamInterface<std::string> {
 protected:
     Image render(const Scene& scene) {
-        renderer().sync(scene);
+        sync_scene(scene);
         return render_view(renderer(), scene, ViewSettings::from_scene(scene), kWidth, kHeight, 0);
     }
 };
