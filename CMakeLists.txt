@@ -158,11 +158,11 @@ add_library(lightlab_app_window STATIC
 )
 target_link_libraries(lightlab_app_window PUBLIC lightlab_app lightlab_platform_window)
 target_link_libraries(lightlab_app PUBLIC CLI11::CLI11)
-target_compile_definitions(lightlab_app PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 
 # The command line (app/cli.hpp) dispatches to every command, the window's too.
 add_executable(lightlab src/app/main.cpp src/app/cli.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_app_window)
+target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 
 # --- tests ---
 enable_testing()
