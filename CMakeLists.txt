@@ -22,11 +22,12 @@ if(LIGHTLAB_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 # Warnings: -Wall -Wextra and the stricter checks the whole tree is clean
-# of (GCC and clang). -Wconversion is not among them: it flags every int to
-# float and size_t to int conversion of pixel and index arithmetic (about a
-# thousand, each deliberate), and casts written only to silence it would
-# hide the few that matter. LIGHTLAB_WERROR (on in CI, .ci/run) makes any
-# warning an error.
+# of (GCC; clang for the fuzz build's lightlab_core). -Wconversion is not
+# among them yet: GCC finds 38 narrowing conversions in src/ (int <-> float
+# pixel arithmetic in the rasterizer, the label and grid layout, image
+# scaling, light culling), tests and bench not counted; making those
+# explicit is a change of its own. LIGHTLAB_WERROR (on in CI, .ci/run)
+# makes any warning an error.
 option(LIGHTLAB_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
 if(LIGHTLAB_WERROR)
