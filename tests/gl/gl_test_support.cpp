@@ -170,6 +170,16 @@ Scene sphere_scene(LightType light_type, int slices, int stacks) {
     return s;
 }
 
+Scene two_light_sphere() {
+    Scene scene = sphere_scene(LightType::Point, 24, 12);
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = {1.0f, -0.3f, -0.5f};
+    sun.diffuse = glm::vec3(0.4f);
+    scene.lights.push_back(sun);
+    return scene;
+}
+
 Scene plane_scene(int subdivisions) {
     Scene s;
     s.camera.eye = {0.0f, 3.0f, 3.0f};

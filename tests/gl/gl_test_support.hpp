@@ -85,6 +85,9 @@ void expect_matches_reference(const Rendered& r, const std::string& name, Tolera
 // Small scenes for the tests.
 Scene sphere_scene(LightType light_type, int slices = 48, int stacks = 24);
 Scene plane_scene(int subdivisions);
+// sphere_scene(Point, 24, 12) and a dimmer directional light, so the
+// false-colour views show the larger factor of the two.
+Scene two_light_sphere();
 
 // Write `img` as build/test-out/<name> (a texture a test scene reads); returns the path.
 std::string save_test_png(const Image& img, const std::string& name);

@@ -11,18 +11,6 @@ using namespace lightlab::test;
 
 namespace {
 
-
-// Two lights, so the views show the larger factor of the two.
-Scene two_light_sphere() {
-    Scene scene = sphere_scene(LightType::Point, 24, 12);
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = {1.0f, -0.3f, -0.5f};
-    sun.diffuse = glm::vec3(0.4f);
-    scene.lights.push_back(sun);
-    return scene;
-}
-
 using Combo = std::tuple<ShadingMode, DebugView, SpecularModel>;
 
 class FalseColour : public GlTest, public ::testing::WithParamInterface<Combo> {};

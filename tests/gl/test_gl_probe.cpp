@@ -25,12 +25,7 @@ std::string combo_name(const ::testing::TestParamInfo<Combo>& info) { return enu
 
 TEST_P(ProbeAgainstGpu, FinalColourIsTheGpuPixel) {
     auto [shading, model, debug] = GetParam();
-    Scene scene = sphere_scene(LightType::Point, 24, 12);
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = {1.0f, -0.3f, -0.5f};
-    sun.diffuse = glm::vec3(0.4f);
-    scene.lights.push_back(sun);
+    Scene scene = two_light_sphere();
     ViewSettings view{shading, TermSet::ADS, model, {}, debug};
     const int W = 80, H = 72;
     renderer().sync(scene);
