@@ -3,11 +3,7 @@
 // below 1 level and a 99th percentile of at most 4 levels (the README there).
 //
 // Each scene is also traced by our own analytic tracer (analytic_trace.hpp),
-// which our render must meet to the same tolerance. One shared image,
-// blinn-ellipsoid-directional.png, does not show the right ellipsoid: its
-// normals have the inverse transpose of the scale applied twice (n ~ p/S^2
-// instead of p/S; docs/testing.md has the numbers). For it we check that
-// diagnosis instead, so the test fails the day the image is fixed.
+// which our render must meet to the same tolerance.
 #include "analytic_trace.hpp"
 #include "gl_test_support.hpp"
 
@@ -25,8 +21,6 @@ std::string reference_dir() {
     if (const char* env = std::getenv("LIGHTLAB_REFERENCE_DIR"); env && *env) return env;
     return LIGHTLAB_REFERENCE_DIR;
 }
-
-bool has_known_defect(const std::string& name) { return name == "blinn-ellipsoid-directional"; }
 
 struct Check {
     double mean;
@@ -69,19 +63,8 @@ TEST_P(ReferenceScene, MatchesTheRayTracer) {
     EXPECT_LT(ours_vs_analytic.mean, 1.0) << "against our analytic trace";
     EXPECT_LE(ours_vs_analytic.p99, 4) << "against our analytic trace";
 
-    if (!has_known_defect(GetParam())) {
-        EXPECT_LT(d.mean, 1.0);
-        EXPECT_LE(d.p99, 4);
-    } else {
-        Check reference_vs_right = check(expected, analytic, mask);
-        Check reference_vs_doubled = check(expected, analytic_trace(scene, 320, 240, /*normal_passes=*/2), mask);
-        std::printf("%s: reference vs right normals: mean %.3f; vs doubled inverse transpose: mean %.3f, p99 %d\n",
-                    GetParam(), reference_vs_right.mean, reference_vs_doubled.mean, reference_vs_doubled.p99);
-        EXPECT_GT(reference_vs_right.mean, 3.0) << "the reference now agrees with the right ellipsoid: "
-                                                   "drop it from has_known_defect()";
-        EXPECT_LT(reference_vs_doubled.mean, 1.0) << "the reference's defect is no longer the one diagnosed";
-        EXPECT_LE(reference_vs_doubled.p99, 4);
-    }
+    EXPECT_LT(d.mean, 1.0);
+    EXPECT_LE(d.p99, 4);
     if (HasFailure()) {
         write_failure_images(std::string("reference-") + GetParam(), actual, expected, mask);
         write_failure_images(std::string("analytic-") + GetParam(), actual, analytic, mask);
