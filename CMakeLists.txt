@@ -107,6 +107,7 @@ add_library(lightlab_app STATIC
   src/app/alloc_counter.cpp
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
+  src/app/load_queue.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
@@ -117,7 +118,8 @@ target_link_libraries(lightlab PRIVATE lightlab_app)
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
-add_executable(test_cpu ${CPU_TEST_SOURCES})
+# The window's load queue is tested without a window: it needs scene code only.
+add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 # Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.
