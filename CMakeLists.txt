@@ -108,6 +108,7 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
   src/app/load_queue.cpp
+  src/app/key_bindings.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

@@ -1,6 +1,8 @@
 // Camera input glue (see camera_input.hpp).
 #include "app/camera_input.hpp"
 
+#include "app/key_bindings.hpp"
+
 #include <SDL.h>
 
 namespace lightlab {
@@ -52,14 +54,7 @@ void CameraController::update(float seconds, bool ui_wants_keyboard) {
     }
     if (ui_wants_keyboard) return;
     const Uint8* k = SDL_GetKeyboardState(nullptr);
-    FlyKeys keys;
-    keys.forward = k[SDL_SCANCODE_W];
-    keys.back = k[SDL_SCANCODE_S];
-    keys.left = k[SDL_SCANCODE_A];
-    keys.right = k[SDL_SCANCODE_D];
-    keys.down = k[SDL_SCANCODE_Q];
-    keys.up = k[SDL_SCANCODE_E];
-    keys.slow = k[SDL_SCANCODE_LSHIFT] || k[SDL_SCANCODE_RSHIFT];
+    const FlyKeys keys = held_fly_keys(k);  // W A S D Q E, Shift (app/key_bindings.hpp)
     // Ctrl+S must save, not also step back.
     if (k[SDL_SCANCODE_LCTRL] || k[SDL_SCANCODE_RCTRL]) return;
     fly_.move(keys, seconds, fly_speed);

@@ -5,6 +5,7 @@
 
 #include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
+#include "app/key_bindings.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -187,6 +188,7 @@ int run_cli(int argc, char** argv) {
     add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
+    CLI::App* keys = app.add_subcommand("keys", "List the window's keys as docs/controls.md's table (app/key_bindings.hpp)");
     app.require_subcommand(0, 1);
 
     try {
@@ -209,6 +211,10 @@ int run_cli(int argc, char** argv) {
 
     try {
         if (bench->parsed()) return run_bench(bench_cfg);
+        if (keys->parsed()) {
+            std::fputs(key_table_markdown().c_str(), stdout);
+            return 0;
+        }
         if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);
     } catch (const SceneError& e) {
