@@ -83,6 +83,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
+  src/gpu/frame_target.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 
@@ -91,6 +92,9 @@ add_library(lightlab_ui STATIC
   src/ui/ui_font.cpp
   src/ui/probe_panel.cpp
   src/ui/overlay_panel.cpp
+  src/ui/probe_window.cpp
+  src/ui/shadow_map_window.cpp
+  src/ui/load_progress_bar.cpp
 )
 target_link_libraries(lightlab_ui PUBLIC lightlab_core PkgConfig::IMGUI)
 
@@ -108,7 +112,13 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
   src/app/load_queue.cpp
+  src/app/view_layout.cpp
   src/app/key_bindings.cpp
+  src/app/frame_events.cpp
+  src/app/shader_watcher.cpp
+  src/app/screenshot_name.cpp
+  src/app/frame_timing.cpp
+  src/app/geometry_cache.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
@@ -119,8 +129,9 @@ target_link_libraries(lightlab PRIVATE lightlab_app)
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
-# The window's load queue is tested without a window: it needs scene code only.
-add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp)
+# The window's load queue and the view layout are tested without a window
+# or GL: they need scene code only.
+add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_core GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 # Tests keep the mesh cache (src/scene/mesh_cache.hpp) in the build tree, not the user's.

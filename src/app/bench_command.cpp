@@ -5,7 +5,8 @@
 #include "app/cli.hpp"
 #include "app/data_dir.hpp"
 #include "app/size_option.hpp"
-#include "app/render_job.hpp"
+#include "app/view_layout.hpp"
+#include "gpu/frame_target.hpp"
 #include "gpu/framebuffer.hpp"
 #include "platform/egl_context.hpp"
 #include "platform/process_time.hpp"
@@ -138,23 +139,8 @@ int run_bench(const BenchConfig& cfg) {
     const ViewSettings base = ViewSettings::from_scene(scene);
 
     // The views one frame draws: one, or the grid's nine (top row first).
-    struct View {
-        ViewSettings settings;
-        Viewport viewport;
-    };
-    std::vector<View> views;
-    if (cfg.grid) {
-        const int cw = cfg.width / 3, ch = cfg.height / 3;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) {
-                ViewSettings v = base;
-                v.shading = kGridRows[std::size_t(r)];
-                v.terms = kGridColumns[std::size_t(c)];
-                views.push_back({v, {c * cw, (2 - r) * ch, cw, ch}});
-            }
-    } else {
-        views.push_back({base, {0, 0, cfg.width, cfg.height}});
-    }
+    const std::vector<ViewCell> views = layout_views(cfg.grid ? ViewLayout::Grid : ViewLayout::Single,
+                                                     {0, 0, cfg.width, cfg.height}, base, 0);
 
     const int total = kBenchWarmupFrames + cfg.frames;
     std::vector<double> frame_ms, cpu_ms;
@@ -173,12 +159,12 @@ int run_bench(const BenchConfig& cfg) {
         const Clock::time_point start = Clock::now();
         if (cfg.orbit_degrees != 0.0f) orbit_camera(scene.camera, cfg.orbit_degrees);
         target.bind();
-        for (const View& v : views) {
-            renderer.draw(scene, v.settings, v.viewport);
+        for (const ViewCell& v : views) {
+            renderer.draw(scene, v.view, v.viewport);
             culled = culled || renderer.last_draw_culled();
         }
         const Clock::time_point submitted = Clock::now();
-        glFinish();
+        finish_gpu();
         const Clock::time_point finished = Clock::now();
         if (f >= kBenchWarmupFrames) {
             frame_ms.push_back(ms_between(start, finished));
@@ -187,7 +173,7 @@ int run_bench(const BenchConfig& cfg) {
     }
     const std::uint64_t allocations = heap_allocations() - allocations_before;
     const double process_cpu = (process_cpu_ms() - cpu_before) / double(cfg.frames);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    bind_default_framebuffer();
 
     // --- Report ---
     rusage usage{};

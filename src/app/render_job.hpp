@@ -3,11 +3,11 @@
 // so every path draws through the same code as the window.
 #pragma once
 
+#include "app/view_layout.hpp"
 #include "gpu/renderer.hpp"
 #include "scene/image.hpp"
 #include "scene/scene.hpp"
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -18,12 +18,6 @@ namespace lightlab {
 Image render_view(Renderer& renderer, const Scene& scene, const ViewSettings& view, int width, int height,
                   int msaa);
 
-// The grid's order: rows flat, Gouraud, Phong; columns a, ad, ads.
-constexpr std::array<ShadingMode, 3> kGridRows{ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
-constexpr std::array<TermSet, 3> kGridColumns{TermSet::A, TermSet::AD, TermSet::ADS};
-const char* grid_row_label(ShadingMode m);   // "Flat", "Gouraud", "Phong"
-const char* grid_column_label(TermSet t);    // "Ambient", "Ambient + Diffuse", ...
-
 struct GridImage {
     Image composed;            // labelled table
     std::vector<Image> cells;  // 9, row-major (row = shading, column = terms)
@@ -32,7 +26,8 @@ struct GridImage {
     int gap = 0;               // pixels between cells
 };
 
-// The specular model and pitfalls come from `base`; shading and terms vary.
+// The specular model and pitfalls come from `base`; shading and terms vary
+// (the grid of app/view_layout.hpp, `gap` pixels apart).
 GridImage render_grid(Renderer& renderer, const Scene& scene, const ViewSettings& base, int cell_width,
                       int cell_height, int msaa);
 

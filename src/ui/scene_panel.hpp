@@ -1,7 +1,7 @@
 // The window's one panel (Dear ImGui): view settings, objects, lights,
 // files and messages. It edits scene structs and panel state and returns
 // requests (save, load, screenshot...) for the frame loop to carry out; it
-// never calls GL (src/app/window_app.cpp does).
+// never calls GL (gpu/ does, for the frame loop of app/window_app.cpp).
 // See also docs/controls.md for the keys behind each request.
 #pragma once
 

@@ -1,0 +1,35 @@
+// The --timing report (see frame_timing.hpp).
+#include "app/frame_timing.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lightlab {
+
+FrameTiming::FrameTiming(bool enabled, int max_frames) : enabled_(enabled) {
+    if (enabled_) ms_.reserve(std::size_t(max_frames > 0 ? max_frames : 100000));
+}
+
+void FrameTiming::add(int frame, double ms) {
+    if (enabled_ && frame > kWarmupFrames && ms_.size() < ms_.capacity()) ms_.push_back(ms);  // reserved
+}
+
+void FrameTiming::print(bool panel, WindowSize drawable, const UiLayer::Stats& ui) const {
+    if (ms_.empty()) {
+        std::printf("{\"frames\":0}\n");
+        return;
+    }
+    std::vector<double> ms = ms_;
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2], p95 = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    // ui_*: frames whose UI was drawn straight in, drawn into the cached
+    // layer, copied from it, or kept on screen while only the views were
+    // presented (app/ui_layer.hpp); warm-up frames included.
+    std::printf("{\"frames\":%zu,\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.2f,\"panel\":%s,\"size\":\"%dx%d\","
+                "\"ui_direct\":%ld,\"ui_redrawn\":%ld,\"ui_reused\":%ld,\"ui_kept\":%ld}\n",
+                ms.size(), median, p95, 1000.0 / median, panel ? "true" : "false", drawable.width, drawable.height,
+                ui.direct, ui.redrawn, ui.reused, ui.kept);
+    std::fflush(stdout);
+}
+
+}  // namespace lightlab
