@@ -84,8 +84,9 @@ add_library(lightlab_gpu STATIC
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
   src/gpu/frame_target.cpp
+  src/gpu/imgui_gl.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # --- lightlab_ui: Dear ImGui panels and the UI font; edit structs, call no GL ---
 add_library(lightlab_ui STATIC

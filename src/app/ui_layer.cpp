@@ -1,7 +1,7 @@
 // See ui_layer.hpp.
 #include "app/ui_layer.hpp"
 
-#include <backends/imgui_impl_opengl3.h>
+#include "gpu/imgui_gl.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -112,7 +112,7 @@ bool UiLayer::prepare(ImDrawData* data, int fb_width, int fb_height) {
 
 void UiLayer::draw() {
     if (!same_) {
-        ImGui_ImplOpenGL3_RenderDrawData(data_);
+        imgui_gl_render(data_);
         ++stats_.direct;
         return;
     }
@@ -126,7 +126,7 @@ void UiLayer::draw() {
 bool UiLayer::refresh_layer() {
     if (layer_valid_) return false;
     layer_.begin(fb_width_, fb_height_);
-    ImGui_ImplOpenGL3_RenderDrawData(data_);
+    imgui_gl_render(data_);
     layer_.end();
     layer_valid_ = true;
     return true;

@@ -4,7 +4,8 @@
 // own files (app/load_queue, app/view_layout, app/key_bindings,
 // app/frame_events, app/shader_watcher, app/screenshot_name,
 // app/frame_timing, app/geometry_cache, ui/probe_window,
-// ui/shadow_map_window, ui/load_progress_bar, gpu/frame_target).
+// ui/shadow_map_window, ui/load_progress_bar, gpu/frame_target,
+// gpu/imgui_gl).
 #include "app/window_app.hpp"
 
 #include "app/camera_input.hpp"
@@ -20,6 +21,7 @@
 #include "app/ui_layer.hpp"
 #include "app/view_layout.hpp"
 #include "gpu/frame_target.hpp"
+#include "gpu/imgui_gl.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "gpu/screen_capture.hpp"
 #include "gpu/texture.hpp"
@@ -37,7 +39,6 @@
 
 #include <SDL.h>
 #include <imgui.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
@@ -254,13 +255,13 @@ WindowApp::WindowApp(const RunConfig& cfg, FirstScene first)
     if (load_ui_font(15.0f * font_scale, &font_error)) io.FontGlobalScale = 1.0f / font_scale;  // sharp on high DPI
     else st_.error(font_error, 0.0);
     ImGui_ImplSDL2_InitForOpenGL(window_.handle(), window_.gl_context());
-    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_gl_init();
 
     watcher_.changed(watched_shaders());  // first look: remember the times
 }
 
 WindowApp::~WindowApp() {
-    ImGui_ImplOpenGL3_Shutdown();
+    imgui_gl_shutdown();
     ImGui_ImplSDL2_Shutdown();
     ImGui::DestroyContext();
 }
@@ -408,7 +409,7 @@ std::vector<ViewCell> views_of(const Scene& scene, const PanelState& st, DebugVi
 
 void WindowApp::build_ui(const FrameLayout& f) {
     cells_ = views_of(scene_, st_, debug_view_, area_, f.gap);  // the labels: as the frame began
-    ImGui_ImplOpenGL3_NewFrame();
+    imgui_gl_new_frame();
     ImGui_ImplSDL2_NewFrame();
     ImGui::NewFrame();
     pump_loads(true);  // a finished background load is applied before this frame's edits

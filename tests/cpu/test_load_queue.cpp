@@ -34,6 +34,13 @@ Object sphere() {
     return o;
 }
 
+// Queues a request that adds `o` (as the panel's "add a model" does).
+void push_added(LoadQueue& queue, const Object& o) {
+    LoadRequest add;
+    add.added.push_back(o);
+    queue.push(std::move(add));
+}
+
 // Polls as the frame loop does until the front job is done.
 ReadyLoad wait_finished(LoadQueue& queue) {
     for (;;) {
@@ -46,9 +53,7 @@ ReadyLoad wait_finished(LoadQueue& queue) {
 
 TEST(LoadQueue, RequestWithoutModelsIsReadyAtOnce) {
     LoadQueue queue;
-    LoadRequest add;
-    add.added.push_back(sphere());
-    queue.push(std::move(add));
+    push_added(queue, sphere());
     EXPECT_FALSE(queue.empty());
     Scene current;
     std::optional<ReadyLoad> ready = queue.start_next(current, {});
@@ -64,12 +69,8 @@ TEST(LoadQueue, ModelLoadsInTheBackgroundThenComesBackWithItsGeometry) {
     LoadQueue queue;
     Scene current;
     const Object cube = mesh_object(data("models/cube.obj"));
-    LoadRequest add;
-    add.added.push_back(cube);
-    queue.push(std::move(add));
-    LoadRequest second;  // waits behind the first
-    second.added.push_back(sphere());
-    queue.push(std::move(second));
+    push_added(queue, cube);
+    push_added(queue, sphere());  // waits behind the first
 
     EXPECT_FALSE(queue.start_next(current, {}).has_value());  // its job started
     ASSERT_NE(queue.running(), nullptr);
@@ -107,9 +108,7 @@ TEST(LoadQueue, ModelAlreadyBuiltNeedsNoJob) {
 TEST(LoadQueue, ModelThatDoesNotLoadComesBackAsItsError) {
     LoadQueue queue;
     Scene current;
-    LoadRequest add;
-    add.added.push_back(mesh_object(data("models/no_such_model.obj")));
-    queue.push(std::move(add));
+    push_added(queue, mesh_object(data("models/no_such_model.obj")));
     EXPECT_FALSE(queue.start_next(current, {}).has_value());
     ReadyLoad ready = wait_finished(queue);
     EXPECT_NE(ready.error.find("no_such_model.obj"), std::string::npos) << ready.error;
@@ -120,12 +119,8 @@ TEST(LoadQueue, ModelThatDoesNotLoadComesBackAsItsError) {
 TEST(LoadQueue, SceneLoadCancelsWhatWasQueued) {
     LoadQueue queue;
     Scene current;
-    LoadRequest add;
-    add.added.push_back(mesh_object(data("models/cylinder.obj")));
-    queue.push(std::move(add));
-    LoadRequest behind;
-    behind.added.push_back(sphere());
-    queue.push(std::move(behind));
+    push_added(queue, mesh_object(data("models/cylinder.obj")));
+    push_added(queue, sphere());
     EXPECT_FALSE(queue.start_next(current, {}).has_value());  // the cylinder's job runs
 
     SceneLoadResult next;
