@@ -53,6 +53,7 @@ add_library(lightlab_core STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/mesh_cache.cpp
+  src/scene/asset_cache.cpp
   src/scene/embedded_texture.cpp
   src/scene/geometry_job.cpp
   src/scene/mesh_repair.cpp
@@ -119,7 +120,7 @@ add_library(lightlab_app STATIC
   src/app/shader_watcher.cpp
   src/app/screenshot_name.cpp
   src/app/frame_timing.cpp
-  src/app/geometry_cache.cpp
+  src/app/selection_bounds.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

@@ -3,7 +3,7 @@
 // steps are WindowApp's methods below, the concepts they use live in their
 // own files (app/load_queue, app/view_layout, app/key_bindings,
 // app/frame_events, app/shader_watcher, app/screenshot_name,
-// app/frame_timing, app/geometry_cache, ui/probe_window,
+// app/frame_timing, app/selection_bounds, ui/probe_window,
 // ui/shadow_map_window, ui/load_progress_bar, gpu/frame_target,
 // gpu/imgui_gl).
 #include "app/window_app.hpp"
@@ -12,11 +12,11 @@
 #include "app/data_dir.hpp"
 #include "app/frame_events.hpp"
 #include "app/frame_timing.hpp"
-#include "app/geometry_cache.hpp"
 #include "app/key_bindings.hpp"
 #include "app/load_progress.hpp"
 #include "app/load_queue.hpp"
 #include "app/screenshot_name.hpp"
+#include "app/selection_bounds.hpp"
 #include "app/shader_watcher.hpp"
 #include "app/ui_layer.hpp"
 #include "app/view_layout.hpp"
@@ -27,6 +27,7 @@
 #include "gpu/texture.hpp"
 #include "platform/sdl_window.hpp"
 #include "scene/animation.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/geometry_job.hpp"
 #include "scene/scene_file.hpp"
@@ -161,6 +162,7 @@ private:
     void apply_load(ReadyLoad ready);
     void apply_scene(SceneLoadResult r, const std::string& path);
     void apply_objects(LoadRequest& done);
+    std::vector<std::string> sync_assets(const Scene& scene);
     void reload_shaders();
     void save();
     void frame_selection();
@@ -177,13 +179,12 @@ private:
     Renderer renderer_{shader_dir()};
     OverlayRenderer overlays_{shader_dir()};
     UiLayer ui_layer_{shader_dir()};  // the panel, redrawn only when it changes
-    GeometryCache geometry_;
+    AssetCache assets_;  // the meshes and images the renderer uploads, the probe and the overlays read
     CameraController camera_;
     OverlaySettings overlay_settings_;
     DebugView debug_view_ = DebugView::Shaded;
     ProbeRequest probe_request_;
     ProbeState probe_;
-    TextureCache probe_textures_;  // decoded once across probes (keyed by path)
     ShaderWatcher watcher_;
     FrameTiming timing_;
     FrameEvents events_;
@@ -232,14 +233,12 @@ WindowApp::WindowApp(const RunConfig& cfg, FirstScene first)
     // faster fixed-count program is built once the lights are left alone.
     renderer_.set_specialisation_delay(std::chrono::milliseconds(500));
     for (auto& [key, g] : first.models) {
-        renderer_.provide_geometry(key, g);
-        geometry_.provide(key, std::move(g));
+        assets_.provide(key, std::move(g));
     }
-    for (const std::string& w : renderer_.sync(scene_)) {  // a GeometryError here is a bad scene: exit 2
+    for (const std::string& w : sync_assets(scene_)) {  // a GeometryError here is a bad scene: exit 2
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st_.error(w, 0.0);
     }
-    geometry_.update(scene_);
     st_.gl_renderer = window_.renderer();
     pixel_scale_ = float(window_.drawable_size().width) / float(std::max(1, window_.window_size().width));
     set_language(cfg.window.hungarian ? Language::Hungarian : Language::English);
@@ -479,7 +478,7 @@ void WindowApp::carry_out(const PanelRequests& rq) {
 void WindowApp::queue_model_edits(const Scene& before) {
     if (scene_.objects.size() != before.objects.size()) return;
     LoadRequest edit;
-    const std::vector<std::string>& built = geometry_.keys();
+    const std::vector<std::string>& built = assets_.keys();
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
         const Object& o = scene_.objects[i];
         if (o.shape != ShapeKind::Mesh) continue;
@@ -506,8 +505,7 @@ void WindowApp::draw_labels(const FrameLayout& f) {
 // geometry cannot be built (GeometryError) is undone.
 void WindowApp::sync_scene(Scene before) {
     try {
-        for (const std::string& w : renderer_.sync(scene_)) message_error(w);
-        geometry_.update(scene_);
+        for (const std::string& w : sync_assets(scene_)) message_error(w);
     } catch (const std::exception& ex) {
         message_error(ex.what());
         scene_ = std::move(before);
@@ -526,8 +524,8 @@ void WindowApp::take_probe(const FrameLayout& f) {
         const Viewport& vp = cells_[std::size_t(i)].viewport;
         if (px < vp.x || px >= vp.x + vp.width || py_bottom < vp.y || py_bottom >= vp.y + vp.height) continue;
         const int x = px - vp.x, y_top = vp.y + vp.height - 1 - py_bottom;
-        probe_.result = probe_pixel(drawn_, geometry_.geometry(), cells_[std::size_t(i)].view, vp.width, vp.height, x,
-                                    y_top, &probe_textures_);
+        probe_.result = probe_pixel(drawn_, assets_.geometry(), cells_[std::size_t(i)].view, vp.width, vp.height, x,
+                                    y_top, &assets_.textures());
         probe_.background = !probe_.result;
         probe_.gpu_pixel.reset();
         probe_.cell = i;
@@ -574,7 +572,7 @@ void WindowApp::draw(const FrameLayout& f) {
             probe_.gpu_pixel = read_back_buffer_pixel(c.viewport, probe_.result->x, probe_.result->y);
             probe_.read_pending = false;
         }
-        overlays_.draw(drawn_, geometry_.geometry(), c.view, overlay_settings_, c.viewport, probe_.result);
+        overlays_.draw(drawn_, assets_.geometry(), c.view, overlay_settings_, c.viewport, probe_.result);
     }
     report_probe();
     use_whole_frame(f.drawable.width, f.drawable.height);
@@ -648,7 +646,7 @@ void WindowApp::queue_load(LoadRequest request) {
 void WindowApp::pump_loads(bool take_finished) {
     if (take_finished)
         if (std::optional<ReadyLoad> ready = loads_.take_finished()) apply_load(std::move(*ready));
-    while (std::optional<ReadyLoad> ready = loads_.start_next(scene_, geometry_.keys())) apply_load(std::move(*ready));
+    while (std::optional<ReadyLoad> ready = loads_.start_next(scene_, assets_.keys())) apply_load(std::move(*ready));
 }
 
 void WindowApp::apply_load(ReadyLoad ready) {
@@ -657,8 +655,7 @@ void WindowApp::apply_load(ReadyLoad ready) {
         return;
     }
     for (auto& [key, g] : ready.geometry) {
-        renderer_.provide_geometry(key, g);
-        geometry_.provide(key, std::move(g));
+        assets_.provide(key, std::move(g));
     }
     if (ready.request.scene_load) apply_scene(std::move(ready.request.loaded), ready.request.path);
     else apply_objects(ready.request);
@@ -666,11 +663,9 @@ void WindowApp::apply_load(ReadyLoad ready) {
 
 void WindowApp::apply_scene(SceneLoadResult r, const std::string& path) {
     try {
-        std::vector<std::string> warnings = renderer_.sync(r.scene);  // throws before changing anything
-        geometry_.update(r.scene);
+        std::vector<std::string> warnings = sync_assets(r.scene);  // throws before changing the scene
         scene_ = std::move(r.scene);
         probe_ = ProbeState{};
-        probe_textures_.clear();
         st_.scene_path = path;
         st_.selected_object = st_.selected_light = -1;
         st_.hidden_textures.clear();
@@ -688,8 +683,7 @@ void WindowApp::apply_objects(LoadRequest& done) {
     Scene before = scene_;
     merge_objects(scene_, done);
     try {
-        for (const std::string& w : renderer_.sync(scene_)) message_error(w);
-        geometry_.update(scene_);
+        for (const std::string& w : sync_assets(scene_)) message_error(w);
         if (!done.added.empty()) st_.selected_object = int(scene_.objects.size()) - 1;
         for (const Object& o : done.added) message_info("loaded " + scene_.resolve(o.params.mesh));
         for (const auto& [i, o] : done.replaced) message_info("loaded " + scene_.resolve(o.params.mesh));
@@ -697,6 +691,15 @@ void WindowApp::apply_objects(LoadRequest& done) {
         message_error(ex.what());
         scene_ = std::move(before);
     }
+}
+
+// The scene's files read and decoded into the cache (scene/asset_cache.hpp),
+// then uploaded; the warnings of both. Throws GeometryError (a model that
+// does not load) before the cache changes.
+std::vector<std::string> WindowApp::sync_assets(const Scene& scene) {
+    std::vector<std::string> warnings = assets_.update(scene);
+    for (std::string& w : renderer_.sync(scene, assets_)) warnings.push_back(std::move(w));
+    return warnings;
 }
 
 void WindowApp::reload_shaders() {
@@ -736,7 +739,7 @@ void WindowApp::frame_selection() {
     try {
         static const std::vector<ObjectGeometry> none;
         const std::vector<ObjectGeometry>& built =
-            geometry_.geometry().size() == scene_.objects.size() ? geometry_.geometry() : none;
+            assets_.geometry().size() == scene_.objects.size() ? assets_.geometry() : none;
         camera_.frame(selection_bounds(scene_, built, st_.selected_object),
                       float(area_.width) / float(std::max(1, area_.height)));
     } catch (const std::exception& e) {

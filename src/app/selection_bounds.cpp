@@ -1,36 +1,9 @@
-// The window's CPU geometry (see geometry_cache.hpp).
-#include "app/geometry_cache.hpp"
+// What F frames (see selection_bounds.hpp).
+#include "app/selection_bounds.hpp"
 
 #include <algorithm>
 
 namespace lightlab {
-
-const std::vector<ObjectGeometry>& GeometryCache::update(const Scene& scene) {
-    std::vector<std::string> keys(scene.objects.size());
-    std::vector<ObjectGeometry> fresh(scene.objects.size());
-    std::vector<bool> rebuilt(scene.objects.size(), false);
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        keys[i] = geometry_key(scene, scene.objects[i]);
-        if (i >= keys_.size() || keys_[i] != keys[i]) {
-            auto given = provided_.find(keys[i]);
-            fresh[i] = given != provided_.end() ? given->second : build_geometry(scene, scene.objects[i]);
-            rebuilt[i] = true;
-        }
-    }
-    provided_.clear();
-    geometry_.resize(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const Object& o = scene.objects[i];
-        if (rebuilt[i]) geometry_[i] = std::move(fresh[i]);
-        else if (o.shape != ShapeKind::Mesh || o.has_material)
-            for (Part& part : geometry_[i].parts) {  // as build_geometry does for a scene material
-                part.material = o.material.lighting;
-                part.texture = scene.resolve(o.material.texture);
-            }
-    }
-    keys_ = std::move(keys);
-    return geometry_;
-}
 
 namespace {
 
