@@ -81,6 +81,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/renderer.cpp
   src/gpu/screen_capture.cpp
   src/platform/sdl_window.cpp
+  src/platform/frame_events.cpp
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
@@ -116,7 +117,6 @@ add_library(lightlab_app STATIC
   src/app/load_queue.cpp
   src/app/view_layout.cpp
   src/app/key_bindings.cpp
-  src/app/frame_events.cpp
   src/app/shader_watcher.cpp
   src/app/screenshot_name.cpp
   src/app/frame_timing.cpp

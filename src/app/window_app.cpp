@@ -2,7 +2,7 @@
 // reads as Init, then per frame Events / Update / UI / Draw / Present; the
 // steps are WindowApp's methods below, the concepts they use live in their
 // own files (app/load_queue, app/view_layout, app/key_bindings,
-// app/frame_events, app/shader_watcher, app/screenshot_name,
+// platform/frame_events, app/shader_watcher, app/screenshot_name,
 // app/frame_timing, app/selection_bounds, ui/probe_window,
 // ui/shadow_map_window, ui/load_progress_bar, gpu/frame_target,
 // gpu/imgui_gl).
@@ -10,7 +10,7 @@
 
 #include "app/camera_input.hpp"
 #include "app/data_dir.hpp"
-#include "app/frame_events.hpp"
+#include "platform/frame_events.hpp"
 #include "app/frame_timing.hpp"
 #include "app/key_bindings.hpp"
 #include "app/load_progress.hpp"

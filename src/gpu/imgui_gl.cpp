@@ -1,8 +1,7 @@
 // ImGui's GL backend (see imgui_gl.hpp).
 #include "gpu/imgui_gl.hpp"
 
-#include <imgui.h>
-#include <backends/imgui_impl_opengl3.h>
+#include <backends/imgui_impl_opengl3.h>  // with imgui.h
 
 namespace lightlab {
 

@@ -1,6 +1,7 @@
-// The window's SDL events of one frame. ImGui 1.86 reads key state once per
-// frame: a key pressed and released within one slow frame (llvmpipe, a
-// script) would be lost, so such a release waits for the next frame.
+// The window's SDL events of one frame (the frame loop: app/window_app.cpp).
+// ImGui 1.86 reads key state once per frame: a key pressed and released
+// within one slow frame (llvmpipe, a script) would be lost, so such a
+// release waits for the next frame.
 #pragma once
 
 #include <SDL.h>

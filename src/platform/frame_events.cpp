@@ -1,5 +1,5 @@
 // One frame's events (see frame_events.hpp).
-#include "app/frame_events.hpp"
+#include "platform/frame_events.hpp"
 
 #include <algorithm>
 
