@@ -114,8 +114,10 @@ add_library(lightlab_gpu STATIC
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
+  src/gpu/frame_target.cpp
+  src/gpu/imgui_gl.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_scene PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_gpu PUBLIC lightlab_scene PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # platform: GL contexts; the headless EGL one here, the SDL2 window in lightlab_platform_window
 add_library(lightlab_platform STATIC
@@ -126,6 +128,7 @@ target_include_directories(lightlab_platform PUBLIC src)
 target_link_libraries(lightlab_platform PUBLIC PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 add_library(lightlab_platform_window STATIC
   src/platform/sdl_window.cpp
+  src/platform/frame_events.cpp
 )
 target_link_libraries(lightlab_platform_window PUBLIC lightlab_platform PkgConfig::SDL2)
 
@@ -138,6 +141,9 @@ add_library(lightlab_ui STATIC
   src/ui/probe_panel.cpp
   src/ui/overlay_panel.cpp
   src/ui/scene_panel.cpp
+  src/ui/probe_window.cpp
+  src/ui/shadow_map_window.cpp
+  src/ui/load_progress_bar.cpp
 )
 target_link_libraries(lightlab_ui PUBLIC lightlab_reference PkgConfig::IMGUI)
 
@@ -151,11 +157,18 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
   src/app/size_option.cpp
+  src/app/load_queue.cpp
+  src/app/view_layout.cpp
+  src/app/shader_watcher.cpp
+  src/app/screenshot_name.cpp
+  src/app/frame_timing.cpp
+  src/app/selection_bounds.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
   src/app/window_app.cpp
   src/app/camera_input.cpp
+  src/app/key_bindings.cpp
 )
 target_link_libraries(lightlab_app_window PUBLIC lightlab_app lightlab_platform_window)
 target_link_libraries(lightlab_app PUBLIC CLI11::CLI11)
@@ -169,7 +182,9 @@ target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
-add_executable(test_cpu ${CPU_TEST_SOURCES})
+# The window's load queue and the view layout are tested without a window
+# or GL: they need scene code only.
+add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_ui GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
