@@ -64,6 +64,9 @@ add_library(lightlab_core STATIC
   src/ui/strings.cpp
   src/ui/overlay.cpp
   src/gpu/light_culling.cpp   # pure maths (no GL) beside the renderer that uploads it; tests/cpu checks it
+  src/exercise/exercise.cpp
+  src/exercise/student_files.cpp
+  src/exercise/judge.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="${LIGHTLAB_SOURCE_DATA_DIR}")
@@ -83,6 +86,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/overlay_renderer.cpp
   src/gpu/pixel_readback.cpp
   src/gpu/layer_cache.cpp
+  src/gpu/student_program.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_core PkgConfig::EPOXY PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 

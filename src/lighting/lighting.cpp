@@ -67,22 +67,24 @@ LightContribution light_contribution(const Light& light, const Material& materia
             c.attenuation *= c.cone;
         }
     }
+    if (pitfalls.to_light_reversed) c.to_light = -c.to_light;  // the exercise's mistake: light -> surface
     if (terms == TermSet::A) return c;
 
-    c.di = clamp(dot(c.to_light, normal), 0.0f, 1.0f);
+    c.di = pitfalls.diffuse_without_clamp ? dot(c.to_light, normal) : clamp(dot(c.to_light, normal), 0.0f, 1.0f);
     c.diffuse = light.diffuse * material.diffuse * c.di * c.attenuation;
     if (terms == TermSet::AD) return c;
 
     // The sheet's gate: where the light is behind the surface (di not
     // positive) an even exponent would still light it, so no specular there.
     if (c.di <= 0.0f && !pitfalls.specular_without_gate) return c;
+    const vec3 e = pitfalls.eye_reversed ? -to_eye : to_eye;  // the exercise's mistake: eye -> surface
     float cos_mirror;
     if (specular_model != SpecularModel::Phong) {
-        c.mirror = normalize(c.to_light + to_eye);  // h, the half vector
+        c.mirror = normalize(c.to_light + e);  // h, the half vector
         cos_mirror = dot(normal, c.mirror);
     } else {
-        c.mirror = reflect(-c.to_light, normal);  // r, the ideal mirror direction
-        cos_mirror = dot(to_eye, c.mirror);
+        c.mirror = reflect(pitfalls.reflect_sign ? c.to_light : -c.to_light, normal);  // r, the ideal mirror direction
+        cos_mirror = dot(e, c.mirror);
     }
     // pow(0, 0) is undefined in GLSL; shininess 0 means "no falloff": si = 1.
     c.si = material.shininess > 0.0f ? std::pow(clamp(cos_mirror, 0.0f, 1.0f), material.shininess)

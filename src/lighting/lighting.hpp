@@ -56,6 +56,14 @@ struct Pitfalls {
     bool normal_with_world = false;      // normals by `world`, not its inverse transpose
     bool normal_w1 = false;              // the normal's homogeneous coordinate left at 1
     bool no_renormalize = false;         // interpolated normals used without normalize()
+    // The exercise checker's further mistakes (src/exercise/, docs/exercise.md):
+    // the CPU reference only, no twin in the shaders.
+    bool reflect_sign = false;           // r = reflect(l, n) instead of reflect(-l, n)
+    bool to_light_reversed = false;      // l used from the light to the surface
+    bool eye_reversed = false;           // e used from the eye to the surface
+    bool diffuse_without_clamp = false;  // di = dot(l, n), not clamped to [0, 1]
+    bool no_texture = false;             // the sum not multiplied by the texture (rasterizer)
+    bool texture_added = false;          // the texture added to the sum instead of multiplying it (rasterizer)
 };
 
 // Everything a fragment (or vertex, or face) needs besides its own geometry.

@@ -144,7 +144,8 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
     for (const DrawItem& item : order) {
         const std::size_t oi = item.object, pi = item.part;
         const glm::mat4 world = scene.objects[oi].transform.world();
-        const glm::mat4 world_it = normal_matrix(world);
+        glm::mat4 world_it = normal_matrix(world);
+        world_it[3] += glm::vec4(options.normal_matrix_column3, 0.0f);
         const glm::mat4 mvp = view_proj * world;
         {
             const Part& part = geometry[oi].parts[pi];
@@ -296,7 +297,9 @@ void rasterize(const Scene& scene, const std::vector<ObjectGeometry>& geometry, 
                                 if (!tex) tex = &textures.get(part.texture);
                                 f.texel = glm::vec3(sample_bilinear_repeat(*tex, at.uv, srgb));
                             }
-                            f.color = glm::clamp(f.lit * f.texel, 0.0f, 1.0f);  // shaders/output.glsl
+                            if (view.pitfalls.no_texture) f.texel = glm::vec3(1.0f);
+                            f.color = glm::clamp(view.pitfalls.texture_added ? f.lit + f.texel : f.lit * f.texel,
+                                                 0.0f, 1.0f);  // shaders/output.glsl
                             if (srgb) f.color = linear_to_srgb(f.color);
                             f.translucent = item.translucent;
                             f.opacity = mat.opacity;

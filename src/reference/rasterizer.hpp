@@ -49,6 +49,10 @@ struct ReferenceOptions {
     int width = 64, height = 64;
     float edge_margin = 1.0f / 32.0f;  // pixels; llvmpipe snaps vertices to 1/256 px
     TextureCache* textures = nullptr;  // null: decode this call's textures afresh
+    // Added to the xyz of worldIT's fourth column for every object: a
+    // matrix that a normal with w = 0 ignores and one with w = 1 does not,
+    // so the normal_w1 pitfall shows (the exercise checker, docs/exercise.md).
+    glm::vec3 normal_matrix_column3{0.0f};
 };
 
 // A vertex after the vertex stage: clip position plus everything interpolated.

@@ -1,0 +1,87 @@
+// The generic checker: the student's images against the CPU reference, step
+// by step, naming the known mistake whose reference matches where a step
+// fails; the checklist as text and as JSON (`lightlab check`, docs/exercise.md).
+// The student's images come from the GPU (gpu/student_program.hpp); the
+// references from src/reference/rasterizer.hpp. No GL.
+#pragma once
+
+#include "exercise/exercise.hpp"
+#include "exercise/student_files.hpp"
+#include "reference/rasterizer.hpp"
+#include "scene/geometry.hpp"
+#include "scene/image.hpp"
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+// Per pixel, the largest of |dR|, |dG|, |dB| in 8-bit levels, over `mask`.
+struct ImageDiff {
+    double mean = 0.0;
+    int max = 0;
+    int x = -1, y = -1;  // where it is largest (top row 0); -1 when nothing differs
+    int compared = 0;    // pixels in the mask
+};
+ImageDiff compare_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
+bool within(const ImageDiff& d, const ImageTolerance& t);
+
+// The pixels judged: covered by the reference and no triangle edge within
+// its edge margin (GPU and CPU may pick the neighbouring triangle there).
+std::vector<std::uint8_t> judged_pixels(const ReferenceImage& ref);
+
+// The difference as a heat map (black equal, through red and yellow to
+// white at 64 levels and more); pixels outside the mask dark blue.
+Image difference_heat_map(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
+
+// The CPU reference of an exercise's scenes, right or with a mistake's
+// pitfalls; geometry and textures made once.
+class ReferenceRenders {
+public:
+    explicit ReferenceRenders(const Exercise& exercise);
+    const ReferenceImage& correct(std::size_t scene);
+    const ReferenceImage& with(std::size_t scene, std::size_t mistake);
+
+private:
+    ReferenceImage render(std::size_t scene, const Pitfalls& pitfalls);
+    const Exercise& exercise_;
+    std::vector<std::vector<ObjectGeometry>> geometry_;
+    TextureCache textures_;
+    std::map<std::pair<std::size_t, std::ptrdiff_t>, ReferenceImage> images_;  // (scene, mistake or -1)
+};
+
+struct StepResult {
+    std::string id;
+    bool passed = false;
+    ImageDiff diff;                    // in the worst scene
+    std::size_t scene = 0;             // that scene (into Exercise::scenes)
+    std::vector<std::size_t> mistakes;  // matching mistakes (into Exercise::mistakes)
+    std::string failure;               // set when the step could not be judged (compile, timeout)
+};
+
+struct CheckReport {
+    bool compiled = true;
+    std::vector<ShaderMessage> log;  // the compile log (errors; empty when it built)
+    bool finished = true;            // false: the shaders did not finish in time
+    std::vector<StepResult> steps;
+    bool passed() const;
+};
+
+// Judge every step: `student[i]` is the student's image of exercise.scenes[i].
+CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs);
+// Every step failed for one reason: the shaders did not build / finish.
+CheckReport compile_failure_report(const Exercise& exercise, std::vector<ShaderMessage> log);
+CheckReport unfinished_report(const Exercise& exercise, const std::string& reason);
+
+// One step's sentence for the report and the JSON.
+std::string step_message(const Exercise& exercise, const StepResult& step, Language language);
+
+// {"passed", "compile": {"ok", "log": [...]}, "steps": [...]}: issue 12's format.
+std::string report_json(const Exercise& exercise, const CheckReport& report);
+// The checklist, one line per step and its message under a failed one.
+std::string report_text(const Exercise& exercise, const CheckReport& report, Language language);
+
+}  // namespace lightlab

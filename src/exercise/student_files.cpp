@@ -1,0 +1,242 @@
+// The student's shader files as text (see student_files.hpp).
+#include "exercise/student_files.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace lightlab {
+
+namespace {
+
+// The byte offset of the first invalid UTF-8 sequence; npos when valid.
+std::size_t invalid_utf8_at(const std::string& s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+        if (extra < 0 || i + std::size_t(extra) >= s.size() + (extra == 0 ? 1 : 0)) return i;  // bad lead, cut short
+        for (int k = 1; k <= extra; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
+        i += std::size_t(extra) + 1;
+    }
+    return std::string::npos;
+}
+
+// The text with comments blanked (newlines kept, so lines still count).
+std::string without_comments(const std::string& text) {
+    std::string out = text;
+    for (std::size_t i = 0; i + 1 < out.size(); ++i) {
+        if (out[i] == '/' && out[i + 1] == '/') {
+            while (i < out.size() && out[i] != '\n') out[i++] = ' ';
+        } else if (out[i] == '/' && out[i + 1] == '*') {
+            std::size_t end = out.find("*/", i + 2);
+            end = end == std::string::npos ? out.size() : end + 2;
+            for (; i < end; ++i)
+                if (out[i] != '\n') out[i] = ' ';
+            --i;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+std::optional<ShaderMessage> check_shader_text(const std::string& file, const std::string& text) {
+    if (text.size() > kMaxShaderBytes)
+        return ShaderMessage{file, 0,
+                             std::to_string(text.size()) + " bytes: longer than a shader may be here (" +
+                                 std::to_string(kMaxShaderBytes >> 10) + " KiB)"};
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        return ShaderMessage{file, 0, "the file is empty"};
+    int line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') ++line;
+        if (c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f')
+            return ShaderMessage{file, line, "not a text file (a control byte " + std::to_string(c) + " at offset " +
+                                                 std::to_string(i) + ")"};
+    }
+    if (std::size_t at = invalid_utf8_at(text); at != std::string::npos)
+        return ShaderMessage{file, 0, "not a text file (not UTF-8 at offset " + std::to_string(at) + ")"};
+    static const std::regex main_re(R"(\bvoid\s+main\s*\()");
+    if (!std::regex_search(without_comments(text), main_re))
+        return ShaderMessage{file, 0, "no main function (void main() { ... })"};
+    return std::nullopt;
+}
+
+ShaderFile read_shader_file(const std::string& dir, const std::string& file) {
+    namespace fs = std::filesystem;
+    ShaderFile out;
+    out.file = file;
+    const fs::path path = fs::path(dir) / file;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        out.problem = ShaderMessage{file, 0, fs::exists(path, ec) ? "not a regular file" : "no such file"};
+        return out;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        out.problem = ShaderMessage{file, 0, "cannot be read"};
+        return out;
+    }
+    // Read at most one byte more than allowed: an absurd file is not loaded whole.
+    out.text.resize(kMaxShaderBytes + 1);
+    in.read(out.text.data(), std::streamsize(out.text.size()));
+    out.text.resize(std::size_t(in.gcount()));
+    if (out.text.size() > kMaxShaderBytes) {
+        const auto size = fs::file_size(path, ec);
+        out.problem = ShaderMessage{file, 0,
+                                    std::to_string(ec ? out.text.size() : size) +
+                                        " bytes: longer than a shader may be here (" +
+                                        std::to_string(kMaxShaderBytes >> 10) + " KiB)"};
+        return out;
+    }
+    out.problem = check_shader_text(file, out.text);
+    return out;
+}
+
+std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::string& vertex_file,
+                                            const std::string& fragment_file) {
+    std::vector<ShaderMessage> out;
+    static const std::regex at_re(R"(^(?:shaders/)?([^:\s]+):(\d+): ?(.*)$)");
+    static const std::regex link_re(R"(^.*: link error: ?(.*)$)");
+    std::istringstream in(log);
+    std::string line;
+    bool in_link = false;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.find_first_not_of(" \t") == std::string::npos) continue;
+        std::smatch m;
+        if (!in_link && std::regex_match(line, m, at_re)) {
+            out.push_back({m[1].str(), std::stoi(m[2].str()), m[3].str()});
+            continue;
+        }
+        std::string message = line;
+        if (std::regex_match(line, m, link_re)) {
+            in_link = true;
+            message = m[1].str();
+            if (message.find_first_not_of(" \t") == std::string::npos) continue;
+        }
+        // A link message: the stage it names, else the fragment shader (where
+        // inputs meet outputs and the output is written).
+        const bool vertex = message.find("vertex") != std::string::npos && message.find("fragment") == std::string::npos;
+        out.push_back({vertex ? vertex_file : fragment_file, 0, message});
+    }
+    if (out.empty()) out.push_back({fragment_file, 0, log.empty() ? "the program did not build" : log});
+    return out;
+}
+
+const std::vector<InterfaceName>& exercise_uniforms() {
+    static const std::vector<InterfaceName> names{
+        {"MVP", "mat4", true, -1},         {"world", "mat4", true, -1},
+        {"worldIT", "mat4", true, -1},     {"eye_pos", "vec3", false, -1},
+        {"light_pos", "vec4", false, -1},  {"La", "vec4", false, -1},
+        {"Ld", "vec4", false, -1},         {"Ls", "vec4", false, -1},
+        {"Ka", "vec4", false, -1},         {"Kd", "vec4", false, -1},
+        {"Ks", "vec4", false, -1},         {"specular_power", "float", false, -1},
+        {"texImage", "sampler2D", false, -1},
+    };
+    return names;
+}
+
+const std::vector<InterfaceName>& exercise_vertex_inputs() {
+    static const std::vector<InterfaceName> names{
+        {"vs_in_pos", "vec3", true, 0}, {"vs_in_norm", "vec3", true, 1}, {"vs_in_tex", "vec2", true, 2}};
+    return names;
+}
+
+int find_name_line(const std::string& text, const std::string& name) {
+    const std::string code = without_comments(text);
+    const std::regex word("\\b" + name + "\\b");
+    std::istringstream in(code);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+        if (std::regex_search(line, word)) return n;
+    return 0;
+}
+
+std::string skeleton_vertex_shader() {
+    return R"(#version 330 core
+// LightLab exercise: lab 8, 01_Lights (docs/exercise.md). `lightlab check .` says which steps are done.
+// LightLab gyakorlat: 8. labor, 01_Lights. A `lightlab check .` megmondja, mely lépések készek.
+
+// The pipeline's channels / A csővezeték csatornái
+layout(location = 0) in vec3 vs_in_pos;
+layout(location = 1) in vec3 vs_in_norm;
+layout(location = 2) in vec2 vs_in_tex;
+
+out vec3 vs_out_pos;   // world position / pozíció világkoordinátákban
+out vec3 vs_out_norm;  // world normal / normálvektor világkoordinátákban
+out vec2 vs_out_tex;   // texture coordinates / textúrakoordináták
+
+uniform mat4 MVP;      // projection * view * world
+uniform mat4 world;    // world matrix / világ-mátrix
+uniform mat4 worldIT;  // inverse transpose of world / a világ-mátrix inverz transzponáltja
+
+void main()
+{
+	gl_Position = MVP * vec4(vs_in_pos, 1);
+	vs_out_tex = vs_in_tex;
+
+	// Step world_position: the position in world space (world times the position).
+	// world_position lépés: a pozíció világkoordinátákban (világ-mátrix szorozva a pozícióval).
+
+	// Step world_normal: the normal by the inverse transpose, with the homogeneous coordinate set to 0.
+	// world_normal lépés: a normálvektor az inverz transzponálttal, a homogén koordináta 0.
+}
+)";
+}
+
+std::string skeleton_fragment_shader() {
+    return R"(#version 330 core
+// LightLab exercise: lab 8, 01_Lights (docs/exercise.md). Phong shading: the light is computed per fragment.
+// LightLab gyakorlat: 8. labor, 01_Lights. Phong-árnyalás: a fényt fragmentenként számoljuk.
+
+in vec3 vs_out_pos;
+in vec3 vs_out_norm;
+in vec2 vs_out_tex;
+
+out vec4 fs_out_col;
+
+uniform vec3 eye_pos;    // camera position (world) / a kamera pozíciója (világkoordinátákban)
+// w = 1: a point light at xyz; w = 0: a directional light, xyz the direction towards the light.
+// w = 1: pont fényforrás az xyz pontban; w = 0: irány fényforrás, xyz a fényforrás felé mutató irány.
+uniform vec4 light_pos;
+
+uniform vec4 La;         // ambient light / ambiens fény
+uniform vec4 Ld;         // diffuse light / diffúz fény
+uniform vec4 Ls;         // specular light / spekuláris fény
+
+uniform vec4 Ka;         // material: ambient / anyagjellemző: ambiens
+uniform vec4 Kd;         // material: diffuse / anyagjellemző: diffúz
+uniform vec4 Ks;         // material: specular / anyagjellemző: spekuláris
+
+uniform float specular_power;  // shininess / fényesség (spekuláris hatvány)
+uniform sampler2D texImage;
+
+void main()
+{
+	// Step ambient: ambient = La * Ka.
+	// ambient lépés: ambient = La * Ka.
+
+	// Step diffuse: di = clamp(dot(toLight, normal), 0, 1); diffuse = Ld * Kd * di.
+	// diffuse lépés: di = clamp(dot(toLight, normal), 0, 1); diffuse = Ld * Kd * di.
+
+	// Step specular: si = pow(clamp(dot(e, r), 0, 1), specular_power); specular = Ls * Ks * si.
+	// specular lépés: si = pow(clamp(dot(e, r), 0, 1), specular_power); specular = Ls * Ks * si.
+
+	// Step specular_gate: no specular where di <= 0 (the light is behind the surface).
+	// specular_gate lépés: ahol di <= 0, ott nincs spekuláris fény (a fényforrás a felület mögött van).
+
+	// Steps point_light, directional_light: light_pos.w says which.
+	// point_light, directional_light lépések: a light_pos.w mondja meg, melyik.
+
+	// Step texture: fs_out_col = (ambient + diffuse + specular) * texture(texImage, vs_out_tex).
+	// texture lépés: fs_out_col = (ambient + diffuse + specular) * texture(texImage, vs_out_tex).
+	fs_out_col = texture(texImage, vs_out_tex);
+}
+)";
+}
+
+}  // namespace lightlab

@@ -1,0 +1,168 @@
+// The student's program: build, interface check, draw (see student_program.hpp).
+#include "gpu/student_program.hpp"
+
+#include "gpu/framebuffer.hpp"
+#include "gpu/mesh_buffer.hpp"
+#include "scene/geometry.hpp"
+
+#include <regex>
+
+namespace lightlab {
+
+namespace {
+
+const char* glsl_type_name(GLenum type) {
+    switch (type) {
+        case GL_FLOAT: return "float";
+        case GL_FLOAT_VEC2: return "vec2";
+        case GL_FLOAT_VEC3: return "vec3";
+        case GL_FLOAT_VEC4: return "vec4";
+        case GL_FLOAT_MAT3: return "mat3";
+        case GL_FLOAT_MAT4: return "mat4";
+        case GL_INT: return "int";
+        case GL_BOOL: return "bool";
+        case GL_SAMPLER_2D: return "sampler2D";
+        default: return "another type";
+    }
+}
+
+}  // namespace
+
+StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
+                               const std::string& fragment_file)
+    : vertex_file_(vertex_file), fragment_file_(fragment_file) {
+    ShaderFile vs = read_shader_file(dir, vertex_file), fs = read_shader_file(dir, fragment_file);
+    for (const ShaderFile* f : {&vs, &fs})
+        if (f->problem) log_.push_back(*f->problem);
+    if (!log_.empty()) return;
+    try {
+        program_ = ShaderProgram(dir, {{GL_VERTEX_SHADER, vertex_file}, {GL_FRAGMENT_SHADER, fragment_file}});
+    } catch (const ShaderError& e) {
+        log_ = parse_shader_log(e.what(), vertex_file, fragment_file);
+        return;
+    }
+    check_interface(vs.text, fs.text);
+    if (!log_.empty()) program_ = ShaderProgram();
+}
+
+void StudentProgram::check_interface(const std::string& vertex_text, const std::string& fragment_text) {
+    auto where = [&](const std::string& name, bool vertex_first) {
+        const std::string* first = vertex_first ? &vertex_text : &fragment_text;
+        const std::string* second = vertex_first ? &fragment_text : &vertex_text;
+        if (int line = find_name_line(*first, name)) return ShaderMessage{vertex_first ? vertex_file_ : fragment_file_, line, ""};
+        int line = find_name_line(*second, name);
+        return ShaderMessage{vertex_first ? fragment_file_ : vertex_file_, line, ""};
+    };
+    const GLuint p = program_.id();
+    // --- Uniforms the student declared and uses: the interface's types ---
+    GLint count = 0;
+    glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(p, GLuint(i), sizeof name, nullptr, &size, &type, name);
+        for (const InterfaceName& u : exercise_uniforms())
+            if (std::string(name) == u.name && std::string(glsl_type_name(type)) != u.glsl_type) {
+                ShaderMessage m = where(u.name, u.vertex);
+                m.message = std::string("uniform ") + u.name + " is declared " + glsl_type_name(type) +
+                            "; the exercise's interface has uniform " + u.glsl_type + " " + u.name;
+                log_.push_back(m);
+            }
+    }
+    // --- Vertex inputs: types and layout locations ---
+    glGetProgramiv(p, GL_ACTIVE_ATTRIBUTES, &count);
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveAttrib(p, GLuint(i), sizeof name, nullptr, &size, &type, name);
+        for (const InterfaceName& a : exercise_vertex_inputs()) {
+            if (std::string(name) != a.name) continue;
+            ShaderMessage m = where(a.name, true);
+            if (std::string(glsl_type_name(type)) != a.glsl_type) {
+                m.message = std::string("input ") + a.name + " is declared " + glsl_type_name(type) +
+                            "; the exercise's interface has layout(location = " + std::to_string(a.location) +
+                            ") in " + a.glsl_type + " " + a.name;
+                log_.push_back(m);
+            } else if (glGetAttribLocation(p, name) != a.location) {
+                m.message = std::string("input ") + a.name + " must be at layout(location = " +
+                            std::to_string(a.location) + "), where the mesh's data is";
+                log_.push_back(m);
+            }
+        }
+    }
+    // --- The fragment output ---
+    static const std::regex out_re(R"(\bout\s+(\w+)\s+fs_out_col\b)");
+    std::smatch m;
+    if (glGetFragDataLocation(p, "fs_out_col") < 0) {
+        log_.push_back({fragment_file_, 0, "no output fs_out_col: the exercise's interface has out vec4 fs_out_col;"});
+    } else if (std::regex_search(fragment_text, m, out_re) && m[1].str() != "vec4") {
+        log_.push_back({fragment_file_, find_name_line(fragment_text, "fs_out_col"),
+                        "output fs_out_col is declared " + m[1].str() + "; the exercise's interface has out vec4 fs_out_col"});
+    }
+}
+
+const Texture& StudentProgram::texture(const std::string& path) {
+    auto it = textures_.find(path);
+    if (it != textures_.end()) return it->second;
+    // The same decoding as the CPU reference (an unreadable file: its checker).
+    it = textures_.emplace(path, Texture(images_.get(path))).first;
+    // Level 0 only, bilinear, as the reference samples: the checker judges
+    // the student's equation, not a mipmap level's choice.
+    glBindTexture(GL_TEXTURE_2D, it->second.id());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return it->second;
+}
+
+Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
+    const Scene& scene = es.scene;
+    Framebuffer target(width, height, 0);
+    target.bind();
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);  // the reference draws both windings
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    program_.use();
+    const glm::mat4 view_proj = scene.camera.projection(float(width) / float(height)) * scene.camera.view();
+    const Light& light = scene.lights.at(0);
+    const glm::vec4 light_pos = light.type == LightType::Directional
+                                    ? glm::vec4(-glm::normalize(light.direction), 0.0f)  // towards the light
+                                    : glm::vec4(light.position, 1.0f);
+    program_.set("eye_pos", scene.camera.eye);
+    program_.set("light_pos", light_pos);
+    program_.set("La", glm::vec4(scene.ambient, 1.0f));
+    program_.set("Ld", glm::vec4(light.diffuse, 1.0f));
+    program_.set("Ls", glm::vec4(light.specular, 1.0f));
+    program_.set("texImage", 0);
+    for (const Object& object : scene.objects) {
+        const glm::mat4 world = object.transform.world();
+        glm::mat4 world_it = normal_matrix(world);
+        world_it[3] += glm::vec4(es.normal_matrix_column3, 0.0f);  // ignored by a normal with w = 0
+        program_.set("MVP", view_proj * world);
+        program_.set("world", world);
+        program_.set("worldIT", world_it);
+        for (const Part& part : build_geometry(scene, object).parts) {
+            program_.set("Ka", glm::vec4(part.material.ambient, 1.0f));
+            program_.set("Kd", glm::vec4(part.material.diffuse, 1.0f));
+            program_.set("Ks", glm::vec4(part.material.specular, 1.0f));
+            program_.set("specular_power", part.material.shininess);
+            glActiveTexture(GL_TEXTURE0);
+            texture(part.texture).bind(0);
+            MeshBuffer(part.mesh).draw();
+        }
+    }
+    glUseProgram(0);
+    Image image = target.read_rgb();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
+}
+
+}  // namespace lightlab

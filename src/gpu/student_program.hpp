@@ -1,0 +1,47 @@
+// The student's two shaders (the exercise's fixed interface, docs/exercise.md)
+// built into a program, checked against the interface, and drawn on an
+// exercise scene into an offscreen framebuffer with the uniforms set from
+// the scene. The checker (exercise/judge.hpp) compares what comes back with
+// the CPU reference. See also exercise/student_files.hpp (the text side).
+#pragma once
+
+#include "exercise/exercise.hpp"
+#include "exercise/student_files.hpp"
+#include "gpu/shader_program.hpp"
+#include "gpu/texture.hpp"
+#include "reference/rasterizer.hpp"
+#include "scene/image.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+class StudentProgram {
+public:
+    // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles,
+    // links and checks the interface. Never throws for the student's mistakes:
+    // ok() is false and log() says what and where. Needs a current GL context.
+    StudentProgram(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file);
+
+    bool ok() const { return program_.valid(); }
+    const std::vector<ShaderMessage>& log() const { return log_; }
+
+    // Draw the scene (width x height, one sample per pixel, cleared to the
+    // scene's background) and read it back, top row first. Needs ok().
+    Image render(const ExerciseScene& scene, int width, int height);
+
+private:
+    void check_interface(const std::string& vertex_text, const std::string& fragment_text);
+    const Texture& texture(const std::string& path);
+
+    std::string vertex_file_, fragment_file_;
+    ShaderProgram program_;
+    std::vector<ShaderMessage> log_;
+    TextureCache images_;
+    std::map<std::string, Texture> textures_;  // by resolved path; "" white
+};
+
+}  // namespace lightlab

@@ -1,0 +1,292 @@
+// The exercise checker's pure parts: the exercise file (exercises/lights.json
+// and its errors), the student's files as text, the compile log, image
+// comparison, mistake matching on CPU-made images, the report's JSON, and
+// the CPU reference's exercise pitfalls.
+#include "exercise/exercise.hpp"
+#include "exercise/judge.hpp"
+#include "exercise/student_files.hpp"
+#include "lighting/lighting.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+using namespace lightlab;
+
+namespace {
+
+std::string lights_json() { return std::string(LIGHTLAB_SOURCE_DATA_DIR) + "/exercises/lights.json"; }
+
+std::string error_of(const std::string& text) {
+    try {
+        parse_exercise(text, "x.json", "");
+    } catch (const ExerciseError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+// A small valid exercise around one scene; `scene` replaces the scene's JSON.
+std::string small_exercise(const std::string& scene = R"({"camera": {"eye": [0, 0, 4]},
+    "lights": [{"type": "point", "position": [0, 0, 4]}],
+    "objects": [{"shape": "sphere", "slices": 24, "stacks": 12,
+                 "material": {"diffuse": [0.3, 0.3, 0.3], "specular": [1, 1, 1], "shininess": 8}}]})",
+                           const std::string& extra_mistake = "") {
+    return R"({"exercise": "small", "title": {"en": "Small", "hu": "Kicsi"}, "image_size": [48, 48],
+      "scenes": {"ball": {"scene": )" + scene + R"(}},
+      "steps": [{"id": "specular", "title": {"en": "S", "hu": "S"}, "hint": {"en": "h", "hu": "h"},
+                 "scenes": ["ball"], "mistakes": ["reflect_sign", "eye_reversed", "no_texture"]}],
+      "mistakes": [
+        {"id": "reflect_sign", "pitfalls": ["reflect_sign"], "explain": {"en": "r", "hu": "r"}},
+        {"id": "eye_reversed", "pitfalls": ["eye_reversed"], "explain": {"en": "e", "hu": "e"}},
+        {"id": "no_texture", "pitfalls": ["no_texture"], "explain": {"en": "t", "hu": "t"}})" +
+           extra_mistake + "]}";
+}
+
+Light point_at(glm::vec3 p) {
+    Light l;
+    l.position = p;
+    return l;
+}
+
+}  // namespace
+
+// --- The exercise file ---
+
+TEST(ExerciseFile, LightsHasTheSheetsStepsAndMistakes) {
+    const Exercise ex = load_exercise_file(lights_json());
+    std::vector<std::string> steps;
+    for (const ExerciseStep& s : ex.steps) steps.push_back(s.id);
+    EXPECT_EQ(steps, (std::vector<std::string>{"world_position", "world_normal", "ambient", "diffuse", "specular",
+                                                "specular_gate", "texture", "point_light", "directional_light"}));
+    std::vector<std::string> mistakes;
+    for (const ExerciseMistake& m : ex.mistakes) mistakes.push_back(m.id);
+    EXPECT_EQ(mistakes, (std::vector<std::string>{"normal_with_world", "normal_w1", "no_renormalize",
+                                                   "specular_without_gate", "reflect_sign", "to_light_reversed",
+                                                   "eye_reversed", "diffuse_without_clamp", "no_texture",
+                                                   "texture_added"}));
+    for (const ExerciseMistake& m : ex.mistakes) {
+        EXPECT_FALSE(m.explanation.en.empty());
+        EXPECT_FALSE(m.explanation.hu.empty());
+    }
+    for (const ExerciseStep& s : ex.steps) {
+        EXPECT_FALSE(s.scenes.empty()) << s.id;
+        EXPECT_FALSE(s.title.hu.empty()) << s.id;
+    }
+    EXPECT_EQ(ex.tolerance.mean, 0.5);
+    EXPECT_EQ(ex.tolerance.max, 2);
+    // normal_w1 is only visible through a worldIT whose fourth column is not (0, 0, 0, 1).
+    const ExerciseStep& normal = ex.steps[1];
+    EXPECT_NE(ex.scenes[normal.scenes[0]].normal_matrix_column3, glm::vec3(0.0f));
+}
+
+TEST(ExerciseFile, ErrorsNameTheFileAndThePath) {
+    EXPECT_EQ(error_of("{").rfind("x.json: not valid JSON", 0), 0u) << error_of("{");
+    EXPECT_EQ(error_of("[]"), "x.json: expected an object, got []");
+    std::string bad_pitfall = small_exercise().replace(small_exercise().find("\"pitfalls\": [\"no_texture\"]"),
+                                                        std::string("\"pitfalls\": [\"no_texture\"]").size(),
+                                                        "\"pitfalls\": [\"no_textur\"]");
+    EXPECT_EQ(error_of(bad_pitfall).rfind("x.json: mistakes[2].pitfalls[0]: unknown pitfall \"no_textur\"", 0), 0u)
+        << error_of(bad_pitfall);
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [], "objects": [{"shape": "plane"}]})")),
+              "x.json: scenes.ball.scene.lights: expected exactly one light (the student's light_pos)");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{"type": "spot"}], "objects": [{"shape": "plane"}]})")),
+              "x.json: scenes.ball.scene.lights[0].type: expected \"point\" or \"directional\" (light_pos.w 1 or 0)");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{"attenuation": [1, 0.1, 0]}], "objects": [{"shape": "plane"}]})")),
+              "x.json: scenes.ball.scene.lights[0].attenuation: the sheet has no attenuation: [1, 0, 0]");
+    // The scene-file reader's own paths, behind ours.
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane", "material": {"shininess": "high"}}]})")),
+              "x.json: scenes.ball.scene.objects[0].material.shininess: expected a number >= 0, got \"high\"");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane", "colour": 1}]})")),
+              "x.json: scenes.ball.scene.objects[0].colour: unknown key");
+    std::string bad_scene = small_exercise();
+    const std::string ball = "\"scenes\": [\"ball\"]";
+    bad_scene.replace(bad_scene.find(ball), ball.size(), "\"scenes\": [\"bal\"]");
+    EXPECT_EQ(error_of(bad_scene), "x.json: steps[0].scenes[0]: no scene \"bal\" in \"scenes\"");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane"}]})",
+                                      R"(, {"id": "no_texture", "pitfalls": ["no_texture"], "explain": {"en": "t", "hu": "t"}})")),
+              "x.json: mistakes[3].id: \"no_texture\" is given twice");
+}
+
+TEST(ExerciseFile, PitfallNamesSetTheirFields) {
+    Pitfalls p;
+    EXPECT_TRUE(set_pitfall(p, "eye_reversed"));
+    EXPECT_TRUE(p.eye_reversed);
+    EXPECT_FALSE(p.reflect_sign);
+    EXPECT_FALSE(set_pitfall(p, "eye"));
+    EXPECT_EQ(pitfall_names().size(), 10u);
+}
+
+// --- The student's files as text ---
+
+TEST(StudentFiles, TextProblemsAreNamed) {
+    const std::string ok = "#version 330 core\nvoid main() {}\n";
+    EXPECT_FALSE(check_shader_text("a.frag", ok));
+    EXPECT_EQ(check_shader_text("a.frag", "")->message, "the file is empty");
+    EXPECT_EQ(check_shader_text("a.frag", "  \n\t\n")->message, "the file is empty");
+    auto nul = check_shader_text("a.frag", std::string("#version 330 core\n\nvoid main() {}\0", 34));
+    ASSERT_TRUE(nul);
+    EXPECT_EQ(nul->message, "not a text file (a control byte 0 at offset 33)");
+    EXPECT_EQ(nul->line, 3);
+    EXPECT_EQ(check_shader_text("a.frag", "void main() {} \xff\xfe")->message, "not a text file (not UTF-8 at offset 15)");
+    EXPECT_FALSE(check_shader_text("a.frag", "// f\xc3\xa9ny\nvoid main() {}"));  // UTF-8 comments are fine
+    EXPECT_EQ(check_shader_text("a.frag", "void shade() {}")->message, "no main function (void main() { ... })");
+    EXPECT_EQ(check_shader_text("a.frag", "// void main() {}\n/* void main() */")->message,
+              "no main function (void main() { ... })");
+    std::string huge = ok + std::string(kMaxShaderBytes, ' ');
+    EXPECT_EQ(check_shader_text("a.frag", huge)->message,
+              std::to_string(huge.size()) + " bytes: longer than a shader may be here (256 KiB)");
+}
+
+TEST(StudentFiles, CompileLogBecomesFileLineMessages) {
+    auto log = parse_shader_log("shaders/lights.frag:24: error: syntax error, unexpected VEC3_TOK\n"
+                                "shaders/lights.frag:30: error: `x' undeclared",
+                                "lights.vert", "lights.frag");
+    ASSERT_EQ(log.size(), 2u);
+    EXPECT_EQ(log[0].file, "lights.frag");
+    EXPECT_EQ(log[0].line, 24);
+    EXPECT_EQ(log[0].message, "error: syntax error, unexpected VEC3_TOK");
+    EXPECT_EQ(log[1].line, 30);
+    auto link = parse_shader_log("shaders/lights.vert + shaders/lights.frag: link error: error: vertex shader lacks `main'\n",
+                                 "lights.vert", "lights.frag");
+    ASSERT_EQ(link.size(), 1u);
+    EXPECT_EQ(link[0].file, "lights.vert");
+    EXPECT_EQ(link[0].line, 0);
+    EXPECT_EQ(link[0].message, "error: vertex shader lacks `main'");
+    auto both = parse_shader_log("a + b: link error: error: fragment shader input `vs_out_norm' has no matching output",
+                                 "lights.vert", "lights.frag");
+    EXPECT_EQ(both[0].file, "lights.frag");
+}
+
+TEST(StudentFiles, NameLineSkipsComments) {
+    const std::string text = "// light_pos here is a comment\n/* light_pos\n */\nuniform vec3 light_pos;\nvec3 light_position;";
+    EXPECT_EQ(find_name_line(text, "light_pos"), 4);
+    EXPECT_EQ(find_name_line(text, "eye_pos"), 0);
+}
+
+TEST(StudentFiles, SkeletonDeclaresTheInterfaceAndOnlyTheStart) {
+    const std::string vs = skeleton_vertex_shader(), fs = skeleton_fragment_shader();
+    EXPECT_FALSE(check_shader_text("lights.vert", vs));
+    EXPECT_FALSE(check_shader_text("lights.frag", fs));
+    for (const InterfaceName& u : exercise_uniforms()) {
+        const std::string decl = std::string("uniform ") + u.glsl_type + " " + u.name + ";";
+        EXPECT_NE((u.vertex ? vs : fs).find(decl), std::string::npos) << decl;
+    }
+    for (const InterfaceName& a : exercise_vertex_inputs())
+        EXPECT_NE(vs.find("layout(location = " + std::to_string(a.location) + ") in " + a.glsl_type + " " + a.name + ";"),
+                  std::string::npos);
+    EXPECT_NE(vs.find("gl_Position = MVP * vec4(vs_in_pos, 1);"), std::string::npos);
+    EXPECT_NE(fs.find("fs_out_col = texture(texImage, vs_out_tex);"), std::string::npos);
+    // Only the start: no world position or normal assigned, no lighting.
+    EXPECT_EQ(vs.find("vs_out_pos ="), std::string::npos);
+    EXPECT_EQ(fs.find("ambient ="), fs.find("ambient = La * Ka."));  // only in the comments
+    EXPECT_NE(fs.find("ambiens"), std::string::npos);  // the Hungarian comments
+}
+
+// --- Image comparison ---
+
+TEST(ExerciseJudge, DiffImagesOverTheMask) {
+    Image a(4, 2, 3), b(4, 2, 3);
+    b.at(1, 0)[0] = 3;   // inside the mask
+    b.at(3, 1)[2] = 90;  // outside
+    std::vector<std::uint8_t> mask{1, 1, 1, 1, 1, 1, 1, 0};
+    ImageDiff d = compare_images(a, b, mask);
+    EXPECT_EQ(d.compared, 7);
+    EXPECT_EQ(d.max, 3);
+    EXPECT_EQ(d.x, 1);
+    EXPECT_EQ(d.y, 0);
+    EXPECT_NEAR(d.mean, 3.0 / 7.0, 1e-12);
+    EXPECT_FALSE(within(d, {0.5, 2}));
+    EXPECT_TRUE(within(d, {0.5, 3}));
+    EXPECT_FALSE(within(d, {0.4, 3}));
+    EXPECT_EQ(compare_images(a, Image(3, 2, 3), {}).max, 255);  // sizes differ: as different as can be
+}
+
+// --- Judging on CPU-made images (the GL tests judge the real shaders) ---
+
+TEST(ExerciseJudge, EqualPicturesPassAMistakesPictureIsNamedAndTwinsTogether) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    ReferenceRenders refs(ex);
+    // The reference itself passes.
+    CheckReport right = judge_exercise(ex, {refs.correct(0).to_image()}, refs);
+    ASSERT_EQ(right.steps.size(), 1u);
+    EXPECT_TRUE(right.passed());
+    EXPECT_TRUE(right.steps[0].mistakes.empty());
+    // reflect(l, n) and a reversed eye negate the same dot product: both named.
+    CheckReport wrong = judge_exercise(ex, {refs.with(0, 0).to_image()}, refs);
+    EXPECT_FALSE(wrong.passed());
+    EXPECT_EQ(wrong.steps[0].mistakes, (std::vector<std::size_t>{0, 1}));
+    const std::string message = step_message(ex, wrong.steps[0], Language::English);
+    EXPECT_NE(message.find("it looks like reflect_sign or eye_reversed (these give the same picture here)"),
+              std::string::npos)
+        << message;
+    // A picture no mistake gives: said so; no_texture (white surface) never shows here.
+    Image other = refs.correct(0).to_image();
+    for (auto& p : other.pixels) p = std::uint8_t(255 - p);
+    CheckReport unknown = judge_exercise(ex, {other}, refs);
+    EXPECT_TRUE(unknown.steps[0].mistakes.empty());
+    EXPECT_NE(step_message(ex, unknown.steps[0], Language::English).find("no known mistake gives this picture"),
+              std::string::npos);
+    EXPECT_GE(unknown.steps[0].diff.x, 0);
+}
+
+TEST(ExerciseJudge, JsonHasTheIssuesFormat) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    ReferenceRenders refs(ex);
+    auto j = nlohmann::json::parse(report_json(ex, judge_exercise(ex, {refs.with(0, 1).to_image()}, refs)));
+    EXPECT_EQ(j["passed"], false);
+    EXPECT_EQ(j["compile"]["ok"], true);
+    EXPECT_TRUE(j["compile"]["log"].empty());
+    ASSERT_EQ(j["steps"].size(), 1u);
+    const auto& s = j["steps"][0];
+    EXPECT_EQ(s["id"], "specular");
+    EXPECT_EQ(s["passed"], false);
+    EXPECT_TRUE(s["mean"].is_number());
+    EXPECT_TRUE(s["max"].is_number_integer());
+    EXPECT_EQ(s["mistake"], "reflect_sign");  // the first of `mistakes`
+    EXPECT_EQ(s["mistakes"], (nlohmann::json{"reflect_sign", "eye_reversed"}));
+    EXPECT_TRUE(s["message"].is_string());
+    EXPECT_EQ(s["pixel"].size(), 2u);
+
+    auto c = nlohmann::json::parse(report_json(ex, compile_failure_report(ex, {{"lights.frag", 12, "error: x"}})));
+    EXPECT_EQ(c["passed"], false);
+    EXPECT_EQ(c["compile"]["ok"], false);
+    EXPECT_EQ(c["compile"]["log"][0], (nlohmann::json{{"file", "lights.frag"}, {"line", 12}, {"message", "error: x"}}));
+    EXPECT_EQ(c["steps"][0]["passed"], false);
+    EXPECT_TRUE(c["steps"][0]["mistake"].is_null());
+    EXPECT_TRUE(c["steps"][0]["pixel"].is_null());
+}
+
+// --- The CPU reference's exercise pitfalls ---
+
+TEST(ExercisePitfalls, ReflectSignAndEyeReversedNegateTheSameDotProduct) {
+    Material m;
+    m.shininess = 4.0f;
+    const Light light = point_at({2, 3, 1});
+    const glm::vec3 p{0.1f, 0.0f, 0.2f}, n{0, 1, 0};
+    const glm::vec3 e = glm::normalize(glm::vec3(-2.5f, 1.0f, -0.8f) - p);  // near the mirror direction r
+    Pitfalls reflect, eye;
+    reflect.reflect_sign = true;
+    eye.eye_reversed = true;
+    LightContribution a = light_contribution(light, m, p, n, -e, TermSet::ADS, SpecularModel::Phong, reflect);
+    LightContribution b = light_contribution(light, m, p, n, -e, TermSet::ADS, SpecularModel::Phong, eye);
+    LightContribution right = light_contribution(light, m, p, n, e, TermSet::ADS, SpecularModel::Phong);
+    EXPECT_GT(right.si, 0.0f);
+    EXPECT_EQ(a.si, right.si);  // with the eye turned round, both mistakes see what the right one sees
+    EXPECT_EQ(b.si, right.si);
+}
+
+TEST(ExercisePitfalls, ToLightReversedAndUnclampedDiffuse) {
+    Material m;
+    const Light light = point_at({0, 2, 0});
+    Pitfalls reversed, unclamped;
+    reversed.to_light_reversed = true;
+    unclamped.diffuse_without_clamp = true;
+    const glm::vec3 up{0, 1, 0}, down{0, -1, 0}, e{0, 1, 0};
+    EXPECT_FLOAT_EQ(light_contribution(light, m, {}, up, e, TermSet::AD, SpecularModel::Phong).di, 1.0f);
+    EXPECT_FLOAT_EQ(light_contribution(light, m, {}, up, e, TermSet::AD, SpecularModel::Phong, reversed).di, 0.0f);
+    EXPECT_FLOAT_EQ(light_contribution(light, m, {}, down, e, TermSet::AD, SpecularModel::Phong, reversed).di, 1.0f);
+    EXPECT_FLOAT_EQ(light_contribution(light, m, {}, down, e, TermSet::AD, SpecularModel::Phong, unclamped).di, -1.0f);
+    EXPECT_FLOAT_EQ(light_contribution(light, m, {}, down, e, TermSet::ADS, SpecularModel::Phong, unclamped).si, 0.0f);
+}
