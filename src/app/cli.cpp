@@ -5,6 +5,7 @@
 
 #include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
+#include "app/exercise_command.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -187,6 +188,8 @@ int run_cli(int argc, char** argv) {
     add_enum(&app, "--specular-model", cfg.specular_model, models, "Override the scene: phong, blinn or blinn_normalized");
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
+    ExerciseConfig exercise_cfg;
+    const ExerciseCommands exercise = add_exercise_commands(app, exercise_cfg);  // app/exercise_command.cpp
     app.require_subcommand(0, 1);
 
     try {
@@ -209,6 +212,8 @@ int run_cli(int argc, char** argv) {
 
     try {
         if (bench->parsed()) return run_bench(bench_cfg);
+        if (exercise.exercise_new->parsed()) return run_exercise_new(exercise_cfg);
+        if (exercise.check->parsed()) return run_check(exercise_cfg);
         if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);
     } catch (const SceneError& e) {

@@ -1,0 +1,278 @@
+// The exercise commands (see exercise_command.hpp).
+#include "app/exercise_command.hpp"
+
+#include "app/data_dir.hpp"
+#include "exercise/judge.hpp"
+#include "exercise/student_files.hpp"
+#include "gpu/student_program.hpp"
+#include "platform/egl_context.hpp"
+#include "scene/geometry.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace lightlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kExitFailed = 1;
+constexpr int kExitBadInput = 2;
+
+// --- The child: build the student's program and draw every scene ---
+
+bool write_all(int fd, const void* data, std::size_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+        ssize_t n = ::write(fd, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        size -= std::size_t(n);
+    }
+    return true;
+}
+
+// Writes: 4 bytes of header length, the header (JSON: ok and the log), then
+// if ok width * height * 3 bytes per scene, in the exercise's order.
+[[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, int fd) {
+    int code = 0;
+    try {
+        HeadlessContext context;
+        StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file);
+        nlohmann::json log = nlohmann::json::array();
+        for (const ShaderMessage& m : program.log()) log.push_back({m.file, m.line, m.message});
+        const std::string header = nlohmann::json{{"ok", program.ok()}, {"log", log}}.dump();
+        const std::uint32_t size = std::uint32_t(header.size());
+        if (!write_all(fd, &size, sizeof size) || !write_all(fd, header.data(), header.size())) _exit(3);
+        if (program.ok())
+            for (const ExerciseScene& scene : exercise.scenes) {
+                Image image = program.render(scene, exercise.width, exercise.height);
+                if (!write_all(fd, image.pixels.data(), image.pixels.size())) _exit(3);
+            }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lightlab: %s\n", e.what());
+        code = 4;
+    }
+    ::close(fd);
+    _exit(code);
+}
+
+struct ChildResult {
+    bool finished = false;
+    std::string failure;  // when not finished: why
+    bool ok = false;
+    std::vector<ShaderMessage> log;
+    std::vector<Image> images;
+};
+
+// The parent's side: the references are made while the child draws.
+ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir, double timeout_seconds,
+                                ReferenceRenders& refs) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+        ::close(fds[0]);
+        ::signal(SIGPIPE, SIG_IGN);
+        run_child(exercise, dir, fds[1]);
+    }
+    ::close(fds[1]);
+    for (std::size_t s = 0; s < exercise.scenes.size(); ++s) refs.correct(s);
+
+    // --- Read until the child closes the pipe, or the time is up ---
+    std::string data;
+    bool timed_out = false;
+    const auto deadline = start + std::chrono::duration<double>(timeout_seconds);
+    for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) {
+            timed_out = true;
+            break;
+        }
+        pollfd p{fds[0], POLLIN, 0};
+        int r = ::poll(&p, 1, int(std::min<long long>(left.count(), 1000)));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) continue;
+        char buf[65536];
+        ssize_t n = ::read(fds[0], buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        data.append(buf, std::size_t(n));
+    }
+    ::close(fds[0]);
+    if (timed_out) ::kill(pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+
+    ChildResult out;
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", timeout_seconds);
+    if (timed_out) {
+        out.failure = std::string("the shaders did not finish within ") + seconds + " s (an endless loop?)";
+        return out;
+    }
+    auto crashed = [&] {
+        out.failure = WIFSIGNALED(status) ? "the shader check stopped on signal " + std::to_string(WTERMSIG(status))
+                                          : "the shader check failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
+        return out;
+    };
+    std::uint32_t size = 0;
+    if (data.size() < sizeof size) return crashed();
+    std::memcpy(&size, data.data(), sizeof size);
+    if (data.size() < sizeof size + size) return crashed();
+    nlohmann::json header = nlohmann::json::parse(data.substr(sizeof size, size), nullptr, false);
+    if (header.is_discarded()) return crashed();
+    out.ok = header.value("ok", false);
+    for (const auto& m : header["log"]) out.log.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
+    std::size_t at = sizeof size + size;
+    if (out.ok) {
+        const std::size_t bytes = std::size_t(exercise.width) * exercise.height * 3;
+        for (std::size_t s = 0; s < exercise.scenes.size(); ++s, at += bytes) {
+            if (data.size() < at + bytes) return crashed();
+            Image image(exercise.width, exercise.height, 3);
+            std::memcpy(image.pixels.data(), data.data() + at, bytes);
+            out.images.push_back(std::move(image));
+        }
+    }
+    out.finished = true;
+    return out;
+}
+
+void write_step_images(const Exercise& exercise, const CheckReport& report, const std::vector<Image>& student,
+                       ReferenceRenders& refs, const std::string& out_dir) {
+    for (std::size_t i = 0; i < report.steps.size(); ++i) {
+        const StepResult& r = report.steps[i];
+        if (r.passed || !r.failure.empty()) continue;
+        for (std::size_t s : exercise.steps[i].scenes) {
+            const ReferenceImage& ref = refs.correct(s);
+            const Image expected = ref.to_image();
+            const std::string base = (fs::path(out_dir) / (r.id + "-" + exercise.scenes[s].name)).string();
+            write_png(student[s], base + "-student.png");
+            write_png(expected, base + "-reference.png");
+            write_png(difference_heat_map(student[s], expected, judged_pixels(ref)), base + "-difference.png");
+        }
+    }
+}
+
+}  // namespace
+
+std::string default_exercise_path() { return (fs::path(data_dir()) / "exercises" / "lights.json").string(); }
+
+ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
+    ExerciseCommands c;
+    c.exercise = app.add_subcommand("exercise", "The lab as an exercise: `exercise new DIR` writes the starting point");
+    c.exercise_new = c.exercise->add_subcommand(
+        "new", "Write the sheet's starting point (lights.vert, lights.frag) into DIR; never overwrites");
+    c.exercise_new->add_option("dir", cfg.dir, "The student's folder")->required();
+    c.exercise->require_subcommand(1, 1);
+
+    c.check = app.add_subcommand("check", "Check the exercise's shaders in DIR headless; exit 0 when every step passes");
+    c.check->add_option("dir", cfg.dir, "The student's folder (lights.vert, lights.frag)")->required();
+    c.check->add_flag("--json", cfg.json, "Print one JSON object (docs/exercise.md) instead of the checklist");
+    c.check->add_option("--out", cfg.out_dir, "Write student, reference and difference PNGs of each failed step here");
+    c.check->add_option("--timeout", cfg.timeout_seconds, "Seconds the shaders may take to build and draw (default 10)")
+        ->check(CLI::Range(0.1, 600.0));
+    c.check->add_option("--exercise", cfg.exercise_path, "The exercise file (default: exercises/lights.json)")
+        ->check(CLI::ExistingFile);
+    c.check->add_option_function<std::string>(
+               "--language", [&cfg](const std::string& v) { cfg.language = v == "hu" ? Language::Hungarian : Language::English; },
+               "The checklist's language: en or hu")
+        ->check(CLI::IsMember({"en", "hu"}));
+    return c;
+}
+
+int run_exercise_new(const ExerciseConfig& cfg) {
+    Exercise exercise;
+    try {
+        exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
+    } catch (const ExerciseError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    }
+    std::error_code ec;
+    const fs::path dir(cfg.dir);
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+        std::fprintf(stderr, "%s: not a folder\n", cfg.dir.c_str());
+        return kExitBadInput;
+    }
+    const std::pair<std::string, std::string> files[] = {{exercise.vertex_file, skeleton_vertex_shader()},
+                                                         {exercise.fragment_file, skeleton_fragment_shader()}};
+    for (const auto& [name, text] : files)
+        if (fs::exists(dir / name, ec) || fs::is_symlink(dir / name, ec)) {
+            std::fprintf(stderr, "%s: exists already (exercise new never overwrites)\n", (dir / name).string().c_str());
+            return kExitBadInput;
+        }
+    fs::create_directories(dir, ec);
+    if (ec) {
+        std::fprintf(stderr, "%s: cannot make the folder (%s)\n", cfg.dir.c_str(), ec.message().c_str());
+        return kExitBadInput;
+    }
+    for (const auto& [name, text] : files) {
+        std::ofstream out(dir / name, std::ios::binary);
+        out << text;
+        if (!out.flush()) {
+            std::fprintf(stderr, "%s: cannot be written\n", (dir / name).string().c_str());
+            return kExitBadInput;
+        }
+        std::printf("%s\n", (dir / name).string().c_str());
+    }
+    return 0;
+}
+
+int run_check(const ExerciseConfig& cfg) {
+    Exercise exercise;
+    try {
+        exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
+    } catch (const ExerciseError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    }
+    std::error_code ec;
+    if (!fs::is_directory(cfg.dir, ec)) {
+        std::fprintf(stderr, "%s: not a folder\n", cfg.dir.c_str());
+        return kExitBadInput;
+    }
+    for (const std::string& f : {exercise.vertex_file, exercise.fragment_file})
+        if (!fs::exists(fs::path(cfg.dir) / f, ec)) {
+            std::fprintf(stderr, "%s: no %s (lightlab exercise new %s writes the starting point)\n", cfg.dir.c_str(),
+                         f.c_str(), cfg.dir.c_str());
+            return kExitBadInput;
+        }
+    if (!cfg.out_dir.empty()) {
+        fs::create_directories(cfg.out_dir, ec);
+        if (!fs::is_directory(cfg.out_dir, ec)) {
+            std::fprintf(stderr, "%s: cannot make the folder\n", cfg.out_dir.c_str());
+            return kExitBadInput;
+        }
+    }
+
+    ReferenceRenders refs(exercise);
+    ChildResult child = run_student_shaders(exercise, cfg.dir, cfg.timeout_seconds, refs);
+    CheckReport report = !child.finished ? unfinished_report(exercise, child.failure)
+                         : !child.ok     ? compile_failure_report(exercise, child.log)
+                                         : judge_exercise(exercise, child.images, refs);
+    if (!cfg.out_dir.empty() && child.finished && child.ok)
+        write_step_images(exercise, report, child.images, refs, cfg.out_dir);
+    const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);
+    std::fputs(text.c_str(), stdout);
+    return report.passed() ? 0 : kExitFailed;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,82 @@
+# lightlab exercise new and lightlab check (docs/exercise.md): exit codes
+# 0 / 1 / 2, the checklist, the JSON object, --out's PNGs, the skeleton,
+# every kind of bad student file, and an endless loop stopped by the time limit.
+source "$(dirname "$0")/cli_lib.bash"
+D="$ROOT/tests/data/exercise"
+W="$OUT/exercise"
+rm -rf "$W"; mkdir -p "$W"
+
+# json_get FILE PYTHON-EXPRESSION (on `j`): print the value.
+json_get() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+# --- A correct folder: exit 0, every step ticked, the JSON says so ---
+"$BIN" check "$D/correct_sheet" >"$W/ok.txt" 2>"$W/ok.err"; rc=$?
+[[ $rc -eq 0 ]] || fail "correct_sheet: exit $rc, expected 0 ($(cat "$W/ok.txt" "$W/ok.err"))"
+grep -q "9 of 9 steps pass" "$W/ok.txt" || fail "correct_sheet: checklist $(cat "$W/ok.txt")"
+[[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 9 ]] || fail "correct_sheet: nine ticks"
+"$BIN" check "$D/correct_max" --json >"$W/ok.json"; rc=$?
+[[ $rc -eq 0 ]] || fail "correct_max --json: exit $rc"
+[[ $(json_get "$W/ok.json" 'j["passed"], j["compile"]["ok"], len(j["steps"]), all(s["passed"] and s["mistake"] is None and s["pixel"] is None for s in j["steps"])') == "True True 9 True" ]] \
+  || fail "correct_max --json: $(cat "$W/ok.json")"
+"$BIN" check "$D/correct_vec3" --language hu >"$W/hu.txt" || fail "correct_vec3: exit $?"
+grep -q "9 / 9 lépés kész" "$W/hu.txt" || fail "correct_vec3 --language hu: $(cat "$W/hu.txt")"
+
+# --- One mistake: exit 1, its step failed with its id, --out writes that step's images ---
+"$BIN" check "$D/mistake_normal_with_world" --json --out "$W/out" >"$W/nww.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "mistake_normal_with_world: exit $rc, expected 1"
+[[ $(json_get "$W/nww.json" '[s["id"] for s in j["steps"] if not s["passed"]]') == "['world_normal']" ]] \
+  || fail "mistake_normal_with_world: failed steps $(json_get "$W/nww.json" '[s["id"] for s in j["steps"] if not s["passed"]]')"
+[[ $(json_get "$W/nww.json" '[(s["mistake"], s["mistakes"], len(s["pixel"])) for s in j["steps"] if not s["passed"]][0]') \
+   == "('normal_with_world', ['normal_with_world'], 2)" ]] || fail "mistake_normal_with_world: $(cat "$W/nww.json")"
+for kind in student reference difference; do
+  f="$W/out/world_normal-ellipsoid-$kind.png"
+  [[ $(png_size "$f") == 128x128 ]] || fail "--out: $f"
+done
+[[ $(ls "$W/out" | wc -l) -eq 3 ]] || fail "--out: only the failed step's images, got $(ls "$W/out")"
+"$BIN" check "$D/mistake_reflect_sign" >"$W/rs.txt"; rc=$?
+[[ $rc -eq 1 ]] || fail "mistake_reflect_sign: exit $rc"
+grep -q "it looks like reflect_sign or eye_reversed (these give the same picture here)" "$W/rs.txt" \
+  || fail "mistake_reflect_sign: $(cat "$W/rs.txt")"
+
+# --- The skeleton from exercise new: every step fails (none is done yet) ---
+"$BIN" exercise new "$W/student" >"$W/new.txt" || fail "exercise new: exit $?"
+[[ -f "$W/student/lights.vert" && -f "$W/student/lights.frag" ]] || fail "exercise new: files"
+expect_exit 2 'lights\.vert: exists already' "$BIN" exercise new "$W/student"
+"$BIN" check "$W/student" --json >"$W/skeleton.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "skeleton: exit $rc, expected 1"
+[[ $(json_get "$W/skeleton.json" 'j["compile"]["ok"], sum(not s["passed"] for s in j["steps"])') == "True 9" ]] \
+  || fail "skeleton: $(cat "$W/skeleton.json")"
+
+# --- Shaders that do not build: exit 1, the log with file and line ---
+"$BIN" check "$D/compile_error" --json >"$W/ce.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "compile_error: exit $rc"
+[[ $(json_get "$W/ce.json" 'j["compile"]["ok"], j["compile"]["log"][0]["file"], 22 <= j["compile"]["log"][0]["line"] <= 24, all(not s["passed"] and s["mistake"] is None for s in j["steps"])') \
+   == "False lights.frag True True" ]] || fail "compile_error: $(cat "$W/ce.json")"
+bad_file() {  # FOLDER PATTERN: exit 1, the checklist's log line names the file and the problem
+  local out; out=$("$BIN" check "$1" 2>&1); local rc=$?
+  [[ $rc -eq 1 ]] || fail "$1: exit $rc, expected 1 ($out)"
+  grep -Eq -- "$2" <<<"$out" || fail "$1: '$out' does not match /$2/"
+}
+bad_file "$D/empty" 'lights\.frag: the file is empty'
+bad_file "$D/binary" 'lights\.frag(:[0-9]+)?: not a text file'
+bad_file "$D/missing_main" 'lights\.frag: no main function'
+bad_file "$D/wrong_type" 'lights\.frag:10: uniform light_pos is declared vec3; the exercise.s interface has uniform vec4 light_pos'
+mkdir -p "$W/long"; cp "$D/correct_sheet/lights.vert" "$W/long/"
+{ cat "$D/correct_sheet/lights.frag"; for i in $(seq 40000); do echo "// padding line $i"; done; } >"$W/long/lights.frag"
+bad_file "$W/long" 'lights\.frag: [0-9]+ bytes: longer than a shader may be here'
+
+# --- An endless loop: stopped by the time limit, exit 1 ---
+start=$(date +%s)
+"$BIN" check "$D/endless_loop" --timeout 2 --json >"$W/loop.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "endless_loop: exit $rc, expected 1"
+(( $(date +%s) - start < 30 )) || fail "endless_loop: the time limit did not stop it"
+[[ $(json_get "$W/loop.json" 'j["finished"], j["passed"], j["steps"][0]["message"]') \
+   == "False False the shaders did not finish within 2 s (an endless loop?)" ]] || fail "endless_loop: $(cat "$W/loop.json")"
+
+# --- Bad command lines and folders: exit 2, one line ---
+expect_exit 2 'only_vertex: no lights\.frag' "$BIN" check "$D/only_vertex"
+expect_exit 2 'nosuch: not a folder' "$BIN" check "$W/nosuch"
+expect_exit 2 '' "$BIN" check
+expect_exit 2 '' "$BIN" check "$D/correct_sheet" --timeout 0
+expect_exit 2 'not a folder' "$BIN" exercise new "$D/correct_sheet/lights.vert"
+finish
