@@ -103,17 +103,40 @@ void StudentProgram::check_interface(const std::string& vertex_text, const std::
     }
 }
 
-const Texture& StudentProgram::texture(const std::string& path) {
+GLuint StudentProgram::texture(const std::string& path) {
     auto it = textures_.find(path);
-    if (it != textures_.end()) return it->second;
-    // The same decoding as the CPU reference (an unreadable file: its checker).
-    it = textures_.emplace(path, Texture(images_.get(path))).first;
-    // Level 0 only, bilinear, as the reference samples: the checker judges
-    // the student's equation, not a mipmap level's choice.
-    glBindTexture(GL_TEXTURE_2D, it->second.id());
+    if (it != textures_.end()) return it->second.id;
+    // The same decoding as the CPU reference (an unreadable file: its
+    // checker), uploaded as floats (texel / 255) without mipmaps: llvmpipe
+    // then filters in float as the reference does, where with 8-bit texels
+    // its bilinear result is rounded to 8 bits (about half a level off on
+    // half the textured pixels). The checker judges the student's equation,
+    // not the sampler's precision.
+    const Image& image = images_.get(path);
+    std::vector<float> texels(std::size_t(image.width) * image.height * 4, 1.0f);
+    for (int y = 0; y < image.height; ++y)  // GL's row 0 is the bottom row
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, image.height - 1 - y);
+            float* t = &texels[(std::size_t(y) * image.width + x) * 4];
+            for (int c = 0; c < 3; ++c) t[c] = (image.channels < 3 ? p[0] : p[c]) / 255.0f;
+            t[3] = image.channels == 4 ? p[3] / 255.0f : image.channels == 2 ? p[1] / 255.0f : 1.0f;
+        }
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT, texels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
-    return it->second;
+    textures_[path].id = id;
+    return id;
+}
+
+StudentProgram::FloatTexture::~FloatTexture() {
+    if (id) glDeleteTextures(1, &id);
 }
 
 Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
@@ -155,11 +178,12 @@ Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
             program_.set("Ks", glm::vec4(part.material.specular, 1.0f));
             program_.set("specular_power", part.material.shininess);
             glActiveTexture(GL_TEXTURE0);
-            texture(part.texture).bind(0);
+            glBindTexture(GL_TEXTURE_2D, texture(part.texture));
             MeshBuffer(part.mesh).draw();
         }
     }
     glUseProgram(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
     Image image = target.read_rgb();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;

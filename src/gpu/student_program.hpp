@@ -8,7 +8,6 @@
 #include "exercise/exercise.hpp"
 #include "exercise/student_files.hpp"
 #include "gpu/shader_program.hpp"
-#include "gpu/texture.hpp"
 #include "reference/rasterizer.hpp"
 #include "scene/image.hpp"
 
@@ -35,13 +34,22 @@ public:
 
 private:
     void check_interface(const std::string& vertex_text, const std::string& fragment_text);
-    const Texture& texture(const std::string& path);
+    GLuint texture(const std::string& path);
+
+    // A float texture of the image's texels, level 0 only (texture() says why).
+    struct FloatTexture {
+        GLuint id = 0;
+        FloatTexture() = default;
+        FloatTexture(const FloatTexture&) = delete;
+        FloatTexture& operator=(const FloatTexture&) = delete;
+        ~FloatTexture();
+    };
 
     std::string vertex_file_, fragment_file_;
     ShaderProgram program_;
     std::vector<ShaderMessage> log_;
     TextureCache images_;
-    std::map<std::string, Texture> textures_;  // by resolved path; "" white
+    std::map<std::string, FloatTexture> textures_;  // by resolved path; "" white
 };
 
 }  // namespace lightlab
