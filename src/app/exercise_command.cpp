@@ -21,6 +21,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace lightlab {
 
@@ -171,6 +172,16 @@ void write_step_images(const Exercise& exercise, const CheckReport& report, cons
     }
 }
 
+// The exercise file, or nothing after its one-line message on stderr.
+std::optional<Exercise> load_exercise(const ExerciseConfig& cfg) {
+    try {
+        return load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
+    } catch (const ExerciseError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return std::nullopt;
+    }
+}
+
 }  // namespace
 
 std::string default_exercise_path() { return (fs::path(data_dir()) / "exercises" / "lights.json").string(); }
@@ -199,13 +210,9 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
 }
 
 int run_exercise_new(const ExerciseConfig& cfg) {
-    Exercise exercise;
-    try {
-        exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
-    } catch (const ExerciseError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return kExitBadInput;
-    }
+    std::optional<Exercise> loaded = load_exercise(cfg);
+    if (!loaded) return kExitBadInput;
+    const Exercise& exercise = *loaded;
     std::error_code ec;
     const fs::path dir(cfg.dir);
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
@@ -237,13 +244,9 @@ int run_exercise_new(const ExerciseConfig& cfg) {
 }
 
 int run_check(const ExerciseConfig& cfg) {
-    Exercise exercise;
-    try {
-        exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
-    } catch (const ExerciseError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return kExitBadInput;
-    }
+    std::optional<Exercise> loaded = load_exercise(cfg);
+    if (!loaded) return kExitBadInput;
+    const Exercise& exercise = *loaded;
     std::error_code ec;
     if (!fs::is_directory(cfg.dir, ec)) {
         std::fprintf(stderr, "%s: not a folder\n", cfg.dir.c_str());

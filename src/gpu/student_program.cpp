@@ -54,44 +54,45 @@ void StudentProgram::check_interface(const std::string& vertex_text, const std::
         return ShaderMessage{vertex_first ? fragment_file_ : vertex_file_, line, ""};
     };
     const GLuint p = program_.id();
+    // The program's active uniforms or vertex inputs: name and type.
+    auto active = [p](GLenum count_name, auto get) {
+        std::vector<std::pair<std::string, GLenum>> out;
+        GLint count = 0;
+        glGetProgramiv(p, count_name, &count);
+        for (GLint i = 0; i < count; ++i) {
+            char name[256];
+            GLint size = 0;
+            GLenum type = 0;
+            get(p, GLuint(i), GLsizei(sizeof name), nullptr, &size, &type, name);
+            out.emplace_back(name, type);
+        }
+        return out;
+    };
     // --- Uniforms the student declared and uses: the interface's types ---
-    GLint count = 0;
-    glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
-    for (GLint i = 0; i < count; ++i) {
-        char name[256];
-        GLint size = 0;
-        GLenum type = 0;
-        glGetActiveUniform(p, GLuint(i), sizeof name, nullptr, &size, &type, name);
+    for (const auto& [name, type] : active(GL_ACTIVE_UNIFORMS, glGetActiveUniform))
         for (const InterfaceName& u : exercise_uniforms())
-            if (std::string(name) == u.name && std::string(glsl_type_name(type)) != u.glsl_type) {
+            if (name == u.name && std::string(glsl_type_name(type)) != u.glsl_type) {
                 ShaderMessage m = where(u.name, u.vertex);
                 m.message = std::string("uniform ") + u.name + " is declared " + glsl_type_name(type) +
                             "; the exercise's interface has uniform " + u.glsl_type + " " + u.name;
                 log_.push_back(m);
             }
-    }
     // --- Vertex inputs: types and layout locations ---
-    glGetProgramiv(p, GL_ACTIVE_ATTRIBUTES, &count);
-    for (GLint i = 0; i < count; ++i) {
-        char name[256];
-        GLint size = 0;
-        GLenum type = 0;
-        glGetActiveAttrib(p, GLuint(i), sizeof name, nullptr, &size, &type, name);
+    for (const auto& [name, type] : active(GL_ACTIVE_ATTRIBUTES, glGetActiveAttrib))
         for (const InterfaceName& a : exercise_vertex_inputs()) {
-            if (std::string(name) != a.name) continue;
+            if (name != a.name) continue;
             ShaderMessage m = where(a.name, true);
             if (std::string(glsl_type_name(type)) != a.glsl_type) {
                 m.message = std::string("input ") + a.name + " is declared " + glsl_type_name(type) +
                             "; the exercise's interface has layout(location = " + std::to_string(a.location) +
                             ") in " + a.glsl_type + " " + a.name;
                 log_.push_back(m);
-            } else if (glGetAttribLocation(p, name) != a.location) {
+            } else if (glGetAttribLocation(p, name.c_str()) != a.location) {
                 m.message = std::string("input ") + a.name + " must be at layout(location = " +
                             std::to_string(a.location) + "), where the mesh's data is";
                 log_.push_back(m);
             }
         }
-    }
     // --- The fragment output ---
     static const std::regex out_re(R"(\bout\s+(\w+)\s+fs_out_col\b)");
     std::smatch m;
