@@ -104,6 +104,15 @@ a0=$(median <"$OUT/start.ll0")
 say "render default 800x600 start to PNG: $a ms (--msaa 0: $a0 ms), baseline start to first frame: $b ms, ratio $(ratio "$a" "$b") (--msaa 0: $(ratio "$a0" "$b")) (target <= 2)"
 say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra" "$rb") (target <= 1.3)"
 
+# --- 5b. The exercise check of a correct folder (docs/exercise.md) ---
+: >"$OUT/check.ll"
+for ((r = 0; r < ROUNDS; ++r)); do
+  t0=$(now_ms)
+  "$LL" check "$ROOT/tests/data/exercise/correct_sheet" >/dev/null || say "lightlab check of correct_sheet failed"
+  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/check.ll"
+done
+say "lightlab check of a correct exercise folder: $(median <"$OUT/check.ll") ms (target < 3000)"
+
 # --- 6. Loading a 1M-triangle OBJ: assimp, load_model, the cache ---
 "$BUILD/load_bench" --obj "$OUT/sphere-1m.obj" --write-sphere 1024 512 >"$OUT/load.json"
 say "OBJ $(jq -r .triangles "$OUT/load.json") triangles: assimp $(jq -r .assimp_ms "$OUT/load.json") ms, load_model $(jq -r .load_model_ms "$OUT/load.json") ms (ratio $(jq -r .load_over_assimp "$OUT/load.json"), target <= 1.5); cached: first $(jq -r .cached_first_ms "$OUT/load.json") ms, second $(jq -r .cached_second_ms "$OUT/load.json") ms ($(jq -r .first_over_second "$OUT/load.json")x, target >= 5)"
