@@ -112,6 +112,7 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
   src/app/exercise_command.cpp
+  src/app/exercise_window.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_ui PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

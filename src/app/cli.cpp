@@ -6,6 +6,7 @@
 #include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
 #include "app/exercise_command.hpp"
+#include "app/exercise_window.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -214,6 +215,13 @@ int run_cli(int argc, char** argv) {
         if (bench->parsed()) return run_bench(bench_cfg);
         if (exercise.exercise_new->parsed()) return run_exercise_new(exercise_cfg);
         if (exercise.check->parsed()) return run_check(exercise_cfg);
+        if (exercise.exercise->parsed()) {
+            if (exercise_cfg.dir.empty()) {
+                std::fprintf(stderr, "lightlab: exercise: a folder is needed: exercise DIR, or exercise new DIR\n");
+                return kExitBadInput;
+            }
+            return run_exercise_window(exercise_cfg);  // app/exercise_window.cpp
+        }
         if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);
     } catch (const SceneError& e) {

@@ -1,6 +1,8 @@
 // The exercise commands (see exercise_command.hpp).
 #include "app/exercise_command.hpp"
 
+#include "app/cli.hpp"          // parse_size
+#include "app/size_option.hpp"  // size_validator
 #include "app/data_dir.hpp"
 #include "exercise/judge.hpp"
 #include "exercise/student_files.hpp"
@@ -172,7 +174,8 @@ void write_step_images(const Exercise& exercise, const CheckReport& report, cons
     }
 }
 
-// The exercise file, or nothing after its one-line message on stderr.
+}  // namespace
+
 std::optional<Exercise> load_exercise(const ExerciseConfig& cfg) {
     try {
         return load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
@@ -182,17 +185,36 @@ std::optional<Exercise> load_exercise(const ExerciseConfig& cfg) {
     }
 }
 
-}  // namespace
+std::optional<std::string> missing_student_file(const ExerciseConfig& cfg, const Exercise& exercise) {
+    std::error_code ec;
+    if (!fs::is_directory(cfg.dir, ec)) return cfg.dir + ": not a folder";
+    for (const std::string& f : {exercise.vertex_file, exercise.fragment_file})
+        if (!fs::exists(fs::path(cfg.dir) / f, ec))
+            return cfg.dir + ": no " + f + " (lightlab exercise new " + cfg.dir + " writes the starting point)";
+    return std::nullopt;
+}
 
 std::string default_exercise_path() { return (fs::path(data_dir()) / "exercises" / "lights.json").string(); }
 
 ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
     ExerciseCommands c;
-    c.exercise = app.add_subcommand("exercise", "The lab as an exercise: `exercise new DIR` writes the starting point");
+    c.exercise = app.add_subcommand(
+        "exercise", "The lab as an exercise: `exercise DIR` opens the window on the student's shaders in DIR, "
+                    "`exercise new DIR` writes the starting point");
     c.exercise_new = c.exercise->add_subcommand(
         "new", "Write the sheet's starting point (lights.vert, lights.frag) into DIR; never overwrites");
     c.exercise_new->add_option("dir", cfg.dir, "The student's folder")->required();
-    c.exercise->require_subcommand(1, 1);
+    c.exercise->add_option("dir", cfg.dir, "The student's folder (lights.vert, lights.frag)");
+    c.exercise->add_option_function<std::string>(
+                  "--window-size",
+                  [&cfg](const std::string& v) { std::tie(cfg.window_width, cfg.window_height) = parse_size(v); },
+                  "Window size WxH (default 1280x800)")
+        ->check(size_validator());
+    c.exercise->add_option("--frames", cfg.frames, "Quit after N frames (for scripts)")->check(CLI::Range(1, 100000000));
+    c.exercise->add_option("--screenshot", cfg.screenshot_path, "Write the last frame as a PNG when the window quits");
+    c.exercise->add_option("--exercise", cfg.exercise_path, "The exercise file (default: exercises/lights.json)")
+        ->check(CLI::ExistingFile);
+    c.exercise->require_subcommand(0, 1);
 
     c.check = app.add_subcommand("check", "Check the exercise's shaders in DIR headless; exit 0 when every step passes");
     c.check->add_option("dir", cfg.dir, "The student's folder (lights.vert, lights.frag)")->required();
@@ -202,10 +224,11 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
         ->check(CLI::Range(0.1, 600.0));
     c.check->add_option("--exercise", cfg.exercise_path, "The exercise file (default: exercises/lights.json)")
         ->check(CLI::ExistingFile);
-    c.check->add_option_function<std::string>(
+    for (CLI::App* sub : {c.check, c.exercise})
+        sub->add_option_function<std::string>(
                "--language", [&cfg](const std::string& v) { cfg.language = v == "hu" ? Language::Hungarian : Language::English; },
                "The checklist's language: en or hu")
-        ->check(CLI::IsMember({"en", "hu"}));
+            ->check(CLI::IsMember({"en", "hu"}));
     return c;
 }
 
@@ -247,17 +270,11 @@ int run_check(const ExerciseConfig& cfg) {
     std::optional<Exercise> loaded = load_exercise(cfg);
     if (!loaded) return kExitBadInput;
     const Exercise& exercise = *loaded;
-    std::error_code ec;
-    if (!fs::is_directory(cfg.dir, ec)) {
-        std::fprintf(stderr, "%s: not a folder\n", cfg.dir.c_str());
+    if (std::optional<std::string> missing = missing_student_file(cfg, exercise)) {
+        std::fprintf(stderr, "%s\n", missing->c_str());
         return kExitBadInput;
     }
-    for (const std::string& f : {exercise.vertex_file, exercise.fragment_file})
-        if (!fs::exists(fs::path(cfg.dir) / f, ec)) {
-            std::fprintf(stderr, "%s: no %s (lightlab exercise new %s writes the starting point)\n", cfg.dir.c_str(),
-                         f.c_str(), cfg.dir.c_str());
-            return kExitBadInput;
-        }
+    std::error_code ec;
     if (!cfg.out_dir.empty()) {
         fs::create_directories(cfg.out_dir, ec);
         if (!fs::is_directory(cfg.out_dir, ec)) {

@@ -6,6 +6,7 @@
 
 #include "exercise/exercise.hpp"
 
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -21,10 +22,14 @@ struct ExerciseConfig {
     std::string out_dir;        // check: per failed step, student | reference | difference PNGs here
     double timeout_seconds = 10.0;  // check: the child's limit for building and drawing
     Language language = Language::English;
+    // `exercise DIR`, the window:
+    int window_width = 1280, window_height = 800;
+    int frames = 0;               // quit after N frames (scripts); 0: until closed
+    std::string screenshot_path;  // the last frame as a PNG when the window quits
 };
 
 struct ExerciseCommands {
-    CLI::App* exercise = nullptr;      // `exercise` (its `new` subcommand below)
+    CLI::App* exercise = nullptr;      // `exercise DIR`: the window (its `new` subcommand below)
     CLI::App* exercise_new = nullptr;
     CLI::App* check = nullptr;
 };
@@ -33,6 +38,12 @@ struct ExerciseCommands {
 ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg);
 
 std::string default_exercise_path();  // data_dir()/exercises/lights.json
+
+// cfg.exercise_path (or the default) loaded; nothing after its one-line
+// message on stderr.
+std::optional<Exercise> load_exercise(const ExerciseConfig& cfg);
+// Why cfg.dir cannot be checked (not a folder, a file missing); nothing when it can.
+std::optional<std::string> missing_student_file(const ExerciseConfig& cfg, const Exercise& exercise);
 
 // Write the skeleton into DIR (made if missing); refuses to overwrite.
 // Returns the exit code: 0, or 2 with a message on stderr.

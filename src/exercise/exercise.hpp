@@ -7,6 +7,7 @@
 
 #include "lighting/lighting.hpp"
 #include "scene/scene.hpp"
+#include "ui/strings.hpp"  // Language, the UI's
 
 #include <glm/glm.hpp>
 
@@ -20,8 +21,6 @@ namespace lightlab {
 struct ExerciseError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-
-enum class Language { English, Hungarian };
 
 struct BilingualText {
     std::string en, hu;

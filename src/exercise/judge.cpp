@@ -94,18 +94,23 @@ Image difference_heat_map(const Image& a, const Image& b, const std::vector<std:
 
 ReferenceRenders::ReferenceRenders(const Exercise& exercise) : exercise_(exercise), geometry_(exercise.scenes.size()) {}
 
+ReferenceImage render_exercise_reference(const ExerciseScene& es, const std::vector<ObjectGeometry>& geometry,
+                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures) {
+    ViewSettings view = ViewSettings::from_scene(es.scene);
+    view.pitfalls = pitfalls;
+    ReferenceOptions options;
+    options.width = width;
+    options.height = height;
+    options.textures = &textures;
+    options.normal_matrix_column3 = es.normal_matrix_column3;
+    return render_reference(es.scene, geometry, view, options);
+}
+
 ReferenceImage ReferenceRenders::render(std::size_t scene, const Pitfalls& pitfalls) {
     const ExerciseScene& es = exercise_.scenes[scene];
     if (geometry_[scene].empty())
         for (const Object& o : es.scene.objects) geometry_[scene].push_back(build_geometry(es.scene, o));
-    ViewSettings view = ViewSettings::from_scene(es.scene);
-    view.pitfalls = pitfalls;
-    ReferenceOptions options;
-    options.width = exercise_.width;
-    options.height = exercise_.height;
-    options.textures = &textures_;
-    options.normal_matrix_column3 = es.normal_matrix_column3;
-    return render_reference(es.scene, geometry_[scene], view, options);
+    return render_exercise_reference(es, geometry_[scene], pitfalls, exercise_.width, exercise_.height, textures_);
 }
 
 const ReferenceImage& ReferenceRenders::correct(std::size_t scene) {

@@ -37,6 +37,11 @@ std::vector<std::uint8_t> judged_pixels(const ReferenceImage& ref);
 // white at 64 levels and more); pixels outside the mask dark blue.
 Image difference_heat_map(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
 
+// The CPU reference of one exercise scene (its camera and light as they
+// are in `scene`), with `pitfalls`; `geometry` built from scene.scene.
+ReferenceImage render_exercise_reference(const ExerciseScene& scene, const std::vector<ObjectGeometry>& geometry,
+                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures);
+
 // The CPU reference of an exercise's scenes, right or with a mistake's
 // pitfalls; geometry and textures made once.
 class ReferenceRenders {

@@ -79,4 +79,8 @@ expect_exit 2 'nosuch: not a folder' "$BIN" check "$W/nosuch"
 expect_exit 2 '' "$BIN" check
 expect_exit 2 '' "$BIN" check "$D/correct_sheet" --timeout 0
 expect_exit 2 'not a folder' "$BIN" exercise new "$D/correct_sheet/lights.vert"
+# The window refuses the same folders before it opens (no display needed).
+expect_exit 2 'exercise: a folder is needed' "$BIN" exercise
+expect_exit 2 'nosuch: not a folder' "$BIN" exercise "$W/nosuch"
+expect_exit 2 'only_vertex: no lights\.frag' "$BIN" exercise "$D/only_vertex"
 finish
