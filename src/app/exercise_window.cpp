@@ -241,7 +241,7 @@ int run_exercise_window(const ExerciseConfig& cfg) {
         }
         views_dirty = false;
     };
-    auto take_report = [&](const json& r) {
+    auto read_report = [&](const json& r) {
         json before = report;
         report = r;
         reported_once = true;
@@ -282,6 +282,16 @@ int run_exercise_window(const ExerciseConfig& cfg) {
             status = "shaders reloaded";
             std::fprintf(stderr, "exercise: shaders reloaded\n");
             views_dirty = true;
+        }
+    };
+
+    auto take_report = [&](const json& r) {
+        try {
+            read_report(r);
+        } catch (const json::exception& e) {  // not the check's JSON: said, and nothing else changes
+            report = json();
+            status = std::string("the check's report could not be read (") + e.what() + ")";
+            std::fprintf(stderr, "exercise: %s\n", status.c_str());
         }
     };
 

@@ -209,7 +209,9 @@ std::string step_message(const Exercise& exercise, const StepResult& step, Langu
     if (!step.failure.empty()) {
         if (!hu) return step.failure;
         if (step.failure == "the shaders did not build") return "a shaderek nem fordultak le";
-        return "a shaderek nem futottak le időben (végtelen ciklus?)";
+        if (step.failure.rfind("the shaders did not finish", 0) == 0)
+            return "a shaderek nem futottak le időben (végtelen ciklus?)";
+        return "a shaderek ellenőrzése hibával leállt (" + step.failure + ")";
     }
     const std::string stats = fixed(step.diff.mean, 2) + (hu ? ", legfeljebb " : ", max ") + std::to_string(step.diff.max);
     if (step.passed)

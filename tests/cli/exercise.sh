@@ -6,8 +6,8 @@ D="$ROOT/tests/data/exercise"
 W="$OUT/exercise"
 rm -rf "$W"; mkdir -p "$W"
 
-# json_get FILE PYTHON-EXPRESSION (on `j`): print the value.
-json_get() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# json_get FILE JQ-FILTER: print the value, compactly (jq -c).
+json_get() { jq -c "$2" "$1"; }
 
 # --- A correct folder: exit 0, every step ticked, the JSON says so ---
 "$BIN" check "$D/correct_sheet" >"$W/ok.txt" 2>"$W/ok.err"; rc=$?
@@ -16,7 +16,7 @@ grep -q "9 of 9 steps pass" "$W/ok.txt" || fail "correct_sheet: checklist $(cat 
 [[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 9 ]] || fail "correct_sheet: nine ticks"
 "$BIN" check "$D/correct_max" --json >"$W/ok.json"; rc=$?
 [[ $rc -eq 0 ]] || fail "correct_max --json: exit $rc"
-[[ $(json_get "$W/ok.json" 'j["passed"], j["compile"]["ok"], len(j["steps"]), all(s["passed"] and s["mistake"] is None and s["pixel"] is None for s in j["steps"])') == "True True 9 True" ]] \
+[[ $(json_get "$W/ok.json" '[.passed, .compile.ok, (.steps | length), all(.steps[]; .passed and .mistake == null and .pixel == null)]') == '[true,true,9,true]' ]] \
   || fail "correct_max --json: $(cat "$W/ok.json")"
 "$BIN" check "$D/correct_vec3" --language hu >"$W/hu.txt" || fail "correct_vec3: exit $?"
 grep -q "9 / 9 lépés kész" "$W/hu.txt" || fail "correct_vec3 --language hu: $(cat "$W/hu.txt")"
@@ -24,10 +24,10 @@ grep -q "9 / 9 lépés kész" "$W/hu.txt" || fail "correct_vec3 --language hu: $
 # --- One mistake: exit 1, its step failed with its id, --out writes that step's images ---
 "$BIN" check "$D/mistake_normal_with_world" --json --out "$W/out" >"$W/nww.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "mistake_normal_with_world: exit $rc, expected 1"
-[[ $(json_get "$W/nww.json" '[s["id"] for s in j["steps"] if not s["passed"]]') == "['world_normal']" ]] \
-  || fail "mistake_normal_with_world: failed steps $(json_get "$W/nww.json" '[s["id"] for s in j["steps"] if not s["passed"]]')"
-[[ $(json_get "$W/nww.json" '[(s["mistake"], s["mistakes"], len(s["pixel"])) for s in j["steps"] if not s["passed"]][0]') \
-   == "('normal_with_world', ['normal_with_world'], 2)" ]] || fail "mistake_normal_with_world: $(cat "$W/nww.json")"
+[[ $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | .id]') == '["world_normal"]' ]] \
+  || fail "mistake_normal_with_world: failed steps $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | .id]')"
+[[ $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | [.mistake, .mistakes, (.pixel | length)]][0]') \
+   == '["normal_with_world",["normal_with_world"],2]' ]] || fail "mistake_normal_with_world: $(cat "$W/nww.json")"
 for kind in student reference difference; do
   f="$W/out/world_normal-ellipsoid-$kind.png"
   [[ $(png_size "$f") == 128x128 ]] || fail "--out: $f"
@@ -44,14 +44,14 @@ grep -q "it looks like reflect_sign or eye_reversed (these give the same picture
 expect_exit 2 'lights\.vert: exists already' "$BIN" exercise new "$W/student"
 "$BIN" check "$W/student" --json >"$W/skeleton.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "skeleton: exit $rc, expected 1"
-[[ $(json_get "$W/skeleton.json" 'j["compile"]["ok"], sum(not s["passed"] for s in j["steps"])') == "True 9" ]] \
+[[ $(json_get "$W/skeleton.json" '[.compile.ok, ([.steps[] | select(.passed | not)] | length)]') == '[true,9]' ]] \
   || fail "skeleton: $(cat "$W/skeleton.json")"
 
 # --- Shaders that do not build: exit 1, the log with file and line ---
 "$BIN" check "$D/compile_error" --json >"$W/ce.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "compile_error: exit $rc"
-[[ $(json_get "$W/ce.json" 'j["compile"]["ok"], j["compile"]["log"][0]["file"], 22 <= j["compile"]["log"][0]["line"] <= 24, all(not s["passed"] and s["mistake"] is None for s in j["steps"])') \
-   == "False lights.frag True True" ]] || fail "compile_error: $(cat "$W/ce.json")"
+[[ $(json_get "$W/ce.json" '[.compile.ok, .compile.log[0].file, (.compile.log[0].line >= 22 and .compile.log[0].line <= 24), all(.steps[]; (.passed | not) and .mistake == null)]') \
+   == '[false,"lights.frag",true,true]' ]] || fail "compile_error: $(cat "$W/ce.json")"
 bad_file() {  # FOLDER PATTERN: exit 1, the checklist's log line names the file and the problem
   local out; out=$("$BIN" check "$1" 2>&1); local rc=$?
   [[ $rc -eq 1 ]] || fail "$1: exit $rc, expected 1 ($out)"
@@ -70,8 +70,8 @@ start=$(date +%s)
 "$BIN" check "$D/endless_loop" --timeout 2 --json >"$W/loop.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "endless_loop: exit $rc, expected 1"
 (( $(date +%s) - start < 30 )) || fail "endless_loop: the time limit did not stop it"
-[[ $(json_get "$W/loop.json" 'j["finished"], j["passed"], j["steps"][0]["message"]') \
-   == "False False the shaders did not finish within 2 s (an endless loop?)" ]] || fail "endless_loop: $(cat "$W/loop.json")"
+[[ $(json_get "$W/loop.json" '[.finished, .passed, .steps[0].message]') \
+   == '[false,false,"the shaders did not finish within 2 s (an endless loop?)"]' ]] || fail "endless_loop: $(cat "$W/loop.json")"
 
 # --- Bad command lines and folders: exit 2, one line ---
 expect_exit 2 'only_vertex: no lights\.frag' "$BIN" check "$D/only_vertex"

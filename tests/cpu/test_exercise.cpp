@@ -290,3 +290,23 @@ TEST(ExercisePitfalls, ToLightReversedAndUnclampedDiffuse) {
     EXPECT_FLOAT_EQ(light_contribution(light, m, {}, down, e, TermSet::AD, SpecularModel::Phong, unclamped).di, -1.0f);
     EXPECT_FLOAT_EQ(light_contribution(light, m, {}, down, e, TermSet::ADS, SpecularModel::Phong, unclamped).si, 0.0f);
 }
+
+TEST(ExerciseJudge, UnfinishedAndFailedReportsInBothLanguages) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    CheckReport late = unfinished_report(ex, "the shaders did not finish within 2 s (an endless loop?)");
+    EXPECT_FALSE(late.passed());
+    auto j = nlohmann::json::parse(report_json(ex, late));
+    EXPECT_EQ(j["finished"], false);
+    EXPECT_EQ(j["compile"]["ok"], true);
+    EXPECT_EQ(j["steps"][0]["message"], "the shaders did not finish within 2 s (an endless loop?)");
+    EXPECT_TRUE(j["steps"][0]["mean"].is_null());
+    EXPECT_EQ(step_message(ex, late.steps[0], Language::Hungarian), "a shaderek nem futottak le időben (végtelen ciklus?)");
+    CheckReport crashed = unfinished_report(ex, "the shader check stopped on signal 11");
+    EXPECT_EQ(step_message(ex, crashed.steps[0], Language::Hungarian),
+              "a shaderek ellenőrzése hibával leállt (the shader check stopped on signal 11)");
+    CheckReport broken = compile_failure_report(ex, {{"lights.frag", 3, "error: x"}});
+    const std::string hu = report_text(ex, broken, Language::Hungarian);
+    EXPECT_NE(hu.find("lights.frag:3: error: x"), std::string::npos) << hu;
+    EXPECT_NE(hu.find("a shaderek nem fordultak le"), std::string::npos) << hu;
+    EXPECT_NE(hu.find("0 / 1 lépés kész"), std::string::npos) << hu;
+}
