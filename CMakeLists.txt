@@ -97,6 +97,14 @@ add_library(lightlab_reference STATIC
 )
 target_link_libraries(lightlab_reference PUBLIC lightlab_scene)
 
+# exercise: the exercise checker (pure): the exercise file, the student's files, judging, the report
+add_library(lightlab_exercise STATIC
+  src/exercise/exercise.cpp
+  src/exercise/student_files.cpp
+  src/exercise/judge.cpp
+)
+target_link_libraries(lightlab_exercise PUBLIC lightlab_reference)
+
 # gpu: the only code that calls GL (shader programs, buffers, the renderer)
 add_library(lightlab_gpu STATIC
   src/gpu/shader_program.cpp
@@ -116,8 +124,9 @@ add_library(lightlab_gpu STATIC
   src/gpu/layer_cache.cpp
   src/gpu/frame_target.cpp
   src/gpu/imgui_gl.cpp
+  src/gpu/student_program.cpp
 )
-target_link_libraries(lightlab_gpu PUBLIC lightlab_scene PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_gpu PUBLIC lightlab_scene lightlab_exercise PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # platform: GL contexts; the headless EGL one here, the SDL2 window in lightlab_platform_window
 add_library(lightlab_platform STATIC
@@ -163,12 +172,14 @@ add_library(lightlab_app STATIC
   src/app/screenshot_name.cpp
   src/app/frame_timing.cpp
   src/app/selection_bounds.cpp
+  src/app/exercise_command.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
   src/app/window_app.cpp
   src/app/camera_input.cpp
   src/app/key_bindings.cpp
+  src/app/exercise_window.cpp
 )
 target_link_libraries(lightlab_app_window PUBLIC lightlab_app lightlab_platform_window)
 target_link_libraries(lightlab_app PUBLIC CLI11::CLI11)

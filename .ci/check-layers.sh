@@ -21,10 +21,11 @@ declare -A may_include=(
   [lighting]=""
   [scene]="lighting"
   [reference]="lighting scene"
-  [gpu]="lighting scene"
+  [exercise]="lighting scene reference"
+  [gpu]="lighting scene reference exercise"
   [platform]=""
   [ui]="lighting scene reference"
-  [app]="lighting scene reference gpu platform ui"
+  [app]="lighting scene reference exercise gpu platform ui"
 )
 # system headers (a prefix of the <...> path) and the folders that may include them
 declare -A system_header=(

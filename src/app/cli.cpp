@@ -6,6 +6,8 @@
 #include "app/bench_command.hpp"
 #include "app/data_dir.hpp"
 #include "app/key_bindings.hpp"
+#include "app/exercise_command.hpp"
+#include "app/exercise_window.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -154,6 +156,8 @@ int run_cli(int argc, char** argv) {
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     CLI::App* keys = app.add_subcommand("keys", "List the window's keys as docs/controls.md's table (app/key_bindings.hpp)");
+    ExerciseConfig exercise_cfg;
+    const ExerciseCommands exercise = add_exercise_commands(app, exercise_cfg);  // app/exercise_command.cpp
     app.require_subcommand(0, 1);
 
     try {
@@ -179,6 +183,15 @@ int run_cli(int argc, char** argv) {
         if (keys->parsed()) {
             std::fputs(key_table_markdown().c_str(), stdout);
             return 0;
+        }
+        if (exercise.exercise_new->parsed()) return run_exercise_new(exercise_cfg);
+        if (exercise.check->parsed()) return run_check(exercise_cfg);
+        if (exercise.exercise->parsed()) {
+            if (exercise_cfg.dir.empty()) {
+                std::fprintf(stderr, "lightlab: exercise: a folder is needed: exercise DIR, or exercise new DIR\n");
+                return kExitBadInput;
+            }
+            return run_exercise_window(exercise_cfg);  // app/exercise_window.cpp
         }
         if (cfg.command == Command::Window) return run_window(cfg);
         return run_headless(cfg);

@@ -32,6 +32,7 @@
 #include "scene/geometry_job.hpp"
 #include "scene/scene_file.hpp"
 #include "ui/load_progress_bar.hpp"
+#include "ui/overlay.hpp"
 #include "ui/probe.hpp"
 #include "ui/probe_window.hpp"
 #include "ui/shadow_map_window.hpp"
@@ -572,7 +573,8 @@ void WindowApp::draw(const FrameLayout& f) {
             probe_.gpu_pixel = read_back_buffer_pixel(c.viewport, probe_.result->x, probe_.result->y);
             probe_.read_pending = false;
         }
-        overlays_.draw(drawn_, assets_.geometry(), c.view, overlay_settings_, c.viewport, probe_.result);
+        overlays_.draw(build_overlay(drawn_, assets_.geometry(), c.view, overlay_settings_, probe_.result), drawn_.camera,
+                       c.viewport);
     }
     report_probe();
     use_whole_frame(f.drawable.width, f.drawable.height);

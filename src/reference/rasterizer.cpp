@@ -183,7 +183,8 @@ private:
 
     // --- Vertex stage ---
     std::vector<RasterVertex> vertex_stage(const Part& part, const glm::mat4& world) {
-        const glm::mat4 world_it = normal_matrix(world);
+        glm::mat4 world_it = normal_matrix(world);
+        world_it[3] += glm::vec4(options_.normal_matrix_column3, 0.0f);  // the exercise's normal_w1 check
         const glm::mat4 mvp = view_proj_ * world;
         std::vector<RasterVertex> verts(part.mesh.vertices.size());
         for (std::size_t v = 0; v < verts.size(); ++v) {
@@ -317,7 +318,9 @@ private:
             if (!d.tex) d.tex = &textures_.get(d.part->texture);
             f_.texel = glm::vec3(sample_bilinear_repeat(*d.tex, at.uv, srgb_));
         }
-        f_.color = glm::clamp(f_.lit * f_.texel, 0.0f, 1.0f);  // shaders/output.glsl
+        if (view_.pitfalls.no_texture) f_.texel = glm::vec3(1.0f);  // the exercise's mistakes
+        f_.color = glm::clamp(view_.pitfalls.texture_added ? f_.lit + f_.texel : f_.lit * f_.texel, 0.0f,
+                              1.0f);  // shaders/output.glsl
         if (srgb_) f_.color = linear_to_srgb(f_.color);
     }
 

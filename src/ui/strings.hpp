@@ -5,6 +5,8 @@
 // the font that can show the Hungarian letters is in ui/ui_font.hpp.
 #pragma once
 
+#include "scene/language.hpp"
+
 #include "lighting/lighting.hpp"
 #include "scene/scene.hpp"
 
@@ -240,7 +242,7 @@ enum class StringId {
 };
 constexpr std::size_t kStringCount = std::size_t(StringId::Count);
 
-enum class Language { English, Hungarian };
+// Language: scene/language.hpp.
 
 // The language tr() uses; English until set.
 Language current_language();
