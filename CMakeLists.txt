@@ -196,7 +196,7 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 # The window's load queue and the view layout are tested without a window
 # or GL: they need scene code only.
 add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp)
-target_link_libraries(test_cpu PRIVATE lightlab_ui GTest::gtest_main)
+target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Every test runs with this environment: the mesh cache, embedded textures

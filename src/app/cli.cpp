@@ -140,6 +140,7 @@ int run_cli(int argc, char** argv) {
     std::map<std::string, bool Pitfalls::*> pitfalls;
     std::string pitfall_list;
     for (const NamedPitfall& p : pitfall_names()) {
+        if (!p.in_shaders) continue;  // the exercise's, on the CPU only
         pitfalls.emplace(p.name, p.flag);
         pitfall_list += (pitfall_list.empty() ? "" : ", ") + std::string(p.name);
     }

@@ -2,18 +2,19 @@
 #include "app/exercise_window.hpp"
 
 #include "exercise/judge.hpp"
+#include "gpu/frame_target.hpp"
+#include "gpu/imgui_gl.hpp"
 #include "gpu/screen_capture.hpp"
 #include "gpu/student_program.hpp"
 #include "gpu/texture.hpp"
 #include "platform/sdl_window.hpp"
 #include "scene/geometry.hpp"
 #include "ui/probe.hpp"
+#include "ui/strings.hpp"
 #include "ui/ui_font.hpp"
 
 #include <SDL.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
-#include <epoxy/gl.h>
 #include <fcntl.h>
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -127,10 +128,7 @@ std::string file_stamp(const ExerciseConfig& cfg, const Exercise& exercise) {
 // An image shown pixel for pixel (nearest), for the views' square pixels.
 std::unique_ptr<Texture> upload_nearest(const Image& image) {
     auto texture = std::make_unique<Texture>(image);
-    glBindTexture(GL_TEXTURE_2D, texture->id());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    texture->filter_nearest();
     return texture;
 }
 
@@ -184,7 +182,7 @@ int run_exercise_window(const ExerciseConfig& cfg) {
     const float pixel_scale = float(window.drawable_size().width) / float(std::max(1, window.window_size().width));
     if (load_ui_font(15.0f * std::max(1.0f, pixel_scale))) io.FontGlobalScale = 1.0f / std::max(1.0f, pixel_scale);
     ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
-    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_gl_init();
 
     // --- State: the scene shown, its camera and light, the program, the checklist ---
     std::size_t scene_index = 0;
@@ -338,7 +336,7 @@ int run_exercise_window(const ExerciseConfig& cfg) {
         if (views_dirty) refresh_views();
 
         // --- The panel: checklist, scene, light ---
-        ImGui_ImplOpenGL3_NewFrame();
+        imgui_gl_new_frame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
         const WindowSize ws = window.window_size();
@@ -438,11 +436,9 @@ int run_exercise_window(const ExerciseConfig& cfg) {
         ImGui::Render();
 
         const WindowSize ds = window.drawable_size();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, ds.width, ds.height);
-        glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        bind_default_framebuffer();
+        clear_frame(ds.width, ds.height, {0.1f, 0.1f, 0.12f});
+        imgui_gl_render(ImGui::GetDrawData());
 
         // --- Scripts: --frames counts from the first report, --screenshot at the end ---
         if (reported_once && !views_dirty && cfg.frames > 0 && ++frames_after_report >= cfg.frames) quit = true;
@@ -464,7 +460,7 @@ int run_exercise_window(const ExerciseConfig& cfg) {
     student_tex.reset();
     reference_tex.reset();
     difference_tex.reset();
-    ImGui_ImplOpenGL3_Shutdown();
+    imgui_gl_shutdown();
     ImGui_ImplSDL2_Shutdown();
     ImGui::DestroyContext();
     return 0;

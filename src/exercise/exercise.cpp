@@ -1,6 +1,8 @@
 // Exercise files: JSON -> Exercise, every problem one line naming the key path.
 #include "exercise/exercise.hpp"
 
+#include "scene/enum_names.hpp"
+
 #include "scene/scene_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -19,21 +21,6 @@ using nlohmann::json;
 
 constexpr std::uintmax_t kMaxExerciseBytes = 4u << 20;
 
-const std::map<std::string, bool Pitfalls::*>& pitfall_table() {
-    static const std::map<std::string, bool Pitfalls::*> table{
-        {"normal_with_world", &Pitfalls::normal_with_world},
-        {"normal_w1", &Pitfalls::normal_w1},
-        {"no_renormalize", &Pitfalls::no_renormalize},
-        {"specular_without_gate", &Pitfalls::specular_without_gate},
-        {"reflect_sign", &Pitfalls::reflect_sign},
-        {"to_light_reversed", &Pitfalls::to_light_reversed},
-        {"eye_reversed", &Pitfalls::eye_reversed},
-        {"diffuse_without_clamp", &Pitfalls::diffuse_without_clamp},
-        {"no_texture", &Pitfalls::no_texture},
-        {"texture_added", &Pitfalls::texture_added},
-    };
-    return table;
-}
 
 // Reads one file's JSON; every failure names the file and the key path.
 class Reader {
@@ -174,16 +161,12 @@ ExerciseScene read_scene(const Reader& r, const std::string& scene_name, const j
 }  // namespace
 
 bool set_pitfall(Pitfalls& pitfalls, const std::string& name) {
-    auto it = pitfall_table().find(name);
-    if (it == pitfall_table().end()) return false;
-    pitfalls.*(it->second) = true;
-    return true;
-}
-
-std::vector<std::string> pitfall_names() {
-    std::vector<std::string> names;
-    for (const auto& [name, field] : pitfall_table()) names.push_back(name);
-    return names;
+    for (const NamedPitfall& p : pitfall_names())  // scene/enum_names.hpp
+        if (p.name == name) {
+            pitfalls.*(p.flag) = true;
+            return true;
+        }
+    return false;
 }
 
 Exercise parse_exercise(const std::string& json_text, const std::string& name, const std::string& base_dir) {
@@ -240,7 +223,7 @@ Exercise parse_exercise(const std::string& json_text, const std::string& name, c
             std::string pit = r.string(pits[k], pp);
             if (!set_pitfall(mistake.pitfalls, pit)) {
                 std::string known;
-                for (const std::string& n : pitfall_names()) known += (known.empty() ? "" : ", ") + n;
+                for (const NamedPitfall& n : pitfall_names()) known += (known.empty() ? "" : ", ") + std::string(n.name);
                 r.fail(pp, "unknown pitfall \"" + pit + "\" (known: " + known + ")");
             }
         }

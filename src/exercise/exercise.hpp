@@ -77,10 +77,10 @@ struct Exercise {
 Exercise parse_exercise(const std::string& json_text, const std::string& name, const std::string& base_dir);
 Exercise load_exercise_file(const std::string& path);
 
-// The mistake names an exercise file may use in "pitfalls", each one field
-// of Pitfalls (a new kind of mistake needs a new field, its code in the CPU
-// reference, and a line here: docs/exercise.md).
+// Sets the Pitfalls field an exercise file's "pitfalls" entry names (the
+// names: scene/enum_names.hpp's pitfall_names(); a new kind of mistake
+// needs a new field, its code in the CPU reference, and a line there:
+// docs/exercise.md). False for an unknown name.
 bool set_pitfall(Pitfalls& pitfalls, const std::string& name);
-std::vector<std::string> pitfall_names();
 
 }  // namespace lightlab

@@ -94,4 +94,11 @@ void Texture::bind(GLuint unit) const {
     glBindTexture(GL_TEXTURE_2D, id_);
 }
 
+void Texture::filter_nearest() {
+    glBindTexture(GL_TEXTURE_2D, id_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace lightlab

@@ -20,6 +20,8 @@ public:
     Texture& operator=(const Texture&) = delete;
 
     void bind(GLuint unit) const;
+    // Nearest filtering from now on: an image shown pixel for pixel.
+    void filter_nearest();
     // GL_MAX_TEXTURE_SIZE of the current context: larger images must be
     // scaled down first (scene/image.hpp's resize_to_fit).
     static int max_side();

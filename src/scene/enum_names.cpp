@@ -23,10 +23,16 @@ constexpr Named<ShapeKind> kShapeKinds[] = {{"plane", ShapeKind::Plane},   {"sph
                                             {"teapot", ShapeKind::Teapot}, {"mesh", ShapeKind::Mesh}};
 static_assert(std::size(kShapeKinds) == 6 && kShapeKinds[5].value == ShapeKind::Mesh,
               "shape_key_names() leaves out the last entry");
-constexpr NamedPitfall kPitfalls[] = {{"normal_with_world", &Pitfalls::normal_with_world},
-                                      {"normal_w1", &Pitfalls::normal_w1},
-                                      {"no_renormalize", &Pitfalls::no_renormalize},
-                                      {"specular_without_gate", &Pitfalls::specular_without_gate}};
+constexpr NamedPitfall kPitfalls[] = {{"normal_with_world", &Pitfalls::normal_with_world, true},
+                                      {"normal_w1", &Pitfalls::normal_w1, true},
+                                      {"no_renormalize", &Pitfalls::no_renormalize, true},
+                                      {"specular_without_gate", &Pitfalls::specular_without_gate, true},
+                                      {"reflect_sign", &Pitfalls::reflect_sign, false},
+                                      {"to_light_reversed", &Pitfalls::to_light_reversed, false},
+                                      {"eye_reversed", &Pitfalls::eye_reversed, false},
+                                      {"diffuse_without_clamp", &Pitfalls::diffuse_without_clamp, false},
+                                      {"no_texture", &Pitfalls::no_texture, false},
+                                      {"texture_added", &Pitfalls::texture_added, false}};
 
 }  // namespace
 

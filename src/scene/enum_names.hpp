@@ -41,10 +41,13 @@ std::span<const Named<Gamma>> name_table(Gamma);
 std::span<const Named<ShapeKind>> name_table(ShapeKind);
 std::span<const Named<ShapeKind>> shape_key_names();
 
-// The pitfalls by name (the CLI's --pitfall), each a flag of Pitfalls.
+// The pitfalls by name, each a flag of Pitfalls: the CLI's --pitfall and
+// the window take those the shaders have (`in_shaders`); the exercise
+// checker (src/exercise/) all, the CPU reference having every one.
 struct NamedPitfall {
     std::string_view name;
     bool Pitfalls::*flag;
+    bool in_shaders;
 };
 std::span<const NamedPitfall> pitfall_names();
 
