@@ -124,9 +124,14 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     // --- Shadow map first: it has its own framebuffer and viewport ---
     const int shadow_light = shadow_light_index(scene, view);
     Frame f{scene, view, vp, {}};
-    if (shadow_light >= 0)
-        f.shadow_matrix = shadow_.draw(scene, scene.lights[std::size_t(shadow_light)], objects_, programs_.shadow(),
-                                       programs_.shadow_light_MVP());
+    if (shadow_light >= 0) {
+        // The program first: built on demand, and only then is its uniform's
+        // location known (as arguments of one call the two were evaluated
+        // in either order, and the first headless draw had no shadow).
+        ShaderProgram& shadow_program = programs_.shadow();
+        const GLint light_mvp = programs_.shadow_light_MVP();
+        f.shadow_matrix = shadow_.draw(scene, scene.lights[std::size_t(shadow_light)], objects_, shadow_program, light_mvp);
+    }
     clear_viewport(scene, view, vp);
 
     // --- Lights in shading order; the pass (and its clusters); the program keys ---

@@ -4,6 +4,8 @@
 // draw sharp.
 #include "gl_test_support.hpp"
 
+#include "app/data_dir.hpp"
+#include "app/render_job.hpp"
 #include "scene/shadows.hpp"
 
 using namespace lightlab;
@@ -99,6 +101,26 @@ void check_known_shadow(LightType type) {
 TEST_F(GlShadows, DirectionalLightCastsTheCubesShadow) { check_known_shadow(LightType::Directional); }
 
 TEST_F(GlShadows, SpotLightCastsTheCubesShadow) { check_known_shadow(LightType::Spot); }
+
+// As `lightlab render` draws: a fresh renderer whose programs are built on
+// demand, one draw. The shadow program is then built inside that draw, and
+// its uniform's location must be read after it (it once was read before,
+// and the first frame of every headless render had no shadow).
+TEST_F(GlShadows, FirstDrawOfAFreshOnDemandRendererHasTheShadow) {
+    Scene scene = occluder_scene(LightType::Directional);
+    ViewSettings on = ViewSettings::from_scene(scene), off = on;
+    off.shadows = false;
+    Renderer fresh(shader_dir(), Renderer::GenericPrograms::OnDemand);
+    sync_scene(fresh, scene);
+    Image shadowed = render_view(fresh, scene, on, 128, 96, 0);
+    Renderer other(shader_dir(), Renderer::GenericPrograms::OnDemand);
+    sync_scene(other, scene);
+    Image lit = render_view(other, scene, off, 128, 96, 0);
+    int dark = 0;
+    for (std::size_t i = 0; i + 2 < shadowed.pixels.size(); i += 3)
+        dark += lit.pixels[i] > shadowed.pixels[i] + 10;
+    EXPECT_GT(dark, 200) << "the cube's shadow on the plane, in the first draw";
+}
 
 TEST_F(GlShadows, SwitchedOffMeansTheSheetsPicture) {
     Scene scene = occluder_scene(LightType::Directional);
