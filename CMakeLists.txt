@@ -15,6 +15,13 @@ if(LIGHTLAB_SANITIZE OR LIGHTLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(LIGHTLAB_LEAK_CHECKED)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 with the sanitizers warns "may be used uninitialized" inside
+    # libstdc++'s own std::regex (its std::function states), a known false
+    # positive of the sanitizers' instrumentation; with LIGHTLAB_WERROR it
+    # broke the ASan build. The plain build keeps the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(LIGHTLAB_FUZZ)
   # Coverage instrumentation for all our code; the fuzz targets add the
