@@ -7,10 +7,14 @@
 # fuzz_model_memory runs assimp in this process, so it meets assimp 5.2's own
 # crashes and endless loops, which the program survives only because its
 # importer runs in a child (docs/files.md). It runs in libFuzzer's fork mode
-# and goes on past them; afterwards every input it kept as a crash, timeout
-# or out-of-memory is run once through fuzz_model_import, the program's real
-# path (fork, watchdog, memory ceiling): survived there, it is reported as
-# assimp's; not survived, the run fails.
+# and goes on past them (its exit status is then that of the last job, so
+# the run is judged by its log and its kept inputs, not by the status).
+# Every input it kept is judged twice: a crash is run once more in-process,
+# and the first stack frame outside the C/C++ and sanitizer runtimes must be
+# in libassimp (else the bug is ours and the run fails); and every kept
+# input (crash, timeout, out-of-memory) is run through fuzz_model_import,
+# the program's real path (fork, watchdog, memory ceiling), which must
+# survive it.
 set -euo pipefail
 build=${1:?build dir}; seconds=${2:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,20 +26,37 @@ for target in scene_file model_memory texture_decode model_import; do
   extra=()
   [[ $target == model_memory ]] && extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   echo "fuzz: $target for ${seconds}s" >&2
-  if ! "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 "${extra[@]}" \
+  log="$build/fuzz-$target.log"
+  ok=1
+  "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 "${extra[@]}" \
       -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" \
-      "$work" "$root/tests/fuzz/corpus/$target" > "$build/fuzz-$target.log" 2>&1; then
-    echo "fuzz: $target FAILED (see $build/fuzz-$target.log, inputs in $artifacts)" >&2
-    tail -40 "$build/fuzz-$target.log" >&2
+      "$work" "$root/tests/fuzz/corpus/$target" > "$log" 2>&1 || ok=0
+  # Fork mode's normal end, whatever the last job's status was.
+  [[ $target == model_memory ]] && grep -q "^INFO: exiting: [0-9]* time:" "$log" && ok=1
+  if (( ! ok )); then
+    echo "fuzz: $target FAILED (see $log, inputs in $artifacts)" >&2
+    tail -40 "$log" >&2
     status=1
     continue
   fi
-  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" "$build/fuzz-$target.log" | tail -3 >&2
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" "$log" | tail -3 >&2
   if [[ $target == model_memory ]]; then
     # model_memory's first byte: type (6 kinds) and fit; model_import's the
     # same types first among 10 kinds.
     for input in "$artifacts"*; do
       [[ -f $input ]] || continue
+      if [[ $(basename "$input") == crash-* ]]; then
+        "$build/fuzz_model_memory" "$input" > "$build/fuzz-crash.log" 2>&1 || true
+        frame=$(grep -E '^ +#[0-9]+ ' "$build/fuzz-crash.log" |
+                grep -vE 'libc\.so|libstdc\+\+|libgcc|ld-linux|compiler-rt|/sanitizer_common/|/asan/|/ubsan/|__asan|__sanitizer|__interceptor' |
+                head -1)
+        if [[ $frame != *libassimp* ]]; then
+          echo "fuzz: model_memory: $(basename "$input") crashes in our code, not assimp's:" >&2
+          grep -E 'ERROR:|SUMMARY:|^ +#[0-9]+ ' "$build/fuzz-crash.log" | head -12 >&2
+          status=1
+          continue
+        fi
+      fi
       b=$(od -An -tu1 -N1 "$input" | tr -d ' ')
       [[ -n $b ]] || continue
       byte=$(( (b % 6) + 10 * ((b / 6) % 2) ))

@@ -25,8 +25,15 @@ constexpr std::size_t kMaxModelMeshes = 65'536;
 // two reports while a real 1M-triangle OBJ loads is 2.9 CPU s on this
 // project's machine (assimp joining identical vertices; docs/files.md), so
 // the limit leaves a wide margin, and a file that loops assimp is refused
-// in about 8 s on an idle machine.
+// in about 8 s on an idle machine. The sanitizer builds (LIGHTLAB_LEAK_CHECKED)
+// run our repair and normals 3 to 5 times slower and every allocation of
+// assimp's through ASan's allocator: there the same 1.2M-triangle file's
+// normals alone took more than 8 CPU s (window.background_load in CI).
+#ifdef LIGHTLAB_LEAK_CHECKED
+constexpr int kImporterSilenceSeconds = 40;
+#else
 constexpr int kImporterSilenceSeconds = 8;
+#endif
 // A child that is silent without working (blocked) is killed after this
 // many times the limit by the clock.
 constexpr int kImporterWallSilenceFactor = 8;
