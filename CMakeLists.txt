@@ -180,6 +180,9 @@ add_library(lightlab_app STATIC
   src/app/frame_timing.cpp
   src/app/selection_bounds.cpp
   src/app/exercise_command.cpp
+  src/app/background_check.cpp
+  src/app/exercise_views.cpp
+  src/app/exercise_panel.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
@@ -187,6 +190,7 @@ add_library(lightlab_app_window STATIC
   src/app/camera_input.cpp
   src/app/key_bindings.cpp
   src/app/exercise_window.cpp
+  src/app/imgui_session.cpp
 )
 target_link_libraries(lightlab_app_window PUBLIC lightlab_app lightlab_platform_window)
 target_link_libraries(lightlab_app PUBLIC CLI11::CLI11)

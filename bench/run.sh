@@ -133,9 +133,18 @@ if command -v Xvfb >/dev/null; then
       --no-panel 2>/dev/null | tail -1 | jq -r .fps >>"$OUT/ui.off"
     "$LL" bench --scene "$SCENES/default-1light.json" --size 1280x720 --frames 100 | jq -r .fps >>"$OUT/ui.headless"
   done
+  # The exercise window's split view (student | reference | difference) with
+  # the camera turning by itself: every frame draws the student's program,
+  # the CPU reference and the heat map again (docs/exercise.md).
+  : >"$OUT/exercise.fps"
+  for ((r = 0; r < ROUNDS; ++r)); do
+    (cd "$OUT" && DISPLAY=$D "$LL" exercise "$ROOT/tests/data/exercise/correct_sheet" --window-size 1280x720 --no-vsync \
+      --auto-orbit --frames 150 --timing 2>/dev/null) | tail -1 | jq -r .fps >>"$OUT/exercise.fps"
+  done
   kill "$XVFB"; wait "$XVFB" 2>/dev/null || true
   on=$(median <"$OUT/ui.on"); off=$(median <"$OUT/ui.off"); hl=$(median <"$OUT/ui.headless")
   say "window 1280x720, default-1light: panel shown $on fps, hidden $off fps (UI overhead $(ratio "$off" "$on")x frame time, target <= 1.10); headless bench $hl fps (window with panel / headless $(ratio "$on" "$hl"))"
+  say "exercise split view 1280x720, camera turning (every view drawn each frame): $(median <"$OUT/exercise.fps") fps (target >= 30)"
 else
   say "window UI overhead: skipped (no Xvfb)"
 fi

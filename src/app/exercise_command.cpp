@@ -212,6 +212,10 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
         ->check(size_validator());
     c.exercise->add_option("--frames", cfg.frames, "Quit after N frames (for scripts)")->check(CLI::Range(1, 100000000));
     c.exercise->add_option("--screenshot", cfg.screenshot_path, "Write the last frame as a PNG when the window quits");
+    c.exercise->add_flag("--timing", cfg.timing, "Print frame times as one JSON line on stdout at exit");
+    c.exercise->add_flag_callback("--no-vsync", [&cfg] { cfg.vsync = false; }, "Start with vsync off");
+    c.exercise->add_flag("--auto-orbit", cfg.auto_orbit,
+                         "Turn the camera about its target by itself (every frame draws the three views again)");
     c.exercise->add_option("--exercise", cfg.exercise_path, "The exercise file (default: exercises/lights.json)")
         ->check(CLI::ExistingFile);
     c.exercise->require_subcommand(0, 1);

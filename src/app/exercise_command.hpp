@@ -26,6 +26,9 @@ struct ExerciseConfig {
     int window_width = 1280, window_height = 800;
     int frames = 0;               // quit after N frames (scripts); 0: until closed
     std::string screenshot_path;  // the last frame as a PNG when the window quits
+    bool timing = false;          // frame times as one JSON line on stdout at exit (make bench)
+    bool vsync = true;
+    bool auto_orbit = false;      // the camera turns by itself: every frame draws the three views again
 };
 
 struct ExerciseCommands {

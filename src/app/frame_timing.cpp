@@ -31,4 +31,15 @@ void FrameTiming::print(bool panel, WindowSize drawable, const UiLayer::Stats& u
     std::fflush(stdout);
 }
 
+void FrameTiming::print(WindowSize drawable) const {
+    if (ms_.empty()) {
+        std::printf("{\"frames\":0}\n");
+        return;
+    }
+    const double median = percentile(ms_, 50), p95 = percentile(ms_, 95);
+    std::printf("{\"frames\":%zu,\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.2f,\"size\":\"%dx%d\"}\n", ms_.size(), median,
+                p95, 1000.0 / median, drawable.width, drawable.height);
+    std::fflush(stdout);
+}
+
 }  // namespace lightlab

@@ -20,6 +20,8 @@ public:
     void add(int frame, double ms);
     // {"frames":N,"median_ms":...,"p95_ms":...,"fps":...,"panel":...,"size":"WxH","ui_direct":...,...}
     void print(bool panel, WindowSize drawable, const UiLayer::Stats& ui) const;
+    // {"frames":N,"median_ms":...,"p95_ms":...,"fps":...,"size":"WxH"}: a window without the UI layer (the exercise's)
+    void print(WindowSize drawable) const;
     bool enabled() const { return enabled_; }
 
     static constexpr int kWarmupFrames = 30;

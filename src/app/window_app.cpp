@@ -5,13 +5,14 @@
 // platform/frame_events, app/shader_watcher, app/screenshot_name,
 // app/frame_timing, app/selection_bounds, ui/probe_window,
 // ui/shadow_map_window, ui/load_progress_bar, gpu/frame_target,
-// gpu/imgui_gl).
+// app/imgui_session).
 #include "app/window_app.hpp"
 
 #include "app/camera_input.hpp"
 #include "app/data_dir.hpp"
 #include "platform/frame_events.hpp"
 #include "app/frame_timing.hpp"
+#include "app/imgui_session.hpp"
 #include "app/key_bindings.hpp"
 #include "app/load_progress.hpp"
 #include "app/load_queue.hpp"
@@ -21,7 +22,6 @@
 #include "app/ui_layer.hpp"
 #include "app/view_layout.hpp"
 #include "gpu/frame_target.hpp"
-#include "gpu/imgui_gl.hpp"
 #include "gpu/overlay_renderer.hpp"
 #include "gpu/screen_capture.hpp"
 #include "gpu/texture.hpp"
@@ -37,11 +37,9 @@
 #include "ui/probe_window.hpp"
 #include "ui/shadow_map_window.hpp"
 #include "ui/strings.hpp"
-#include "ui/ui_font.hpp"
 
 #include <SDL.h>
 #include <imgui.h>
-#include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -176,6 +174,7 @@ private:
     Scene scene_;
     PanelState st_;
     SdlWindow window_;
+    std::optional<ImGuiSession> imgui_;  // made once the scene's fonts are known, gone before the window
     GlDebugOutput gl_debug_;
     Renderer renderer_{shader_dir()};
     OverlayRenderer overlays_{shader_dir()};
@@ -244,27 +243,14 @@ WindowApp::WindowApp(const RunConfig& cfg, FirstScene first)
     pixel_scale_ = float(window_.drawable_size().width) / float(std::max(1, window_.window_size().width));
     set_language(cfg.window.hungarian ? Language::Hungarian : Language::English);
 
-    // ImGui, with DejaVu Sans (ő and ű) at the display's pixel density.
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
-    ImGui::StyleColorsDark();
-    const float font_scale = std::max(1.0f, pixel_scale_);
     std::string font_error;
-    if (load_ui_font(15.0f * font_scale, &font_error)) io.FontGlobalScale = 1.0f / font_scale;  // sharp on high DPI
-    else st_.error(font_error, 0.0);
-    ImGui_ImplSDL2_InitForOpenGL(window_.handle(), window_.gl_context());
-    imgui_gl_init();
+    imgui_.emplace(window_, &font_error);  // ImGui with DejaVu Sans (ő and ű) at the display's pixel density
+    if (!font_error.empty()) st_.error(font_error, 0.0);
 
     watcher_.changed(watched_shaders());  // first look: remember the times
 }
 
-WindowApp::~WindowApp() {
-    imgui_gl_shutdown();
-    ImGui_ImplSDL2_Shutdown();
-    ImGui::DestroyContext();
-}
+WindowApp::~WindowApp() { imgui_.reset(); }  // ImGui's GL objects go while the context is there
 
 int WindowApp::finish() {
     if (timing_.enabled()) timing_.print(panel_visible_, window_.drawable_size(), ui_layer_.stats());
@@ -280,7 +266,7 @@ bool WindowApp::handle_events() {
     events_.begin_frame();
     SDL_Event e;
     while (events_.next(e)) {
-        ImGui_ImplSDL2_ProcessEvent(&e);
+        imgui_->process_event(e);
         if (e.type == SDL_QUIT) quit_ = true;
         if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit_ = true;
         if (e.type == SDL_WINDOWEVENT) panel_on_screen_ = false;  // exposed, resized, restored: send it whole
@@ -409,9 +395,7 @@ std::vector<ViewCell> views_of(const Scene& scene, const PanelState& st, DebugVi
 
 void WindowApp::build_ui(const FrameLayout& f) {
     cells_ = views_of(scene_, st_, debug_view_, area_, f.gap);  // the labels: as the frame began
-    imgui_gl_new_frame();
-    ImGui_ImplSDL2_NewFrame();
-    ImGui::NewFrame();
+    imgui_->new_frame();
     pump_loads(true);  // a finished background load is applied before this frame's edits
     Scene before = scene_;  // restored if an edit cannot be built (a model that does not load)
     if (panel_visible_) carry_out(draw_windows(f));

@@ -266,6 +266,59 @@ std::string report_json(const Exercise& exercise, const CheckReport& report) {
     return out.dump(2);
 }
 
+CheckReport read_report_json(const Exercise& exercise, const nlohmann::json& r) {
+    using nlohmann::json;
+    if (!r.is_object() || !r.contains("steps") || !r["steps"].is_array() || !r.contains("compile"))
+        throw ExerciseError("the check gave no report");
+    try {
+        CheckReport out;
+        out.compiled = r.at("compile").at("ok").get<bool>();
+        for (const json& m : r.at("compile").value("log", json::array()))
+            out.log.push_back({m.at("file").get<std::string>(), m.contains("line") && m["line"].is_number() ? m["line"].get<int>() : 0,
+                               m.at("message").get<std::string>()});
+        out.finished = r.value("finished", true);
+        for (const json& s : r.at("steps")) {
+            StepResult step;
+            step.id = s.at("id").get<std::string>();
+            step.passed = s.at("passed").get<bool>();
+            if (!out.compiled || !out.finished || s.at("mean").is_null()) {  // not judged: the reason is the message
+                step.failure = s.at("message").get<std::string>();
+                out.steps.push_back(std::move(step));
+                continue;
+            }
+            step.diff.mean = s.at("mean").get<double>();
+            step.diff.max = s.at("max").get<int>();
+            if (s.contains("pixel") && s["pixel"].is_array() && s["pixel"].size() == 2)
+                step.diff.x = s["pixel"][0].get<int>(), step.diff.y = s["pixel"][1].get<int>();
+            const std::string scene = s.at("scene").get<std::string>();
+            bool found = false;
+            for (std::size_t i = 0; i < exercise.scenes.size() && !found; ++i)
+                if (exercise.scenes[i].name == scene) step.scene = i, found = true;
+            if (!found) throw ExerciseError("the check's report names an unknown scene \"" + scene + "\"");
+            for (const json& m : s.value("mistakes", json::array())) {
+                const std::string id = m.get<std::string>();
+                std::size_t k = 0;
+                while (k < exercise.mistakes.size() && exercise.mistakes[k].id != id) ++k;
+                if (k == exercise.mistakes.size()) throw ExerciseError("the check's report names an unknown mistake \"" + id + "\"");
+                step.mistakes.push_back(k);
+            }
+            out.steps.push_back(std::move(step));
+        }
+        return out;
+    } catch (const json::exception& e) {
+        throw ExerciseError(std::string("the check's report could not be read (") + e.what() + ")");
+    }
+}
+
+std::vector<std::string> report_changes(const CheckReport& before, const CheckReport& after) {
+    std::vector<std::string> lines;
+    for (const StepResult& now : after.steps)
+        for (const StepResult& was : before.steps)
+            if (was.id == now.id && was.passed != now.passed)
+                lines.push_back(now.id + (now.passed ? " now passes" : " now fails"));
+    return lines;
+}
+
 std::string report_text(const Exercise& exercise, const CheckReport& report, Language language) {
     const bool hu = hungarian(language);
     std::string out = exercise.title.in(language) + "\n";

@@ -11,6 +11,8 @@
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <array>
 #include <map>
 #include <optional>
@@ -86,6 +88,14 @@ std::string step_message(const Exercise& exercise, const StepResult& step, Langu
 
 // {"passed", "compile": {"ok", "log": [...]}, "steps": [...]}: issue 12's format.
 std::string report_json(const Exercise& exercise, const CheckReport& report);
+// report_json read back (the exercise window reads its child's check so):
+// the steps' scenes and mistakes found by name in `exercise`, so that
+// step_message() can say them in the window's language. Throws
+// ExerciseError, one line, for text that is not such a report.
+CheckReport read_report_json(const Exercise& exercise, const nlohmann::json& report);
+// What a new report says against the one before: "world_normal now
+// passes", "ambient now fails", by step id, in the steps' order.
+std::vector<std::string> report_changes(const CheckReport& before, const CheckReport& after);
 // The checklist, one line per step and its message under a failed one.
 std::string report_text(const Exercise& exercise, const CheckReport& report, Language language);
 

@@ -258,6 +258,44 @@ TEST(ExerciseJudge, JsonHasTheIssuesFormat) {
     EXPECT_TRUE(c["steps"][0]["pixel"].is_null());
 }
 
+// The window reads its child's check back: the same report, in either
+// language, and what changed from the report before.
+TEST(ExerciseJudge, ReportJsonReadsBackAsTheSameReport) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    ReferenceRenders refs(ex);
+    const CheckReport wrong = judge_exercise(ex, {refs.with(0, 1).to_image()}, refs);
+    const CheckReport right = judge_exercise(ex, {refs.correct(0).to_image()}, refs);
+    for (const CheckReport& r : {wrong, right, compile_failure_report(ex, {{"lights.frag", 12, "error: x"}}),
+                                 unfinished_report(ex, "the shaders did not finish in 5 s")}) {
+        const std::string text = report_json(ex, r);
+        const CheckReport back = read_report_json(ex, nlohmann::json::parse(text));
+        EXPECT_EQ(report_json(ex, back), text);
+        ASSERT_EQ(back.steps.size(), r.steps.size());
+        EXPECT_EQ(step_message(ex, back.steps[0], Language::Hungarian), step_message(ex, r.steps[0], Language::Hungarian));
+    }
+    EXPECT_EQ(report_changes(wrong, right), std::vector<std::string>{"specular now passes"});
+    EXPECT_EQ(report_changes(right, wrong), std::vector<std::string>{"specular now fails"});
+    EXPECT_TRUE(report_changes(right, right).empty());
+}
+
+TEST(ExerciseJudge, AReportThatIsNotTheChecksIsOneLine) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    auto error_of_report = [&](const std::string& text) -> std::string {
+        try {
+            read_report_json(ex, nlohmann::json::parse(text, nullptr, false));
+        } catch (const ExerciseError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    };
+    EXPECT_EQ(error_of_report("garbage"), "the check gave no report");
+    EXPECT_EQ(error_of_report("{}"), "the check gave no report");
+    EXPECT_NE(error_of_report(R"({"compile": {"ok": "yes"}, "steps": []})").find("could not be read"), std::string::npos);
+    EXPECT_EQ(error_of_report(R"({"compile": {"ok": true}, "steps": [{"id": "specular", "passed": false, "mean": 3,
+        "max": 9, "scene": "nowhere", "message": "m"}]})"),
+              "the check's report names an unknown scene \"nowhere\"");
+}
+
 // --- The CPU reference's exercise pitfalls ---
 
 TEST(ExercisePitfalls, ReflectSignAndEyeReversedNegateTheSameDotProduct) {
