@@ -14,11 +14,11 @@ std::string pitfall_list(const Pitfalls& p) {
     auto add = [&](bool on, const char* name) {
         if (on) s += (s.empty() ? "" : ", ") + std::string(name);
     };
-    add(p.normal_with_world, "normals by world");
-    add(p.normal_w1, "normal w = 1");
-    add(p.no_renormalize, "not re-normalized");
-    add(p.specular_without_gate, "specular without gate");
-    return s.empty() ? "none switched on" : s;
+    add(p.normal_with_world, tr(StringId::PitfallShortNormalWithWorld));  // in the label's language, as the rest of it
+    add(p.normal_w1, tr(StringId::PitfallShortNormalW1));
+    add(p.no_renormalize, tr(StringId::PitfallShortNoRenormalize));
+    add(p.specular_without_gate, tr(StringId::PitfallShortSpecularWithoutGate));
+    return s.empty() ? tr(StringId::PitfallNoneOn) : s;
 }
 
 // Cell (column c of `cols`, row r of `rows` counted from the top); what

@@ -479,7 +479,8 @@ void WindowApp::draw_labels(const FrameLayout& f) {
     for (const ViewCell& c : cells_)
         if (!c.label.empty())
             draw_view_label(c.viewport.x / f.pixel_scale,
-                            (f.drawable.height - c.viewport.y - c.viewport.height) / f.pixel_scale, c.label.c_str());
+                            (f.drawable.height - c.viewport.y - c.viewport.height) / f.pixel_scale, c.label.c_str(),
+                            c.viewport.width / f.pixel_scale);
     draw_messages(st_, now_, area_.x / f.pixel_scale, float(f.win.height), area_.width / f.pixel_scale);
     if (const GeometryJob* job = loads_.running())
         draw_load_progress(job->progress(), loads_.waiting(), area_.x / f.pixel_scale, 32.0f,

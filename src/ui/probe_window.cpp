@@ -2,6 +2,7 @@
 #include "ui/probe_window.hpp"
 
 #include "ui/overlay_panel.hpp"
+#include "ui/scene_panel.hpp"
 #include "ui/strings.hpp"
 
 #include <imgui.h>
@@ -10,7 +11,8 @@ namespace lightlab {
 
 void draw_probe_window(const ProbeWindowContent& content, bool unfold, float window_width, float window_height) {
     const float probe_width = 380.0f;
-    ImGui::SetNextWindowPos(ImVec2(window_width - probe_width - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
+    // Below the views' labels (the split view's right label reaches the top-right corner).
+    ImGui::SetNextWindowPos(ImVec2(window_width - probe_width - 8.0f, view_label_rows_height()), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(probe_width, window_height * 0.6f), ImGuiCond_FirstUseEver);
     // Folded until the first probe (its title bar is all that covers the scene), then opened.
     ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);

@@ -19,16 +19,29 @@ constexpr const char* kShapeNames[] = {"plane", "sphere", "torus", "cube", "teap
 constexpr ShapeKind kShapes[] = {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::Cube,
                                  ShapeKind::Teapot};
 
+// Widths of the next item, for same_line_if_fits(): the text up to "##".
+float toggle_width(const std::string& label) {  // a checkbox or radio button
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+           ImGui::CalcTextSize(label.c_str(), nullptr, true).x;
+}
+float button_width(const std::string& label) {
+    return ImGui::CalcTextSize(label.c_str(), nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
+// The next item on this line when it fits beside the last one, else on a
+// new line: nothing is cut at the panel's default width, in either
+// language (the Hungarian labels are longer).
+void same_line_if_fits(float width) {
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 // Radio buttons over an enum, returning whether it changed.
 template <typename E, std::size_t N>
 bool radio_row(const char* const (&labels)[N], const E (&values)[N], E& value) {
     bool changed = false;
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     for (std::size_t i = 0; i < N; ++i) {
-        // On one line while they fit (Hungarian labels are longer).
-        const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
-        if (i && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+        if (i) same_line_if_fits(toggle_width(labels[i]));
         if (ImGui::RadioButton(labels[i], value == values[i])) {
             value = values[i];
             changed = true;
@@ -45,7 +58,7 @@ std::string L(StringId id, const char* suffix, const char* key) {
 }
 
 void help_marker(const char* text) {
-    ImGui::SameLine();
+    same_line_if_fits(ImGui::CalcTextSize("(?)").x);
     ImGui::TextDisabled("(?)");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
@@ -74,8 +87,9 @@ void object_name(const Object& o, int i, char* buf, std::size_t n) {
 void files_section(PanelState& st, PanelRequests& rq) {
     ImGui::TextWrapped("Scene: %s", st.scene_path.empty() ? "(default, not saved)" : st.scene_path.c_str());
     if (ImGui::Button(L(StringId::Save, " (Ctrl+S)", "save").c_str())) rq.save = true;
-    ImGui::SameLine();
-    if (ImGui::Button(L(StringId::ReloadShaders, "reload").c_str())) rq.reload_shaders = true;
+    const std::string reload = L(StringId::ReloadShaders, "reload");
+    same_line_if_fits(button_width(reload));
+    if (ImGui::Button(reload.c_str())) rq.reload_shaders = true;
     if (st.focus_load_field) {
         ImGui::SetKeyboardFocusHere();
         st.focus_load_field = false;
@@ -105,13 +119,16 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
                                                SpecularModel::BlinnNormalized};
     radio_row(model_labels, models, scene.specular_model);
     ImGui::Checkbox(L(StringId::ShadowsOn, "shadows").c_str(), &scene.shadows);
-    ImGui::SameLine();
-    ImGui::Checkbox(L(StringId::NormalMapsOn, "normal_maps").c_str(), &scene.normal_maps);
-    ImGui::SameLine();
-    ImGui::Checkbox(L(StringId::ShadowMapView, "show_shadow_map").c_str(), &st.show_shadow_map);
-    ImGui::SameLine();
+    const std::string normal_maps = L(StringId::NormalMapsOn, "normal_maps");
+    same_line_if_fits(toggle_width(normal_maps));
+    ImGui::Checkbox(normal_maps.c_str(), &scene.normal_maps);
+    const std::string shadow_map = L(StringId::ShadowMapView, "show_shadow_map");
+    same_line_if_fits(toggle_width(shadow_map));
+    ImGui::Checkbox(shadow_map.c_str(), &st.show_shadow_map);
+    const std::string srgb_label = L(StringId::SrgbOutput, "srgb");
+    same_line_if_fits(toggle_width(srgb_label));
     bool srgb = scene.gamma == Gamma::Srgb;
-    if (ImGui::Checkbox(L(StringId::SrgbOutput, "srgb").c_str(), &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
+    if (ImGui::Checkbox(srgb_label.c_str(), &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
     help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
                 "result encoded to sRGB (docs/beyond-the-sheet.md).");
 
@@ -121,14 +138,14 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     static constexpr ViewLayout layouts[] = {ViewLayout::Single, ViewLayout::Grid, ViewLayout::Row,
                                              ViewLayout::PitfallSplit};
     for (int i = 0; i < 4; ++i) {
-        if (i == 1 || i == 3) ImGui::SameLine();  // two per line: the labels are long
+        if (i) same_line_if_fits(toggle_width(layout_labels[i]));
         if (ImGui::RadioButton(layout_labels[i], st.layout == layouts[i])) st.layout = layouts[i];
     }
 
     colour(L(StringId::SceneAmbient, "ambient").c_str(), scene.ambient);
     colour(L(StringId::Background, "background").c_str(), scene.background);
     if (ImGui::Checkbox(L(StringId::Vsync, "vsync").c_str(), &st.vsync)) rq.vsync_changed = true;
-    ImGui::SameLine();
+    same_line_if_fits(ImGui::CalcTextSize("00.00 ms  000 fps").x);
     ImGui::Text("%.2f ms  %.0f fps", st.shown_frame_ms, st.shown_frame_ms > 0 ? 1000.0 / st.shown_frame_ms : 0.0);
     ImGui::TextDisabled("%s, %zu triangles", st.gl_renderer.c_str(), st.triangles);
 }
@@ -150,8 +167,9 @@ void camera_section(PanelState& st, PanelRequests& rq) {
     bool fly = st.fly_mode;
     if (ImGui::Checkbox(L(StringId::CameraFly, " (C)", "fly").c_str(), &fly)) rq.toggle_camera_mode = true;
     if (ImGui::Button(L(StringId::CameraFrame, "frame").c_str())) rq.frame_selection = true;
-    ImGui::SameLine();
-    if (ImGui::Button(L(StringId::CameraReset, "reset").c_str())) rq.reset_camera = true;
+    const std::string reset = L(StringId::CameraReset, "reset");
+    same_line_if_fits(button_width(reset));
+    if (ImGui::Button(reset.c_str())) rq.reset_camera = true;
     ImGui::Checkbox(L(StringId::CameraAutoOrbit, "auto").c_str(), &st.auto_orbit);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
@@ -294,8 +312,9 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
         scene.objects.push_back(make_object(kShapes[st.add_shape_kind], int(scene.objects.size())));
         st.selected_object = int(scene.objects.size()) - 1;
     }
-    ImGui::SameLine();
-    if (ImGui::Button(L(StringId::RemoveObject, "remove").c_str()) && st.selected_object >= 0 && st.selected_object < int(scene.objects.size())) {
+    const std::string remove = L(StringId::RemoveObject, "remove");
+    same_line_if_fits(button_width(remove));
+    if (ImGui::Button(remove.c_str()) && st.selected_object >= 0 && st.selected_object < int(scene.objects.size())) {
         scene.objects.erase(scene.objects.begin() + st.selected_object);
         // Remembered texture paths follow their objects' new indices.
         std::map<int, std::string> moved;
@@ -359,10 +378,12 @@ void lights_section(Scene& scene, PanelState& st) {
         st.selected_light = int(scene.lights.size()) - 1;
     };
     if (ImGui::Button(L(StringId::AddPointLight, "add_point").c_str())) add(LightType::Point);
-    ImGui::SameLine();
-    if (ImGui::Button(L(StringId::AddDirectionalLight, "add_dir").c_str())) add(LightType::Directional);
-    ImGui::SameLine();
-    if (ImGui::Button((std::string("+ ") + tr(StringId::SpotLight) + "###add_spot").c_str())) add(LightType::Spot);
+    const std::string add_dir = L(StringId::AddDirectionalLight, "add_dir");
+    same_line_if_fits(button_width(add_dir));
+    if (ImGui::Button(add_dir.c_str())) add(LightType::Directional);
+    const std::string add_spot = std::string("+ ") + tr(StringId::SpotLight) + "###add_spot";
+    same_line_if_fits(button_width(add_spot));
+    if (ImGui::Button(add_spot.c_str())) add(LightType::Spot);
     if (ImGui::Button(L(StringId::RemoveLight, "remove_light").c_str()) && st.selected_light >= 0 && st.selected_light < int(scene.lights.size())) {
         scene.lights.erase(scene.lights.begin() + st.selected_light);
         scene.light_animations.erase(scene.light_animations.begin() + st.selected_light);
@@ -509,11 +530,15 @@ void draw_messages(PanelState& st, double now, float left, float bottom, float w
     ImGui::End();
 }
 
-void draw_view_label(float x, float y, const char* text) {
+void draw_view_label(float x, float y, const char* text, float max_width) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();  // above the scene, below the ImGui windows
-    ImVec2 size = ImGui::CalcTextSize(text);
+    const float wrap = std::max(40.0f, max_width - 16.0f);  // wrapped inside its view, never into the next
+    const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, wrap);
     dl->AddRectFilled(ImVec2(x + 4, y + 4), ImVec2(x + 12 + size.x, y + 8 + size.y), IM_COL32(0, 0, 0, 160), 3.0f);
-    dl->AddText(ImVec2(x + 8, y + 6), IM_COL32(240, 240, 240, 255), text);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(x + 8, y + 6), IM_COL32(240, 240, 240, 255), text, nullptr,
+                wrap);
 }
+
+float view_label_rows_height() { return 2.0f * ImGui::GetTextLineHeightWithSpacing() + 12.0f; }
 
 }  // namespace lightlab

@@ -95,8 +95,11 @@ PanelRequests draw_scene_panel(Scene& scene, PanelState& state, float width, flo
 void draw_messages(PanelState& state, double now, float left, float bottom, float width);
 
 // A label in the top-left corner of a view (grid cells, split halves), in
-// window coordinates.
-void draw_view_label(float x, float y, const char* text);
+// window coordinates, wrapped to the view's width `max_width`.
+void draw_view_label(float x, float y, const char* text, float max_width);
+// The height two rows of view labels take: windows that open at the top of
+// the views (the probe) open below it, so no label runs under their header.
+float view_label_rows_height();
 
 // A new object of a built-in kind with the scene's usual look (not Mesh).
 Object make_object(ShapeKind kind, int serial);

@@ -121,6 +121,12 @@ namespace lightlab {
     X(PitfallNoRenormalize, "Interpolated normals not re-normalized",                                            \
       "Az interpolált normálvektor nincs újranormálva")                                                          \
     X(PitfallSpecularWithoutGate, "Specular without the di > 0 gate", "Spekuláris a di > 0 feltétel nélkül")     \
+    /* the same, short, for the pitfall split's label */                                                       \
+    X(PitfallShortNormalWithWorld, "normals by world", "normál a világ-mátrixszal")                             \
+    X(PitfallShortNormalW1, "normal w = 1", "normál w = 1")                                                      \
+    X(PitfallShortNoRenormalize, "not re-normalized", "nincs újranormálva")                                      \
+    X(PitfallShortSpecularWithoutGate, "specular without gate", "spekuláris feltétel nélkül")                    \
+    X(PitfallNoneOn, "none switched on", "egyik sincs bekapcsolva")                                              \
     /* --- overlays and false-colour views --- */                                                               \
     X(VertexNormals, "Vertex normals", "Csúcsnormálisok")                                                        \
     X(FaceNormals, "Face normals", "Lapnormálisok")                                                              \

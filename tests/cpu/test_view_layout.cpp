@@ -2,6 +2,7 @@
 // share: cells top row first, the gap between them, what each cell draws,
 // and the grid PNG's table tiled exactly by its nine cells.
 #include "app/view_layout.hpp"
+#include "ui/strings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,19 @@ TEST(ViewLayout, PitfallSplitDrawsTheLeftHalfRightAndTheRightHalfWithThePitfalls
     EXPECT_EQ(cells[0].viewport.width, 100);
     EXPECT_EQ(cells[1].viewport.x, 104);
     EXPECT_NE(cells[1].label.find("not re-normalized"), std::string::npos) << cells[1].label;
+}
+
+// Every word of the label in the chosen language (it was half English).
+TEST(ViewLayout, PitfallSplitLabelsAreInTheChosenLanguage) {
+    ViewSettings base = with_pitfall();
+    base.pitfalls.normal_with_world = true;
+    set_language(Language::Hungarian);
+    const std::vector<ViewCell> hu = layout_views(ViewLayout::PitfallSplit, {0, 0, 204, 100}, base, 4);
+    set_language(Language::English);
+    const std::vector<ViewCell> en = layout_views(ViewLayout::PitfallSplit, {0, 0, 204, 100}, base, 4);
+    EXPECT_EQ(hu[0].label, "Helyes");
+    EXPECT_EQ(hu[1].label, "A hibákkal: normál a világ-mátrixszal, nincs újranormálva");
+    EXPECT_EQ(en[1].label, "With the mistakes: normals by world, not re-normalized");
 }
 
 TEST(ViewLayout, NamesAsTheCommandLineGivesThem) {

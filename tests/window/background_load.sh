@@ -54,16 +54,16 @@ quit_window
 px=$(convert "$OUT/after.png" -format '%[pixel:p{600,225}]' info:)
 green='^s?rgb\(2[5-7],7[6-8],2[5-7]\)$'  # the background (0.1, 0.3, 0.1), give or take a rounding
 [[ ! $px =~ $green ]] || fail "the model is not drawn after loading (centre $px)"
-bg=$(convert "$OUT/after.png" -format '%[pixel:p{790,60}]' info:)
+bg=$(convert "$OUT/after.png" -format '%[pixel:p{795,20}]' info:)
 [[ $bg =~ $green ]] || fail "the big scene is not shown after loading (corner $bg)"
 
 # --- a model added from the panel loads the same way, then joins the scene ---
 # (the panel's model field and its button, at this window size and the
 # default scene's panel layout)
 start_window "$OUT/add.log" --no-vsync --window-size 1200x800 --screenshot "$OUT/added.png" || finish
-xdotool mousemove --window "$WID" 110 727 click 1; wait_frames 2
+xdotool mousemove --window "$WID" 110 777 click 1; wait_frames 2
 xdotool type --delay 20 "$OUT/big.obj"; wait_frames 2
-xdotool mousemove --window "$WID" 278 727 click 1; wait_frames 2
+xdotool mousemove --window "$WID" 278 777 click 1; wait_frames 2
 xdotool mousemove --window "$WID" 107 133 click 1  # the panel's Screenshot button (the keys go to the text field)
 wait_for_line "$OUT/add.log" "^loaded .*big\.obj" 300 || fail "the added model did not load: $(cat "$OUT/add.log")"
 shot=$(line_of "$OUT/add.log" "^screenshot "); loaded=$(line_of "$OUT/add.log" "^loaded ")
