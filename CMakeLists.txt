@@ -245,6 +245,8 @@ gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
 
 # The layer check (.ci/check-layers.sh): includes and library lists one way.
 add_test(NAME lint.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-layers.sh ${CMAKE_CURRENT_SOURCE_DIR})
+# The figures check (.ci/check-figures.sh): docs/figures/ made from the current scene files.
+add_test(NAME lint.figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-figures.sh ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Command-line and window tests drive the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)

@@ -9,7 +9,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 WERROR ?= 0
 WERROR_FLAG = $(if $(filter 1,$(WERROR)),-DLIGHTLAB_WERROR=ON,)
 
-.PHONY: all deps configure build run test test-asan fuzz bench corpus-check fresh-clone-test clean
+.PHONY: all deps configure build run test test-asan fuzz bench figures corpus-check fresh-clone-test clean
 
 all: build
 
@@ -83,6 +83,11 @@ fuzz: deps
 corpus-check: build
 	@./scripts/install-deps.sh assimp-testmodels
 	./scripts/model-corpus-check.sh $(BUILD)/lightlab
+
+# Every picture under docs/figures/ made anew by the program itself
+# (scripts/make-figures.sh; ctest lint.figures checks they are current).
+figures: build
+	./scripts/make-figures.sh $(BUILD)
 
 # A new user's run: the current commit cloned into an empty folder with no
 # ../shared beside it, then `make test` there (scripts/fresh-clone-test.sh).

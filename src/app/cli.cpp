@@ -56,6 +56,7 @@ int run_headless(const RunConfig& cfg) {
     for (const std::string& w : assets.update(scene, std::ref(progress))) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const std::string& w : renderer.sync(scene, assets)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     ViewSettings view = ViewSettings::from_scene(scene);
+    view.debug_view = cfg.debug_view;
     Image image = cfg.command == Command::Grid
                       ? render_grid(renderer, scene, view, cfg.cell_width, cfg.cell_height, cfg.msaa).composed
                       : render_view(renderer, scene, view, cfg.width, cfg.height, cfg.msaa);
@@ -154,6 +155,13 @@ int run_cli(int argc, char** argv) {
     add_enum(&app, "--shading", cfg.shading);
     add_enum(&app, "--terms", cfg.terms);
     add_enum(&app, "--specular-model", cfg.specular_model);
+    const std::map<std::string, DebugView> debug_views = name_map<DebugView>();
+    for (CLI::App* sub : {&app, render, grid})
+        sub->add_option_function<std::string>(
+               "--debug-view", [&cfg, debug_views](const std::string& v) { cfg.debug_view = debug_views.at(v); },
+               "A false-colour view instead of the shaded picture: " + spoken_list<DebugView>() +
+                   " (docs/probe-and-overlays.md)")
+            ->check(CLI::IsMember(debug_views));
     BenchConfig bench_cfg;
     CLI::App* bench = add_bench_command(app, bench_cfg);  // app/bench_command.cpp
     CLI::App* keys = app.add_subcommand("keys", "List the window's keys as docs/controls.md's table (app/key_bindings.hpp)");

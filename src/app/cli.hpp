@@ -37,6 +37,7 @@ struct RunConfig {
     std::optional<ShadingMode> shading;       // overrides of the scene's values
     std::optional<TermSet> terms;
     std::optional<SpecularModel> specular_model;
+    DebugView debug_view = DebugView::Shaded;  // --debug-view: a false-colour view (render, grid and the window)
     WindowOptions window;                     // the interactive window
 };
 

@@ -220,6 +220,7 @@ WindowApp::WindowApp(const RunConfig& cfg, FirstScene first)
       camera_(scene_.camera),
       timing_(cfg.window.timing, cfg.window.frames),
       panel_visible_(cfg.window.panel) {
+    debug_view_ = cfg.debug_view;
     st_.scene_path = st_.load_path = first.path;
     st_.layout = layout_from_name(cfg.window.view);
     st_.pitfalls = cfg.window.pitfalls;
