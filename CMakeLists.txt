@@ -160,6 +160,7 @@ add_library(lightlab_ui STATIC
   src/ui/probe_window.cpp
   src/ui/shadow_map_window.cpp
   src/ui/load_progress_bar.cpp
+  src/ui/pitfall_notice.cpp
 )
 target_link_libraries(lightlab_ui PUBLIC lightlab_reference PkgConfig::IMGUI)
 
@@ -183,6 +184,7 @@ add_library(lightlab_app STATIC
   src/app/background_check.cpp
   src/app/exercise_views.cpp
   src/app/exercise_panel.cpp
+  src/app/pitfall_visibility.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC

@@ -61,13 +61,13 @@ window() {  # window OUT ARGS...: a few frames, the last one as OUT
 say "flat / Gouraud / Phong row on a sphere"
 window "$FIG/row-sphere.png" --scene "$S/sphere.json" --view row --no-panel --window-size 1200x400
 say "each classic mistake beside the correct picture (a scene where it shows)"
-window "$FIG/pitfall-normal-with-world.png" --scene "$S/pitfall-scaled.json" --view pitfall-split --no-panel \
+window "$FIG/pitfall-normal-with-world.png" --scene "$root/scenes/demos/normal-with-world.json" --view pitfall-split --no-panel \
   --window-size 1000x400 --pitfall normal_with_world
-window "$FIG/pitfall-normal-w1.png" --scene "$S/pitfall-scaled.json" --view pitfall-split --no-panel \
+window "$FIG/pitfall-normal-w1.png" --scene "$root/scenes/demos/normal-with-world.json" --view pitfall-split --no-panel \
   --window-size 1000x400 --pitfall normal_with_world --pitfall normal_w1
-window "$FIG/pitfall-no-renormalize.png" --scene "$S/pitfall-coarse.json" --view pitfall-split --no-panel \
+window "$FIG/pitfall-no-renormalize.png" --scene "$root/scenes/demos/no-renormalize.json" --view pitfall-split --no-panel \
   --window-size 1000x400 --pitfall no_renormalize
-window "$FIG/pitfall-specular-without-gate.png" --scene "$S/pitfall-behind.json" --view pitfall-split --no-panel \
+window "$FIG/pitfall-specular-without-gate.png" --scene "$root/scenes/demos/specular-without-gate.json" --view pitfall-split --no-panel \
   --window-size 1000x400 --pitfall specular_without_gate
 say "the window with the probe open and its arrows"
 "$LL" --no-vsync --window-size 1280x800 --screenshot "$FIG/window-probe.png" 2>"$work/probe.log" >/dev/null &
@@ -103,9 +103,9 @@ inputs() {  # the files a figure depends on, relative to the root
     spot-shadow.png) echo docs/figures/scenes/spot.json ;;
     lightsaber.png) echo scenes/lightsaber.json ;;
     row-sphere.png) echo docs/figures/scenes/sphere.json ;;
-    pitfall-normal-with-world.png|pitfall-normal-w1.png) echo docs/figures/scenes/pitfall-scaled.json ;;
-    pitfall-no-renormalize.png) echo docs/figures/scenes/pitfall-coarse.json ;;
-    pitfall-specular-without-gate.png) echo docs/figures/scenes/pitfall-behind.json ;;
+    pitfall-normal-with-world.png|pitfall-normal-w1.png) echo scenes/demos/normal-with-world.json ;;
+    pitfall-no-renormalize.png) echo scenes/demos/no-renormalize.json ;;
+    pitfall-specular-without-gate.png) echo scenes/demos/specular-without-gate.json ;;
     exercise-window.png) echo exercises/lights.json tests/data/exercise/mistake_normal_with_world/lights.vert ;;
   esac
 }

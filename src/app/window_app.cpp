@@ -16,6 +16,7 @@
 #include "app/key_bindings.hpp"
 #include "app/load_progress.hpp"
 #include "app/load_queue.hpp"
+#include "app/pitfall_visibility.hpp"
 #include "app/screenshot_name.hpp"
 #include "app/selection_bounds.hpp"
 #include "app/shader_watcher.hpp"
@@ -33,6 +34,7 @@
 #include "scene/scene_file.hpp"
 #include "ui/load_progress_bar.hpp"
 #include "ui/overlay.hpp"
+#include "ui/pitfall_notice.hpp"
 #include "ui/probe.hpp"
 #include "ui/probe_window.hpp"
 #include "ui/shadow_map_window.hpp"
@@ -153,6 +155,10 @@ private:
     void draw_labels(const FrameLayout& f);
     void sync_scene(Scene before);
     void take_probe(const FrameLayout& f);
+    // The pitfall split on a scene that cannot show a mistake (app/pitfall_visibility.hpp)
+    void check_pitfalls(const FrameLayout& f);
+    void show_demonstration(std::string_view pitfall);
+    void back_from_demonstration();
     void report_probe();
     // Files: scenes, models, shaders, the scene saved
     void load(const std::string& path);
@@ -207,6 +213,17 @@ private:
     Viewport area_{0, 0, 1, 1};         // the scene area, right of the panel
     std::vector<ViewCell> cells_;       // this frame's views
     Scene drawn_;                       // this frame's scene, posed (spins, lights that follow objects)
+    std::vector<PitfallShown> pitfalls_shown_;  // measured twice a second in the pitfall split
+    double pitfalls_measured_at_ = -1.0;
+    std::string pitfalls_said_;  // the last line said on stderr, said again only when it changes
+    int notice_frames_ = 0;      // frames the notice has been on screen
+    struct DemoReturn {  // the user's scene, kept while a demonstration scene is shown
+        Scene scene;
+        std::string path;
+        Pitfalls pitfalls;
+    };
+    std::optional<DemoReturn> demo_return_;
+    std::string demo_path_;
 };
 
 // ---------------------------------------------------------------------------
@@ -405,8 +422,91 @@ void WindowApp::build_ui(const FrameLayout& f) {
     sync_scene(std::move(before));
     cells_ = views_of(scene_, st_, debug_view_, area_, f.gap);  // after the panel's edits
     drawn_ = posed(scene_, animation_seconds_);  // spins and lights that follow objects
+    check_pitfalls(f);
     take_probe(f);
     ImGui::Render();
+}
+
+// In the pitfall split, each mistake switched on is measured on the scene
+// as drawn (twice a second, small: a few ms); where it does not show, a
+// notice at the bottom of the right half says why and offers a
+// demonstration scene. The user's scene is kept meanwhile, and restored by
+// "Back to your scene".
+void WindowApp::check_pitfalls(const FrameLayout& f) {
+    if (st_.layout != ViewLayout::PitfallSplit || cells_.size() < 2) {
+        pitfalls_shown_.clear();
+        pitfalls_measured_at_ = -1.0;
+        return;
+    }
+    if (pitfalls_measured_at_ < 0.0 || now_ - pitfalls_measured_at_ >= 0.5) {
+        pitfalls_measured_at_ = now_;
+        pitfalls_shown_ = measure_pitfalls(renderer_, drawn_, cells_[1].view);
+    }
+    std::vector<PitfallNotice> notices;
+    std::vector<std::string_view> hidden;
+    std::string line;
+    if (demo_return_) {
+        notices.push_back({std::string(tr(StringId::BackToScene)) + "###demo_back",
+                           std::string(tr(StringId::DemonstrationOf)) + " " + fs::path(demo_path_).filename().string()});
+        line = "showing the demonstration " + demo_path_;
+    } else {
+        for (const PitfallShown& p : pitfalls_shown_) {
+            if (p.visible) continue;
+            hidden.push_back(p.name);
+            notices.push_back({std::string(tr(StringId::ShowDemonstration)) + "###demo_" + std::string(p.name),
+                               std::string(tr(StringId::PitfallNotShown)) + " " + pitfall_needs(p.name)});
+            line += (line.empty() ? "" : "; ") + std::string(p.name) + " does not show on this scene (" +
+                    std::to_string(p.pixels_over) + " pixels differ by more than " + std::to_string(kVisibleLevels) +
+                    " levels)";
+        }
+    }
+    const Viewport& right = cells_[1].viewport;  // drawable pixels, y up
+    const float x = float(right.x) / f.pixel_scale + 8.0f, width = float(right.width) / f.pixel_scale - 16.0f;
+    const float bottom = float(f.drawable.height - right.y) / f.pixel_scale - 8.0f;
+    NoticePoint button;
+    const int clicked = draw_pitfall_notices(x, bottom, width, notices, &button);
+    // For scripts: what, and where to click, once the notice has its place
+    // (ImGui sizes a new window in its first frame and places it in the next).
+    const std::string said = line + " button at (" + std::to_string(int(button.x)) + ", " + std::to_string(int(button.y)) + ")";
+    if (notices.empty()) notice_frames_ = 0;
+    else if (++notice_frames_ >= 3 && said != pitfalls_said_) {
+        std::fprintf(stderr, "pitfall-split: %s; %s button at (%d, %d)\n", line.c_str(),
+                     demo_return_ ? "back" : "demonstration", int(button.x), int(button.y));
+        pitfalls_said_ = said;
+    }
+    if (clicked < 0) return;
+    if (demo_return_) back_from_demonstration();
+    else show_demonstration(hidden[std::size_t(clicked)]);
+}
+
+void WindowApp::show_demonstration(std::string_view pitfall) {
+    const PitfallDemo demo = pitfall_demo(pitfall);
+    DemoReturn back{scene_, st_.scene_path, st_.pitfalls};
+    load(demo.scene_path);  // no model files: applied at once, or a one-line error and the scene stays
+    if (st_.scene_path != demo.scene_path) return;
+    st_.pitfalls = demo.pitfalls;
+    demo_return_ = std::move(back);
+    demo_path_ = demo.scene_path;
+    pitfalls_measured_at_ = -1.0;
+}
+
+void WindowApp::back_from_demonstration() {
+    DemoReturn back = std::move(*demo_return_);
+    demo_return_.reset();
+    try {
+        for (const std::string& w : sync_assets(back.scene)) message_error(w);
+        scene_ = std::move(back.scene);
+        st_.scene_path = back.path;
+        st_.pitfalls = back.pitfalls;
+        st_.selected_object = st_.selected_light = -1;
+        probe_ = ProbeState{};
+        camera_.restart(scene_.camera);
+        window_.set_title("LightLab: " + fs::path(back.path).filename().string());
+        message_info("back to " + (back.path.empty() ? std::string("the default scene") : back.path));
+    } catch (const std::exception& e) {  // GeometryError: the demonstration stays
+        message_error(e.what());
+    }
+    pitfalls_measured_at_ = -1.0;
 }
 
 // The panel, the probe window and the shadow map window; the panel's requests.
@@ -652,6 +752,7 @@ void WindowApp::apply_load(ReadyLoad ready) {
 void WindowApp::apply_scene(SceneLoadResult r, const std::string& path) {
     try {
         std::vector<std::string> warnings = sync_assets(r.scene);  // throws before changing the scene
+        if (demo_return_ && path != demo_path_) demo_return_.reset();  // another scene: the demonstration is over
         scene_ = std::move(r.scene);
         probe_ = ProbeState{};
         st_.scene_path = path;

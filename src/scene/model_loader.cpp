@@ -559,7 +559,7 @@ bool set_importer_memory_ceiling() {
 #endif
 }
 
-[[noreturn]] void run_child(int fd, const std::string& path, const ModelOptions& options) {
+[[noreturn]] void run_child(int fd, const std::string& path, const ModelOptions& options, int attempt) {
     // A crash here must end only this process, quietly: no core file, no
     // sanitizer report on the user's terminal.
     rlimit no_core{0, 0};
@@ -575,6 +575,8 @@ bool set_importer_memory_ceiling() {
     if (options.crash_importer_for_test) raise(SIGSEGV);
     std::atomic<unsigned long> spin{0};  // an observable side effect: the loop stays
     while (options.hang_importer_for_test) spin.fetch_add(1, std::memory_order_relaxed);
+    if (options.block_importer_for_test == 2 || (options.block_importer_for_test == 1 && attempt == 0))
+        for (;;) pause();  // blocked, as on a lock the fork copied held
     const bool ceiling = set_importer_memory_ceiling();
     ModelOptions child = options;
     child.cancel = nullptr;  // the parent's flag is not shared with this process: the parent kills us instead
@@ -632,7 +634,7 @@ double process_cpu_seconds(pid_t pid) {
     return double(ticks) / double(sysconf(_SC_CLK_TCK));
 }
 
-Imported import_isolated(const std::string& path, const ModelOptions& options) {
+Imported import_isolated(const std::string& path, const ModelOptions& options, int attempt = 0) {
     int fds[2];
     if (pipe(fds) != 0) throw GeometryError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
     pid_t pid = fork();
@@ -642,7 +644,7 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     }
     if (pid == 0) {
         close(fds[0]);
-        run_child(fds[1], path, options);
+        run_child(fds[1], path, options, attempt);
     }
     close(fds[1]);
 
@@ -664,6 +666,13 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     const auto wall_limit = std::chrono::seconds(work_limit * kImporterWallSilenceFactor);
     auto last_heard = Clock::now();
     double cpu_when_heard = process_cpu_seconds(pid);
+    // A child that neither works nor speaks for kImporterStuckSeconds is
+    // stuck, not slow: the fork copied a lock another thread of ours held
+    // (model_loader.hpp says where). It is started again; a real import
+    // never waits that long, the file being read.
+    auto last_worked = Clock::now();
+    double cpu_seen = cpu_when_heard;
+    bool stuck = false;
     for (;;) {
         if (options.cancel && options.cancel->load()) {
             cancelled = true;
@@ -673,15 +682,21 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
         pollfd pfd{fds[0], POLLIN, 0};
         int ready = poll(&pfd, 1, 100);
         if (ready == 0) {
-            const double worked = process_cpu_seconds(pid) - cpu_when_heard;
-            if (worked < work_limit && Clock::now() - last_heard < wall_limit) continue;
+            const double cpu = process_cpu_seconds(pid);
+            if (cpu > cpu_seen + 0.01) cpu_seen = cpu, last_worked = Clock::now();
+            if (Clock::now() - last_worked >= std::chrono::seconds(std::max(1, options.importer_stuck_seconds))) {
+                stuck = true;
+                kill(pid, SIGKILL);
+                break;
+            }
+            if (cpu - cpu_when_heard < work_limit && Clock::now() - last_heard < wall_limit) continue;
             timed_out = true;  // working without progress for too long: a loop inside the importer
             kill(pid, SIGKILL);
             break;
         }
         if (ready < 0 && errno == EINTR) continue;
-        last_heard = Clock::now();
-        cpu_when_heard = process_cpu_seconds(pid);
+        last_heard = last_worked = Clock::now();
+        cpu_seen = cpu_when_heard = process_cpu_seconds(pid);
         ssize_t n = read(fds[0], chunk, sizeof chunk);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) break;
@@ -716,6 +731,12 @@ Imported import_isolated(const std::string& path, const ModelOptions& options) {
     }
 
     if (cancelled) throw LoadCancelled(path + ": loading cancelled");
+    if (stuck) {
+        if (attempt + 1 < kImporterStuckAttempts) return import_isolated(path, options, attempt + 1);
+        throw GeometryError(path + ": the model importer stopped " + std::to_string(kImporterStuckAttempts) +
+                            " times without working for " + std::to_string(std::max(1, options.importer_stuck_seconds)) +
+                            " s (try again)");
+    }
     if (timed_out)
         throw GeometryError(path + ": the model importer made no progress in " + std::to_string(work_limit) +
                             " s of work (malformed file?)");

@@ -37,6 +37,21 @@ constexpr int kImporterSilenceSeconds = 8;
 // A child that is silent without working (blocked) is killed after this
 // many times the limit by the clock.
 constexpr int kImporterWallSilenceFactor = 8;
+// A child that has used no CPU at all for this long while silent is stuck
+// (a lock copied by fork from another thread): killed and started again, up
+// to kImporterStuckAttempts processes in all. The sanitizer builds meet this
+// often: GCC 12's libasan does not lock its allocator around fork(), so a
+// child forked while another thread allocates blocks in its first malloc
+// (gdb: SizeClassAllocator64::GetFromAllocator's mutex; the window tests
+// under ASan in CI). glibc's malloc is fork-safe: the plain build should
+// never need the second process.
+#ifdef LIGHTLAB_LEAK_CHECKED
+constexpr int kImporterStuckSeconds = 3;
+constexpr int kImporterStuckAttempts = 8;
+#else
+constexpr int kImporterStuckSeconds = 10;
+constexpr int kImporterStuckAttempts = 2;
+#endif
 // Address space the importer process may add to what it inherits
 // (RLIMIT_AS): the 256 MiB file read whole, assimp's copy of 8M vertices
 // with normals and two UV sets (~480 MiB) and its vertex-joining tables,
@@ -71,6 +86,12 @@ struct ModelOptions {
     // Tests only: the importer process loops forever, working, to prove
     // the watchdog (importer_timeout_seconds).
     bool hang_importer_for_test = false;
+    // A silent importer process that has used no CPU for this many seconds
+    // is stuck: killed and started again (kImporterStuckSeconds, kImporterStuckAttempts).
+    int importer_stuck_seconds = kImporterStuckSeconds;
+    // Tests only: the importer process blocks (sleeps, using no CPU): 1 in
+    // the first process only, 2 in every one; to prove the retry.
+    int block_importer_for_test = 0;
     // Tests only: the importer process first allocates and fills this many
     // bytes, to prove its memory ceiling (kImporterMemoryBytes) refuses.
     std::size_t allocate_in_importer_for_test = 0;

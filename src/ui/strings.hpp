@@ -127,6 +127,22 @@ namespace lightlab {
     X(PitfallShortNoRenormalize, "not re-normalized", "nincs újranormálva")                                      \
     X(PitfallShortSpecularWithoutGate, "specular without gate", "spekuláris feltétel nélkül")                    \
     X(PitfallNoneOn, "none switched on", "egyik sincs bekapcsolva")                                              \
+    /* the pitfall split on a scene that cannot show a mistake (app/pitfall_visibility.hpp) */                 \
+    X(PitfallNotShown, "This scene does not show it:", "Ez a jelenet nem mutatja:")                             \
+    X(PitfallNeedsNormalWithWorld, "normals by world differ only under a non-uniform scale",                     \
+      "a világ-mátrixszal szorzott normál csak nem egyenletes skálázásnál tér el")                               \
+    X(PitfallNeedsNormalW1,                                                                                     \
+      "w = 1 changes nothing with the true inverse transpose (its translation is in the bottom row): it shows "  \
+      "together with normals by world",                                                                          \
+      "w = 1 az igazi inverz transzponálttal nem változtat semmin (az eltolás az alsó sorában van): a "          \
+      "világ-mátrixszal szorzott normállal együtt látszik")                                                      \
+    X(PitfallNeedsNoRenormalize, "the missing re-normalize shows with Phong shading on a coarse mesh",           \
+      "az újranormálás hiánya durva hálón, Phong-árnyalással látszik")                                           \
+    X(PitfallNeedsSpecularGate, "the missing gate shows where a light grazes a surface from behind",             \
+      "a hiányzó feltétel ott látszik, ahol a fény hátulról súrolja a felületet")                               \
+    X(ShowDemonstration, "Show a demonstration", "Mutasd egy példán")                                           \
+    X(BackToScene, "Back to your scene", "Vissza a saját jelenethez")                                           \
+    X(DemonstrationOf, "A demonstration scene:", "Bemutató jelenet:")                                           \
     /* --- overlays and false-colour views --- */                                                               \
     X(VertexNormals, "Vertex normals", "Csúcsnormálisok")                                                        \
     X(FaceNormals, "Face normals", "Lapnormálisok")                                                              \

@@ -385,6 +385,27 @@ TEST(ModelLoaderBadInput, ImporterThatLoopsIsRefusedAfterTheTimeout) {
     EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
 }
 
+// An importer process that blocks without working (a lock the fork copied
+// from another thread, seen under ASan) is started again; blocked every
+// time, the load is refused with one line.
+TEST(ModelLoaderBadInput, StuckImporterIsStartedOnceMore) {
+    ModelOptions once;
+    once.importer_stuck_seconds = 1;
+    once.block_importer_for_test = 1;
+    EXPECT_EQ(load_model(data("models/cube.obj"), once).parts.size(), 1u);
+    ModelOptions always = once;
+    always.block_importer_for_test = 2;
+    try {
+        load_model(data("models/cube.obj"), always);
+        ADD_FAILURE() << "no error";
+    } catch (const GeometryError& e) {
+        EXPECT_NE(std::string(e.what()).find("cube.obj: the model importer stopped " +
+                                             std::to_string(kImporterStuckAttempts) + " times without working for 1 s"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(ModelLoaderBadInput, ImporterErrorsAreTheSameInProcess) {
     ModelOptions in_process;
     in_process.isolate_importer = false;
