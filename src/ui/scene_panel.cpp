@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace lightlab {
@@ -85,7 +86,12 @@ void object_name(const Object& o, int i, char* buf, std::size_t n) {
 // ---------------------------------------------------------------------------
 
 void files_section(PanelState& st, PanelRequests& rq) {
-    ImGui::TextWrapped("Scene: %s", st.scene_path.empty() ? "(default, not saved)" : st.scene_path.c_str());
+    // The file's name, its whole path on hover: the panel's rows then stay
+    // where they are whatever folder the scene is in (scripts click them).
+    const std::string name = st.scene_path.empty() ? tr(StringId::SceneNotSaved)
+                                                   : std::filesystem::path(st.scene_path).filename().string();
+    ImGui::TextWrapped("%s %s", tr(StringId::SceneFile), name.c_str());
+    if (!st.scene_path.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", st.scene_path.c_str());
     if (ImGui::Button(L(StringId::Save, " (Ctrl+S)", "save").c_str())) rq.save = true;
     const std::string reload = L(StringId::ReloadShaders, "reload");
     same_line_if_fits(button_width(reload));

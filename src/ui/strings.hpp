@@ -141,6 +141,8 @@ namespace lightlab {
     X(PitfallNeedsSpecularGate, "the missing gate shows where a light grazes a surface from behind",             \
       "a hiányzó feltétel ott látszik, ahol a fény hátulról súrolja a felületet")                               \
     X(ShowDemonstration, "Show a demonstration", "Mutasd egy példán")                                           \
+    X(SceneFile, "Scene:", "Jelenet:")                                                                          \
+    X(SceneNotSaved, "(default, not saved)", "(alapértelmezett, nincs mentve)")                                 \
     X(BackToScene, "Back to your scene", "Vissza a saját jelenethez")                                           \
     X(DemonstrationOf, "A demonstration scene:", "Bemutató jelenet:")                                           \
     /* --- overlays and false-colour views --- */                                                               \
