@@ -86,6 +86,7 @@ add_library(lightlab_scene STATIC
   src/scene/animation.cpp
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
+  src/scene/model_import.cpp
   src/scene/mesh_cache.cpp
   src/scene/asset_cache.cpp
   src/scene/embedded_texture.cpp
@@ -115,6 +116,7 @@ target_link_libraries(lightlab_exercise PUBLIC lightlab_reference)
 # gpu: the only code that calls GL (shader programs, buffers, the renderer)
 add_library(lightlab_gpu STATIC
   src/gpu/shader_program.cpp
+  src/gpu/gl_features.cpp
   src/gpu/mesh_buffer.cpp
   src/gpu/texture.cpp
   src/gpu/texture_buffer.cpp
@@ -145,6 +147,7 @@ target_link_libraries(lightlab_platform PUBLIC PkgConfig::EPOXY ${CMAKE_DL_LIBS}
 add_library(lightlab_platform_window STATIC
   src/platform/sdl_window.cpp
   src/platform/frame_events.cpp
+  src/platform/frame_loop.cpp
 )
 target_link_libraries(lightlab_platform_window PUBLIC lightlab_platform PkgConfig::SDL2)
 
@@ -174,6 +177,7 @@ add_library(lightlab_app STATIC
   src/app/load_progress.cpp
   src/app/ui_layer.cpp
   src/app/size_option.cpp
+  src/app/window_options.cpp
   src/app/load_queue.cpp
   src/app/view_layout.cpp
   src/app/shader_watcher.cpp

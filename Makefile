@@ -9,7 +9,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 WERROR ?= 0
 WERROR_FLAG = $(if $(filter 1,$(WERROR)),-DLIGHTLAB_WERROR=ON,)
 
-.PHONY: all deps configure build run test test-asan fuzz bench figures corpus-check fresh-clone-test clean
+.PHONY: all deps configure build run test test-asan fuzz bench figures corpus-check fresh-clone-test web web-serve test-web clean
 
 all: build
 
@@ -94,5 +94,31 @@ figures: build
 fresh-clone-test:
 	./scripts/fresh-clone-test.sh $(JOBS)
 
+# LightLab in the browser (docs/web.md): the same sources compiled to
+# WebAssembly by Debian's emscripten into $(WEB_BUILD)/ (index.html, .js,
+# .wasm, .data): a static folder any web server can serve. web-deps.sh
+# installs emscripten and Chromium and fetches the SDL2 and ImGui sources
+# (Debian source packages) when missing. emscripten's tools need Debian's
+# node modules on NODE_PATH.
+WEB_BUILD ?= build-web
+WEB_PORT ?= 8000
+WEB_ENV = NODE_PATH=/usr/share/nodejs
+web:
+	@./scripts/web-deps.sh $(WEB_BUILD)/deps
+	$(WEB_ENV) emcmake cmake -S web -B $(WEB_BUILD) -DLIGHTLAB_WEB_DEPS=$(CURDIR)/$(WEB_BUILD)/deps $(WERROR_FLAG) >/dev/null
+	$(WEB_ENV) cmake --build $(WEB_BUILD) -j$(JOBS)
+	@ls -l $(WEB_BUILD)/index.html $(WEB_BUILD)/index.js $(WEB_BUILD)/index.wasm $(WEB_BUILD)/index.data
+
+# Serves $(WEB_BUILD)/ on 127.0.0.1 (Ctrl+C stops it).
+web-serve: web
+	@echo "LightLab in the browser: http://127.0.0.1:$(WEB_PORT)/index.html"
+	python3 -m http.server $(WEB_PORT) --bind 127.0.0.1 --directory $(WEB_BUILD)
+
+# The browser tests (tests/web/): headless Chromium on the web build,
+# checked against the native program's images; results and images in
+# $(WEB_BUILD)/test-out/.
+test-web: build web
+	./tests/web/browser_tests.sh $(BUILD)/lightlab $(WEB_BUILD) $(WEB_BUILD)/test-out
+
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(WEB_BUILD)

@@ -149,7 +149,24 @@ else
   say "window UI overhead: skipped (no Xvfb)"
 fi
 
-# --- 8. The CPU side, and the plot ---
+# --- 8. In the browser (docs/web.md): the web build's default scene at
+# 1280x720 in headless Chromium (SwiftShader, the CPU's WebGL2) beside the
+# native window's renderer on llvmpipe, the same scene and size ---
+WEB=${WEB_BUILD:-$ROOT/build-web}
+if [[ -f $WEB/index.wasm && -x /usr/bin/chromium && -d $ROOT/tests/web/node_modules/puppeteer-core ]]; then
+  : >"$OUT/web.fps"; : >"$OUT/native.fps"; : >"$OUT/web.first"
+  for ((r = 0; r < ROUNDS; ++r)); do
+    (cd "$ROOT/tests/web" && NODE_PATH= node fps.mjs "$WEB" 10) >"$OUT/web.json"
+    jq -r .fps "$OUT/web.json" >>"$OUT/web.fps"; jq -r .first_frame_ms "$OUT/web.json" >>"$OUT/web.first"
+    "$LL" bench --size 1280x720 --frames 100 | jq -r .fps >>"$OUT/native.fps"
+  done
+  w=$(median <"$OUT/web.fps"); n=$(median <"$OUT/native.fps")
+  say "web build, default scene 1280x720: $w fps (SwiftShader in Chromium), native $n fps (llvmpipe), web/native $(ratio "$w" "$n") (goal >= 0.5); first frame $(median <"$OUT/web.first") ms after navigation (goal <= 3000); download $(jq -r .bytes "$OUT/web.json") bytes, $(jq -r .bytes_gzip "$OUT/web.json") gzipped (goal < 8 MB)"
+else
+  say "web build: skipped (make web, then make test-web once for the browser and its npm packages)"
+fi
+
+# --- 9. The CPU side, and the plot ---
 if [[ -x "$BUILD/cpu_bench" ]]; then "$BUILD/cpu_bench" --benchmark_min_time=0.2 | tee -a "$RESULTS"; fi
 "$BUILD/bench_plot" "$PLOT" "$ROOT/docs/performance.png"
 say "plot: docs/performance.png; results: $RESULTS"

@@ -8,8 +8,10 @@
 // CLUSTER_TILES_X, CLUSTER_TILES_Y, CLUSTER_SLICES: LightClusters' grid, from
 // the program builder (shader_constant_defines(), src/gpu/program_variants.cpp).
 
-uniform usamplerBuffer cluster_lists;   // per cluster: offset, count into cluster_lights
-uniform usamplerBuffer cluster_lights;  // light indices
+// Both in rows of BUFFER_ROW texels (gpu/texture_buffer.hpp).
+uniform usampler2D cluster_lists;   // per cluster: offset, count into cluster_lights
+uniform usampler2D cluster_lights;  // light indices
+uvec4 buffer_texel(usampler2D s, int i) { return texelFetch(s, ivec2(i % BUFFER_ROW, i / BUFFER_ROW), 0); }
 uniform vec2 cluster_viewport_origin;   // pixels: gl_FragCoord of the viewport's corner
 uniform vec2 cluster_tile_size;         // pixels per tile
 uniform vec4 cluster_view_z;            // row 2 of the view matrix: z_view = dot(row, vec4(p, 1))
@@ -23,7 +25,7 @@ ivec2 cluster_list(vec3 position_world) {
     int slice = int(floor(log(max(depth, cluster_depth.x) / cluster_depth.x) * cluster_depth.y));
     slice = clamp(slice, 0, CLUSTER_SLICES - 1);
     int cluster = (slice * CLUSTER_TILES_Y + tile.y) * CLUSTER_TILES_X + tile.x;
-    return ivec2(texelFetch(cluster_lists, cluster).rg);
+    return ivec2(buffer_texel(cluster_lists, cluster).rg);
 }
 
 // shade() of lighting.glsl with the point lights' loop over this cluster's
@@ -39,7 +41,7 @@ vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
     ivec2 list = cluster_list(position_world);
     if (has_point_lights)
         for (int k = 0; k < list.y; ++k) {
-            int i = light_ends.x + int(texelFetch(cluster_lights, list.x + k).r);
+            int i = light_ends.x + int(buffer_texel(cluster_lights, list.x + k).r);
             color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
         }
     add_spot_and_directional(color, position_world, n, to_eye);

@@ -63,11 +63,13 @@ layout(std140) uniform Lights {
 };
 Light light_at(int i) { return lights[i]; }
 #else
-uniform samplerBuffer light_data;
+// 6 RGBA32F texels a light, in rows of BUFFER_ROW texels (gpu/texture_buffer.hpp).
+uniform sampler2D light_data;
+vec4 light_texel(int t) { return texelFetch(light_data, ivec2(t % BUFFER_ROW, t / BUFFER_ROW), 0); }
 Light light_at(int i) {
     int t = 6 * i;
-    return Light(texelFetch(light_data, t), texelFetch(light_data, t + 1), texelFetch(light_data, t + 2),
-                 texelFetch(light_data, t + 3), texelFetch(light_data, t + 4), texelFetch(light_data, t + 5));
+    return Light(light_texel(t), light_texel(t + 1), light_texel(t + 2),
+                 light_texel(t + 3), light_texel(t + 4), light_texel(t + 5));
 }
 #endif
 

@@ -6,6 +6,8 @@
 // window's (app/camera_input: drag to orbit, wheel to zoom, right-drag to pan).
 #include "app/exercise_window.hpp"
 
+#include "platform/frame_loop.hpp"
+
 #include "app/background_check.hpp"
 #include "app/camera_input.hpp"
 #include "app/exercise_panel.hpp"
@@ -52,7 +54,7 @@ private:
     void take_report(const nlohmann::json& json);
     void log(const std::string& line) { std::fprintf(stderr, "exercise: %s\n", line.c_str()); }
 
-    const ExerciseConfig& cfg_;
+    const ExerciseConfig cfg_;  // a copy: in a browser the frames outlive the caller
     const Exercise& exercise_;
     SdlWindow window_;
     std::optional<ImGuiSession> imgui_;
@@ -242,19 +244,22 @@ int run_exercise_window(const ExerciseConfig& cfg) {
         std::fprintf(stderr, "%s\n", missing->c_str());
         return 2;
     }
-    ExerciseApp app(cfg, *exercise);
-    while (!app.quit()) {
-        // --- Events: ImGui, the camera's mouse, Esc and F12 ---
-        app.handle_events();
-        // --- Update: a save checked again, a finished check read, the views drawn again when moved ---
-        app.update();
-        // --- UI: the panel (checklist, marked pixel, scene, light) and the three views ---
-        app.build_ui();
-        // --- Draw, Present ---
-        app.draw();
-        app.present();
-    }
-    return app.finish();
+    auto app = std::make_shared<ExerciseApp>(cfg, *exercise);  // the frame loop's (platform/frame_loop.hpp)
+    return run_frame_loop(
+        [app] {
+            if (app->quit()) return false;
+            // --- Events: ImGui, the camera's mouse, Esc and F12 ---
+            app->handle_events();
+            // --- Update: a save checked again, a finished check read, the views drawn again when moved ---
+            app->update();
+            // --- UI: the panel (checklist, marked pixel, scene, light) and the three views ---
+            app->build_ui();
+            // --- Draw, Present ---
+            app->draw();
+            app->present();
+            return true;
+        },
+        [app] { return app->finish(); });
 }
 
 }  // namespace lightlab

@@ -11,6 +11,7 @@
 #include "app/camera_input.hpp"
 #include "app/data_dir.hpp"
 #include "platform/frame_events.hpp"
+#include "platform/frame_loop.hpp"
 #include "app/frame_timing.hpp"
 #include "app/imgui_session.hpp"
 #include "app/key_bindings.hpp"
@@ -42,8 +43,10 @@
 
 #include <SDL.h>
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -115,6 +118,7 @@ struct ProbeState {
     std::optional<Rgb8> gpu_pixel;
     int cell = -1;             // the view it was taken in
     bool read_pending = false;
+    bool in_page_status = false;  // this result's numbers are in the page's status (platform/frame_loop.hpp)
 };
 
 // The window's sizes this frame.
@@ -125,9 +129,12 @@ struct FrameLayout {
     int gap = 1;               // pixels between views
 };
 
-// GL's debug output, installed before the first GL object is made.
+// GL's debug output, installed before the first GL object is made. WebGL2
+// has none (the browser's console reports GL errors itself).
 struct GlDebugOutput {
+#ifndef __EMSCRIPTEN__
     GlDebugOutput() { install_gl_debug_output(false); }
+#endif
 };
 
 class WindowApp {
@@ -147,6 +154,8 @@ public:
 private:
     // Events
     void handle_mouse(const SDL_Event& e, bool ui_mouse);
+    void add_model(const std::string& path);
+    void open_dropped(const std::string& path);
     void handle_key(const KeyBinding& binding);
     // UI
     PanelRequests draw_windows(const FrameLayout& f);
@@ -175,13 +184,13 @@ private:
     void message_error(const std::string& text);
     void message_info(const std::string& text);
 
-    const RunConfig& cfg_;
+    const RunConfig cfg_;  // a copy: in a browser the frames outlive run_window()'s caller
     const Clock::time_point start_ = Clock::now();
     Scene scene_;
     PanelState st_;
     SdlWindow window_;
     std::optional<ImGuiSession> imgui_;  // made once the scene's fonts are known, gone before the window
-    GlDebugOutput gl_debug_;
+    [[maybe_unused]] GlDebugOutput gl_debug_;  // nothing in a browser
     Renderer renderer_{shader_dir()};
     OverlayRenderer overlays_{shader_dir()};
     UiLayer ui_layer_{shader_dir()};  // the panel, redrawn only when it changes
@@ -286,6 +295,12 @@ bool WindowApp::handle_events() {
     while (events_.next(e)) {
         imgui_->process_event(e);
         if (e.type == SDL_QUIT) quit_ = true;
+        if (e.type == SDL_DROPFILE && e.drop.file) {
+            const std::string dropped = e.drop.file;
+            SDL_free(e.drop.file);  // the event's copy is ours to free
+            open_dropped(dropped);
+            continue;
+        }
         if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit_ = true;
         if (e.type == SDL_WINDOWEVENT) panel_on_screen_ = false;  // exposed, resized, restored: send it whole
         // ImGui's flag is a frame old; the panel's strip is known now, so a
@@ -544,17 +559,33 @@ void WindowApp::carry_out(const PanelRequests& rq) {
         message_error("vsync: the driver refused the change");
         st_.vsync = window_.vsync();
     }
-    if (rq.add_model && !st_.new_model_path.empty()) {
-        // Added once its model is loaded (in the background): queued behind other loads.
-        Object o;
-        o.shape = ShapeKind::Mesh;
-        std::error_code ec;
-        fs::path p = fs::absolute(st_.new_model_path, ec).lexically_normal();
-        o.params.mesh = p.string();  // absolute while queued: the scene's folder may change meanwhile
-        o.name = p.stem().string();
-        LoadRequest add;
-        add.added.push_back(o);
-        queue_load(std::move(add));
+    if (rq.add_model && !st_.new_model_path.empty()) add_model(st_.new_model_path);
+}
+
+void WindowApp::add_model(const std::string& path) {
+    // Added once its model is loaded (in the background): queued behind other loads.
+    Object o;
+    o.shape = ShapeKind::Mesh;
+    std::error_code ec;
+    fs::path p = fs::absolute(path, ec).lexically_normal();
+    o.params.mesh = p.string();  // absolute while queued: the scene's folder may change meanwhile
+    o.name = p.stem().string();
+    LoadRequest add;
+    add.added.push_back(o);
+    queue_load(std::move(add));
+}
+
+// A file dropped on the window, or opened with the page's file input in a
+// browser (web/shell.html sends it as the same SDL_DROPFILE): a scene file
+// replaces the scene, any other file is added as a model.
+void WindowApp::open_dropped(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".json") {
+        st_.load_path = path;
+        load(path);
+    } else {
+        add_model(path);
     }
 }
 
@@ -615,6 +646,7 @@ void WindowApp::take_probe(const FrameLayout& f) {
                                     y_top, &assets_.textures());
         probe_.background = !probe_.result;
         probe_.gpu_pixel.reset();
+        probe_.in_page_status = false;
         probe_.cell = i;
         probe_.read_pending = probe_.result.has_value();
         probe_opens_window_ = true;
@@ -624,6 +656,21 @@ void WindowApp::take_probe(const FrameLayout& f) {
 
 // The probe's result on stderr too, for scripts, once the GPU's pixel is in.
 void WindowApp::report_probe() {
+    if (probe_.result && probe_.gpu_pixel && !probe_.in_page_status) {
+        // The page's status carries the probe's numbers (a browser has no stderr to read).
+        probe_.in_page_status = true;
+        const ProbeResult& r = *probe_.result;
+        const auto v3 = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+        nlohmann::json lights = nlohmann::json::array();
+        for (const ProbeLight& l : r.at_point.lights)
+            lights.push_back({{"light", l.index}, {"di", l.terms.di}, {"si", l.terms.si},
+                              {"diffuse", v3(l.terms.diffuse)}, {"specular", v3(l.terms.specular)}});
+        page_status_probe(nlohmann::json{{"view", probe_.cell}, {"x", r.x}, {"y", r.y}, {"object", r.object},
+                                         {"triangle", r.triangle}, {"ambient", v3(r.at_point.ambient)},
+                                         {"lights", lights}, {"lit", v3(r.at_point.lit)}, {"cpu", r.color8},
+                                         {"gpu", *probe_.gpu_pixel}}
+                              .dump());
+    }
     if (probe_request_.report && probe_.result && probe_.gpu_pixel) {
         const ProbeResult& r = *probe_.result;
         std::fprintf(stderr, "probe: view %d pixel (%d, %d) object %zu triangle %d: CPU (%d, %d, %d) GPU (%d, %d, %d)\n",
@@ -684,6 +731,15 @@ void WindowApp::present(const FrameLayout& f) {
             write_png(read_back_buffer(f.drawable.width, f.drawable.height), path);
             st_.last_screenshot = path;
             message_info("screenshot " + path);
+            page_offer_download(path);  // in a browser: saved to the user's downloads
+        } catch (const ImageError& ex) {
+            message_error(ex.what());
+        }
+    }
+    if (page_capture_requested()) {  // a browser test's (platform/frame_loop.hpp)
+        try {
+            write_png(read_back_buffer(f.drawable.width, f.drawable.height), kPageCapturePath);
+            page_capture_written();
         } catch (const ImageError& ex) {
             message_error(ex.what());
         }
@@ -700,6 +756,7 @@ void WindowApp::present(const FrameLayout& f) {
         window_.present_region(f.panel_px, 0, f.drawable.width - f.panel_px, f.drawable.height);
     else
         window_.swap();
+    page_status_frame(st_.gl_renderer);  // the page's <pre id="status"> (platform/frame_loop.hpp)
     panel_on_screen_ = f.panel_px > 0;
     if (loads_.busy()) {  // a load runs: leave it the CPU
         const double spare = kLoadingFrameSeconds - (seconds_since(start_) - now_);
@@ -817,6 +874,7 @@ void WindowApp::save() {
     try {
         save_scene_file(scene_, st_.scene_path);
         message_info("saved " + st_.scene_path);
+        page_offer_download(st_.scene_path);  // in a browser: saved to the user's downloads
     } catch (const SceneError& e) {
         message_error(e.what());
     }
@@ -839,6 +897,7 @@ void WindowApp::frame_selection() {
 void WindowApp::message_error(const std::string& text) {
     std::fprintf(stderr, "%s\n", text.c_str());
     st_.error(text, seconds_since(start_));
+    page_status_error(text);
 }
 
 void WindowApp::message_info(const std::string& text) {
@@ -855,20 +914,25 @@ void WindowApp::message_info(const std::string& text) {
 int run_window(const RunConfig& cfg) {
     // --- Init: the scene first (a bad file ends here, before a window
     // opens), then the window, the renderers and ImGui ---
-    WindowApp app(cfg, load_first_scene(cfg));
-    while (!app.quit()) {
-        // --- Events: ImGui, the camera's mouse, the key table ---
-        if (!app.handle_events()) continue;  // minimized: nothing to draw
-        // --- Update: time, camera, animation, shader files, the sizes ---
-        const FrameLayout frame = app.update();
-        // --- UI: finished loads and panel edits applied, the probe taken ---
-        app.build_ui(frame);
-        // --- Draw: the views, their overlays, the UI ---
-        app.draw(frame);
-        // --- Present: screenshots, then the frame on screen ---
-        app.present(frame);
-    }
-    return app.finish();
+    // Shared with the frame loop, which outlives this call in a browser
+    // (platform/frame_loop.hpp).
+    auto app = std::make_shared<WindowApp>(cfg, load_first_scene(cfg));
+    return run_frame_loop(
+        [app] {
+            if (app->quit()) return false;
+            // --- Events: ImGui, the camera's mouse, the key table ---
+            if (!app->handle_events()) return true;  // minimized: nothing to draw
+            // --- Update: time, camera, animation, shader files, the sizes ---
+            const FrameLayout frame = app->update();
+            // --- UI: finished loads and panel edits applied, the probe taken ---
+            app->build_ui(frame);
+            // --- Draw: the views, their overlays, the UI ---
+            app->draw(frame);
+            // --- Present: screenshots, then the frame on screen ---
+            app->present(frame);
+            return true;
+        },
+        [app] { return app->finish(); });
 }
 
 }  // namespace lightlab

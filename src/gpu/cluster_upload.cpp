@@ -7,13 +7,9 @@ namespace lightlab {
 
 namespace {
 
-// The cluster index list is capped by the texture buffer size the driver
-// allows (GL guarantees 65536 texels; llvmpipe has far more) and by 16 MiB.
-std::size_t max_cluster_indices() {
-    GLint texels = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
-    return std::min<std::size_t>(std::size_t(std::max(texels, 65536)), std::size_t(1) << 22);
-}
+// The cluster index list is capped by what its texture can hold (at least
+// 8M texels, gpu/texture_buffer.hpp) and by 16 MiB.
+std::size_t max_cluster_indices() { return std::min<std::size_t>(TextureBuffer::max_texels(), std::size_t(1) << 22); }
 
 }  // namespace
 
@@ -40,7 +36,8 @@ bool ClusterUpload::upload(std::span<const Light> points, const ClusterView& vie
         if (!clusters_->build(points, view)) return false;
         lists_.write(clusters_->lists().data(), clusters_->lists().size() * sizeof(std::uint32_t));
         if (clusters_->index_count() > lights_capacity_) {  // grows only: no reallocation in the steady state
-            lights_capacity_ = std::max({clusters_->index_count(), 2 * lights_capacity_, std::size_t(1) << 16});
+            lights_capacity_ = std::min(std::max({clusters_->index_count(), 2 * lights_capacity_, std::size_t(1) << 16}),
+                                        max_cluster_indices());
             lights_.allocate(lights_capacity_ * sizeof(std::uint32_t));
         }
         if (clusters_->index_count() > 0)

@@ -1,6 +1,8 @@
 // Offscreen render targets.
 #include "gpu/framebuffer.hpp"
 
+#include "gpu/screen_capture.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
@@ -77,14 +79,8 @@ void Framebuffer::resolve() {
 Image Framebuffer::read_rgb() {
     resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 0 ? resolve_fbo_ : fbo_);
-    Image img(width_, height_, 3);
-    std::vector<std::uint8_t> rows(img.pixels.size());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+    Image img = read_rgb_top_first(width_, height_);  // gpu/screen_capture.hpp
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    const int row = width_ * 3;
-    for (int y = 0; y < height_; ++y)  // GL returns the bottom row first
-        std::copy_n(&rows[std::size_t(height_ - 1 - y) * row], row, &img.pixels[std::size_t(y) * row]);
     return img;
 }
 

@@ -1,6 +1,9 @@
 // Program keys, their #define text, and the constants shared with GLSL.
 #include "gpu/program_variants.hpp"
 
+#include "gpu/gl_features.hpp"
+#include "gpu/texture_buffer.hpp"
+
 #include "lighting/light_culling.hpp"
 
 namespace lightlab {
@@ -63,6 +66,7 @@ const std::string& shader_constant_defines() {
         std::string s;
         define(s, "MAX_LIGHTS", kMaxLights);
         define(s, "MAX_UNIFORM_LIGHTS", kMaxUniformLights);
+        define(s, "BUFFER_ROW", TextureBuffer::kRow);
         define(s, "CLUSTER_TILES_X", LightClusters::kTilesX);
         define(s, "CLUSTER_TILES_Y", LightClusters::kTilesY);
         define(s, "CLUSTER_SLICES", LightClusters::kSlices);
@@ -86,7 +90,11 @@ const std::string& shader_constant_defines() {
 
 std::vector<ShaderSource> pass_sources(int pass) {
     switch (pass) {
-        case kFlat: return {{GL_VERTEX_SHADER, "flat.vert"}, {GL_GEOMETRY_SHADER, "flat.geom"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
+        case kFlat:
+            // Without geometry shaders (WebGL2) each corner lights its
+            // triangle from all three corners (gpu/gl_features.hpp).
+            if (!gl_has_geometry_shaders()) return {{GL_VERTEX_SHADER, "flat_corners.vert"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
+            return {{GL_VERTEX_SHADER, "flat.vert"}, {kGeometryShaderStage, "flat.geom"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
         case kGouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}};
         case kPhong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
         default: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong_clustered.frag"}};

@@ -239,7 +239,7 @@ void Renderer::draw_parts(const Frame& f) {
             uniform_matrix(lp.u.worldIT, normal_matrix(world));  // the sheet: inverse transpose with GLM on the CPU
         }
         set_part_uniforms(lp.u, part, srgb, normal_mapped);
-        part.mesh.draw();
+        part.mesh.draw(f.view.shading == ShadingMode::Flat);
     }
     if (blending) {
         glDisable(GL_BLEND);

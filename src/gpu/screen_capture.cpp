@@ -9,15 +9,24 @@
 namespace lightlab {
 
 Image read_back_buffer(int width, int height) {
-    Image img(width, height, 3);
-    std::vector<std::uint8_t> rows(img.pixels.size());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);  // RGB rows are not 4-byte multiples
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
-    const std::size_t stride = std::size_t(width) * 3;
-    for (int y = 0; y < height; ++y)  // GL's bottom row first -> the file's top row first
-        std::memcpy(img.at(0, y), rows.data() + std::size_t(height - 1 - y) * stride, stride);
+    return read_rgb_top_first(width, height);
+}
+
+Image read_rgb_top_first(int width, int height) {
+    Image img(width, height, 3);
+    std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4);
+    GLint pack = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    for (int y = 0; y < height; ++y) {  // GL's bottom row first -> the file's top row first
+        const std::uint8_t* from = &rgba[std::size_t(height - 1 - y) * std::size_t(width) * 4];
+        std::uint8_t* to = img.at(0, y);
+        for (int x = 0; x < width; ++x, from += 4, to += 3) std::memcpy(to, from, 3);
+    }
     return img;
 }
 

@@ -1,6 +1,8 @@
 // Shader programs from files, with our own #include and file:line errors.
 #include "gpu/shader_program.hpp"
 
+#include "gpu/gl_features.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -130,6 +132,7 @@ ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<Sh
                 std::size_t eol = v == std::string::npos ? std::string::npos : text.find('\n', v);
                 if (eol != std::string::npos) text.insert(eol + 1, defines);
             }
+            text = with_glsl_header(text);  // 330 core, or 300 es in a browser (gpu/gl_features.hpp)
             for (auto& f : files)
                 if (std::find(files_.begin(), files_.end(), f) == files_.end()) files_.push_back(f);
             shaders.push_back(compile(s.stage, text, files));

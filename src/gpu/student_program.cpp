@@ -144,14 +144,15 @@ Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
     const Scene& scene = es.scene;
     Framebuffer target(width, height, 0);
     target.bind();
+#ifdef GL_FRAMEBUFFER_SRGB  // desktop GL; ES (WebGL2) never converts on write
     glDisable(GL_FRAMEBUFFER_SRGB);
+#endif
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);  // the reference draws both windings
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
-    glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     program_.use();

@@ -64,19 +64,31 @@ TexturePair::TexturePair(const Image& image)
 
 const Texture& TexturePair::srgb() const {
     if (!srgb_.id()) {
-        Image img(width_, height_, channels_);
-        std::vector<std::uint8_t> rows(img.pixels.size());
-        GLint pack = 4, bound = 0;  // restored after: the active unit keeps what it had
+        // Read back through a framebuffer, as RGBA bytes: the one readback
+        // OpenGL ES 3.0 (WebGL2) guarantees; it has no glGetTexImage.
+        std::vector<std::uint8_t> rgba(std::size_t(width_) * std::size_t(height_) * 4);
+        GLint pack = 4, read_fbo = 0, bound = 0;  // restored after: the active unit keeps what it had
         glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
         glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fbo);
+        GLuint fbo = 0;
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, linear_.id(), 0);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glBindTexture(GL_TEXTURE_2D, linear_.id());
-        glGetTexImage(GL_TEXTURE_2D, 0, channels_ == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
         glPixelStorei(GL_PACK_ALIGNMENT, pack);
-        // Back to the file's row order (top first), which the constructor flips.
-        const std::size_t row = std::size_t(width_) * std::size_t(channels_);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_fbo));
+        glDeleteFramebuffers(1, &fbo);
+        // Back to the file's row order (top first), which the constructor
+        // flips, and to the image's channels.
+        Image img(width_, height_, channels_);
+        const std::size_t c = std::size_t(channels_);
         for (int y = 0; y < height_; ++y)
-            std::copy_n(&rows[std::size_t(height_ - 1 - y) * row], row, &img.pixels[std::size_t(y) * row]);
+            for (int x = 0; x < width_; ++x) {
+                const std::uint8_t* from = &rgba[(std::size_t(height_ - 1 - y) * std::size_t(width_) + std::size_t(x)) * 4];
+                std::copy_n(from, c, &img.pixels[(std::size_t(y) * std::size_t(width_) + std::size_t(x)) * c]);
+            }
         srgb_ = Texture(img, true);
         glBindTexture(GL_TEXTURE_2D, GLuint(bound));
     }

@@ -1,11 +1,14 @@
-// SDL2 window + OpenGL 3.3 core context.
+// SDL2 window + OpenGL 3.3 core context; in a browser (emscripten) the
+// page's canvas with an OpenGL ES 3.0 (WebGL2) context (docs/web.md).
 #include "platform/sdl_window.hpp"
 
 #include "platform/driver_pin.hpp"
 
 #include <SDL.h>
 #include <epoxy/gl.h>
+#ifndef __EMSCRIPTEN__
 #include <epoxy/glx.h>
+#endif
 
 #include <cstdlib>
 #include <cstring>
@@ -16,13 +19,22 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) {
     // The window must not stop the desktop's compositor (SDL's default on X11).
     SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
     if (SDL_Init(SDL_INIT_VIDEO) != 0) throw ContextError(std::string("SDL: cannot open a window: ") + SDL_GetError());
+#ifdef __EMSCRIPTEN__
+    // WebGL2; the canvas keeps one pixel per CSS pixel (no high-DPI
+    // scaling), so that its pixels are the views' own.
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_ES);
+    const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE;
+#else
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
+#endif
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height,
-                               SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
     if (!window_) {
         std::string e = SDL_GetError();
         SDL_Quit();
@@ -33,7 +45,7 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) {
         std::string e = SDL_GetError();
         SDL_DestroyWindow(window_);
         SDL_Quit();
-        throw ContextError("SDL: cannot create an OpenGL 3.3 core context: " + e);
+        throw ContextError("SDL: cannot create an OpenGL context (3.3 core; WebGL2 in a browser): " + e);
     }
     SDL_GL_MakeCurrent(window_, context_);
 #ifdef LIGHTLAB_LEAK_CHECKED
@@ -41,12 +53,14 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) {
 #endif
     // Region presents: only where SDL drives GLX (not Wayland, not EGL on
     // X11), and not when the user turns them off for a comparison.
+#ifndef __EMSCRIPTEN__
     const char* driver = SDL_GetCurrentVideoDriver();
     if (driver && std::strcmp(driver, "x11") == 0 && !std::getenv("LIGHTLAB_FULL_PRESENT")) {
         Display* dpy = glXGetCurrentDisplay();
         copy_sub_buffer_ = dpy && glXGetCurrentDrawable() &&
                            epoxy_has_glx_extension(dpy, DefaultScreen(dpy), "GLX_MESA_copy_sub_buffer");
     }
+#endif
     set_vsync(true);
 }
 
@@ -91,7 +105,11 @@ void SdlWindow::present_region(int x, int y, int width, int height) {
         swap();
         return;
     }
+#ifndef __EMSCRIPTEN__
     glXCopySubBufferMESA(glXGetCurrentDisplay(), glXGetCurrentDrawable(), x, y, width, height);  // flushes first
+#else
+    (void)x, (void)y, (void)width, (void)height;  // copy_sub_buffer_ is never set in a browser
+#endif
 }
 
 void SdlWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }

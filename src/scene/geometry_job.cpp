@@ -11,7 +11,14 @@ GeometryJob::GeometryJob(const Scene& scene, const std::vector<Object>& objects)
     Scene base = scene;  // what resolve() and geometry_key() need: the folder, not the objects
     base.objects.clear();
     progress_.total = int(objects.size());
+#ifdef __EMSCRIPTEN__
+    // The browser build has one thread (no SharedArrayBuffer without the
+    // page's cross-origin isolation, docs/web.md): the load runs here, and
+    // the frame it starts in waits for it.
+    run(std::move(base), objects);
+#else
     thread_ = std::thread(&GeometryJob::run, this, std::move(base), objects);
+#endif
 }
 
 GeometryJob::~GeometryJob() {

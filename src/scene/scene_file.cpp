@@ -12,6 +12,8 @@
 #include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <span>
 #include <string_view>
@@ -42,8 +44,18 @@ std::string errno_text(int err) { return std::generic_category().message(err); }
 // Shortest text that reads back as the same float.
 std::string float_text(float f) {
     char buf[32];
+#ifdef __EMSCRIPTEN__
+    // emscripten's libc++ (LLVM 14) has no floating-point to_chars: the
+    // fewest %g digits that read back as the same float.
+    for (int digits = 1; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(f));
+        if (std::strtof(buf, nullptr) == f || std::isnan(f)) break;
+    }
+    return buf;
+#else
     auto r = std::to_chars(buf, buf + sizeof buf, f);
     return std::string(buf, r.ptr);
+#endif
 }
 
 std::string vec_text(const glm::vec3& v) {
@@ -407,8 +419,15 @@ using ordered_json = nlohmann::ordered_json;
 ordered_json number(float f) {
     std::string text = float_text(f);
     double d = 0.0;
+#ifdef __EMSCRIPTEN__
+    char* end = nullptr;
+    d = std::strtod(text.c_str(), &end);  // no floating-point from_chars there either
+    const bool read = end == text.c_str() + text.size();
+#else
     auto r = std::from_chars(text.data(), text.data() + text.size(), d);
-    if (r.ec != std::errc() || static_cast<float>(d) != f) d = static_cast<double>(f);
+    const bool read = r.ec == std::errc();
+#endif
+    if (!read || static_cast<float>(d) != f) d = static_cast<double>(f);
     return d;
 }
 

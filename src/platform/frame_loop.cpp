@@ -1,0 +1,128 @@
+// The frame loop on each platform, and the page's status.
+#include "platform/frame_loop.hpp"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+
+#include <nlohmann/json.hpp>
+#endif
+
+#include <memory>
+#include <utility>
+
+namespace lightlab {
+
+#ifdef __EMSCRIPTEN__
+
+namespace {
+
+struct PageLoop {
+    std::function<bool()> frame;
+    std::function<int()> finish;
+};
+
+struct PageStatus {
+    bool ready = false;
+    long long frames = 0;
+    std::string renderer, error;
+    bool stopped = false;
+    int exit_code = 0;
+    std::string probe = "null";
+    bool capture_requested = false;
+    long long captures = 0;
+};
+
+PageStatus& status() {
+    static PageStatus s;
+    return s;
+}
+
+void write_status() {
+    const PageStatus& s = status();
+    nlohmann::json j = {{"ready", s.ready},       {"frames", s.frames}, {"renderer", s.renderer},
+                        {"error", s.error},       {"stopped", s.stopped}, {"exit_code", s.exit_code},
+                        {"captures", s.captures}, {"probe", nlohmann::json::parse(s.probe, nullptr, false)}};
+    const std::string text = j.dump();
+    EM_ASM({ var e = document.getElementById('status'); if (e) e.textContent = UTF8ToString($0); }, text.c_str());
+}
+
+void page_frame(void* arg) {
+    auto* loop = static_cast<PageLoop*>(arg);
+    if (loop->frame()) return;
+    emscripten_cancel_main_loop();
+    status().exit_code = loop->finish();
+    status().stopped = true;
+    write_status();
+    delete loop;
+}
+
+}  // namespace
+
+int run_frame_loop(std::function<bool()> frame, std::function<int()> finish) {
+    auto* loop = new PageLoop{std::move(frame), std::move(finish)};  // lives as long as the page's frames
+    // 0 fps: the browser's own frame rate (requestAnimationFrame); no
+    // simulated infinite loop, so this returns and main() ends (the runtime
+    // stays, -sEXIT_RUNTIME=0).
+    emscripten_set_main_loop_arg(page_frame, loop, 0, false);
+    return 0;
+}
+
+void page_status_frame(const std::string& renderer) {
+    PageStatus& s = status();
+    s.ready = true;
+    ++s.frames;
+    if (s.renderer.empty()) s.renderer = renderer;
+    write_status();
+}
+
+void page_status_error(const std::string& message) {
+    status().error = message;
+    write_status();
+}
+
+void page_status_probe(const std::string& json_object) {
+    status().probe = json_object;
+    write_status();
+}
+
+bool page_capture_requested() { return std::exchange(status().capture_requested, false); }
+void page_request_capture() { status().capture_requested = true; }
+void page_capture_written() {
+    ++status().captures;
+    write_status();
+}
+
+void page_offer_download(const std::string& path) {
+    EM_ASM(
+        {
+            var path = UTF8ToString($0);
+            var data = FS.readFile(path);
+            var a = document.createElement('a');
+            a.href = URL.createObjectURL(new Blob([data], {type: 'application/octet-stream'}));
+            a.download = path.split('/').pop();
+            document.body.appendChild(a);
+            a.click();
+            setTimeout(function() { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+        },
+        path.c_str());
+}
+
+#else
+
+int run_frame_loop(std::function<bool()> frame, std::function<int()> finish) {
+    while (frame()) {
+    }
+    return finish();
+}
+
+void page_status_frame(const std::string&) {}
+void page_status_error(const std::string&) {}
+void page_status_probe(const std::string&) {}
+void page_offer_download(const std::string&) {}
+bool page_capture_requested() { return false; }
+void page_request_capture() {}
+void page_capture_written() {}
+
+#endif
+
+}  // namespace lightlab

@@ -1,0 +1,39 @@
+// The frame loop's driver: a plain loop on the desktop; in a browser the
+// page's animation frames (emscripten_set_main_loop), since a page that
+// never returns to the browser shows nothing (docs/web.md).
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace lightlab {
+
+// Calls `frame` until it returns false, then returns `finish()`. In a
+// browser this returns at once and the frames go on from the page's event
+// loop; `finish` runs after the last one. The functions own what they
+// capture (by value: the caller's stack is gone in a browser).
+int run_frame_loop(std::function<bool()> frame, std::function<int()> finish);
+
+// The page's status for scripts and tests (<pre id="status">: ready, frame
+// count, GL renderer, last error); nothing on the desktop, where the window
+// title and stderr say the same.
+void page_status_frame(const std::string& renderer);
+void page_status_error(const std::string& message);
+// The pixel probe's last result, a JSON object's text (the status's "probe").
+void page_status_probe(const std::string& json_object);
+
+// Tests and scripts of the page ask for the next frame as a PNG
+// (lightlab_web_capture() in web/web_main.cpp): true once per request. The
+// window then writes it to kPageCapturePath and calls page_capture_written()
+// (the status's "captures" counts them). Never true on the desktop.
+inline constexpr const char* kPageCapturePath = "/capture.png";
+bool page_capture_requested();
+void page_request_capture();
+void page_capture_written();
+
+// In a browser: the file at `path` (in the page's memory file system) is
+// handed to the user as a download of the same name; nothing on the desktop,
+// where the file is already on the user's disk.
+void page_offer_download(const std::string& path);
+
+}  // namespace lightlab

@@ -1,0 +1,49 @@
+// The web build's frame rate and page load, for `make bench` (bench/run.sh,
+// docs/performance.md): headless Chromium with SwiftShader (WebGL2 on the
+// CPU, as llvmpipe is for the native program) opens the default scene at
+// 1280x720 without the panel, and prints one JSON line: the time from the
+// navigation to the first drawn frame, frames a second over SECONDS, and
+// the bytes the page downloads (raw and gzip -9).
+//   node tests/web/fps.mjs WEB_DIR [SECONDS]
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import puppeteer from 'puppeteer-core';
+
+const webDir = path.resolve(process.argv[2] || 'build-web');
+const seconds = Number(process.argv[3] || 10);
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm' };
+const server = http.createServer((req, res) => {
+  const file = path.join(webDir, new URL(req.url, 'http://x').pathname);
+  if (!file.startsWith(webDir) || !fs.existsSync(file)) { res.writeHead(404).end(); return; }
+  res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, protocolTimeout: 90000,
+  args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+         '--disable-dev-shm-usage', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+});
+const page = await browser.newPage();
+await page.setViewport({ width: 1280, height: 720 });
+const status = () => page.$eval('#status', (e) => { try { return JSON.parse(e.textContent); } catch { return {}; } });
+const t0 = Date.now();
+await page.goto(`http://127.0.0.1:${server.address().port}/index.html?panel=0&size=1280x720`);
+let s;
+while (!(s = await status()).ready && !s.error && Date.now() - t0 < 60000) await new Promise((r) => setTimeout(r, 10));
+const firstFrameMs = Date.now() - t0;
+const f0 = (await status()).frames, c0 = Date.now();
+await new Promise((r) => setTimeout(r, seconds * 1000));
+const f1 = (await status()).frames, c1 = Date.now();
+await browser.close();
+server.close();
+let raw = 0, gz = 0;
+for (const f of ['index.html', 'index.js', 'index.wasm', 'index.data']) {
+  const bytes = fs.readFileSync(path.join(webDir, f));
+  raw += bytes.length;
+  gz += zlib.gzipSync(bytes, { level: 9 }).length;
+}
+console.log(JSON.stringify({ first_frame_ms: firstFrameMs, fps: (f1 - f0) / ((c1 - c0) / 1000), frames: f1 - f0,
+                             bytes: raw, bytes_gzip: gz, renderer: s.renderer, error: s.error || '' }));
