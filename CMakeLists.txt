@@ -185,6 +185,8 @@ add_library(lightlab_app STATIC
   src/app/frame_timing.cpp
   src/app/selection_bounds.cpp
   src/app/exercise_command.cpp
+  src/app/exercise_files.cpp
+  src/app/shader_editor.cpp
   src/app/background_check.cpp
   src/app/exercise_views.cpp
   src/app/exercise_panel.cpp

@@ -74,12 +74,13 @@ file(GLOB_RECURSE lightlab_sources CONFIGURE_DEPENDS "${LIGHTLAB_ROOT}/src/*.cpp
 # gives the context), the CLI commands that need them (bench,
 # check), assimp's importer in its own process (no fork in a
 # browser: scene/model_loader_web.cpp reads OBJ and glTF in-process),
-# the exercise window and its background check (a child process), and
-# main() with the command line (web/web_main.cpp reads the page's query).
+# the exercise's background check in a child process (the page runs it
+# inline: app/background_check_web.cpp), and main() with the command line
+# (web/web_main.cpp reads the page's query).
 set(desktop_only
   platform/egl_context.cpp platform/driver_pin.cpp
   app/main.cpp app/cli.cpp app/bench_command.cpp app/exercise_command.cpp
-  scene/model_loader.cpp app/background_check.cpp app/exercise_window.cpp)
+  scene/model_loader.cpp app/background_check.cpp)
 foreach(f ${desktop_only})
   list(REMOVE_ITEM lightlab_sources "${LIGHTLAB_ROOT}/src/${f}")
 endforeach()
@@ -99,7 +100,7 @@ target_link_options(lightlab PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sFULL_ES3=1
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sTOTAL_STACK=4MB
   -sEXPORTED_RUNTIME_METHODS=ccall,FS -sEXPORTED_FUNCTIONS=_main,_lightlab_web_open_file,_lightlab_web_capture
-  -sFORCE_FILESYSTEM=1
+  -sFORCE_FILESYSTEM=1 -lidbfs.js
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/shaders@/lightlab/shaders"
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/scenes@/lightlab/scenes"
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/assets@/lightlab/assets"

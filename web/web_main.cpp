@@ -4,6 +4,8 @@
 // desktop's `lightlab`. Files the user opens with the page's file input
 // arrive as SDL_DROPFILE events, as a file dropped on the desktop window.
 #include "app/cli.hpp"
+#include "app/exercise_files.hpp"
+#include "app/exercise_window.hpp"
 #include "app/window_app.hpp"
 #include "app/window_options.hpp"
 #include "platform/frame_loop.hpp"
@@ -15,6 +17,8 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -49,7 +53,7 @@ std::vector<std::string> options_from_query(const std::string& query) {
         {"scene", "--scene"},         {"view", "--view"},           {"shading", "--shading"},
         {"terms", "--terms"},         {"specular_model", "--specular-model"}, {"language", "--language"},
         {"size", "--window-size"},    {"frames", "--frames"},       {"pitfall", "--pitfall"},
-        {"debug_view", "--debug-view"}, {"frame_time", "--frame-time"}};
+        {"debug_view", "--debug-view"}, {"frame_time", "--frame-time"}, {"exercise", "--exercise"}};
     std::vector<std::string> args;
     std::size_t at = query.empty() || query[0] != '?' ? 0 : 1;
     while (at < query.size()) {
@@ -66,6 +70,11 @@ std::vector<std::string> options_from_query(const std::string& query) {
             if (value == "0") args.push_back(key == "panel" ? "--no-panel" : "--no-vsync");
             continue;
         }
+        if (key == "exercise") {  // first, whatever the order: it decides which window
+            if (value != "1") throw SceneError("?exercise=" + value + ": 1 opens the exercise");
+            args.insert(args.begin(), {"--exercise", "1"});
+            continue;
+        }
         auto it = options.find(key);
         if (it == options.end()) {
             std::string known = "panel, vsync";
@@ -79,12 +88,46 @@ std::vector<std::string> options_from_query(const std::string& query) {
     return args;
 }
 
+// ?exercise=1: the exercise window (docs/exercise.md) with its shader
+// editor, on the student's folder in the page (kept in the browser's
+// storage, web/shell.html); the sheet's starting point is written there the
+// first time. Takes language=, size=, frames=.
+int start_exercise(const std::vector<std::string>& args) {
+    ExerciseConfig cfg;
+    cfg.dir = "/persist/exercise";
+    cfg.editor = true;
+    cfg.window_width = EM_ASM_INT({ return window.innerWidth; });
+    cfg.window_height = EM_ASM_INT({ return window.innerHeight; });
+    for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
+        const std::string& option = args[i];
+        const std::string& value = args[i + 1];
+        if (option == "--language") {
+            if (value != "en" && value != "hu") throw SceneError("?language=" + value + ": en or hu");
+            cfg.language = value == "hu" ? Language::Hungarian : Language::English;
+        } else if (option == "--window-size") {
+            std::tie(cfg.window_width, cfg.window_height) = parse_size(value);
+        } else if (option == "--frames") {
+            cfg.frames = std::stoi(value);
+        } else {
+            throw SceneError("?" + option.substr(2) + ": not a parameter of the exercise (language, size, frames)");
+        }
+    }
+    std::optional<Exercise> exercise = load_exercise(cfg);
+    if (!exercise) throw SceneError(default_exercise_path() + ": cannot be read");
+    if (missing_student_file(cfg, *exercise)) {
+        const StarterFiles files = write_starter_files(cfg, *exercise);
+        if (!files.error.empty()) throw SceneError(files.error);
+    }
+    return run_exercise_window(cfg);
+}
+
 int start(const std::string& query) {
     RunConfig cfg;
     // Without size=WxH the canvas fills the browser's window.
     cfg.window.width = EM_ASM_INT({ return window.innerWidth; });
     cfg.window.height = EM_ASM_INT({ return window.innerHeight; });
     std::vector<std::string> args = options_from_query(query);
+    if (!args.empty() && args[0] == "--exercise") return start_exercise({args.begin() + 2, args.end()});
     CLI::App app{"LightLab in the browser", "lightlab"};
     app.add_option("--scene", cfg.scene_path, "Scene file (JSON)")->check(CLI::ExistingFile);
     std::string window_size_text;

@@ -74,17 +74,4 @@ void BackgroundCheck::stop() {
     pid_ = -1;
 }
 
-std::string student_files_stamp(const ExerciseConfig& cfg, const Exercise& exercise) {
-    namespace fs = std::filesystem;
-    std::string stamp;
-    for (const std::string& f : {exercise.vertex_file, exercise.fragment_file}) {
-        std::error_code ec;
-        const fs::path p = fs::path(cfg.dir) / f;
-        const auto time = fs::last_write_time(p, ec);
-        stamp += std::to_string(ec ? 0 : time.time_since_epoch().count()) + ":" +
-                 std::to_string(fs::file_size(p, ec)) + ";";
-    }
-    return stamp;
-}
-
 }  // namespace lightlab

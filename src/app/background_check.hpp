@@ -1,11 +1,13 @@
 // `lightlab check DIR --json` in a child process, for the exercise window
 // (app/exercise_window.cpp): the window goes on drawing while it runs,
 // whatever the student's shaders do (an endless loop ends with the check's
-// own time limit, never the window's). Also the two files' stamp that says
-// a save happened.
+// own time limit, never the window's).
+// In a browser (docs/web.md) there are no processes: the same check runs
+// in the page, in the window's GL context, when started
+// (app/background_check_web.cpp); its report is there at the next poll().
 #pragma once
 
-#include "app/exercise_command.hpp"
+#include "app/exercise_files.hpp"
 #include "exercise/exercise.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,21 +26,27 @@ public:
     BackgroundCheck& operator=(const BackgroundCheck&) = delete;
 
     // Starts a check of cfg.dir (this binary, --timeout 5), ending one still
-    // running. False when the child could not be started.
+    // running. False when the child could not be started (in a browser:
+    // when the exercise file cannot be read).
     bool start(const ExerciseConfig& cfg);
+#ifdef __EMSCRIPTEN__
+    bool running() const { return report_.has_value(); }
+#else
     bool running() const { return pid_ > 0; }
+#endif
     // Never blocks: nothing until the child has finished; then its report,
     // or a null json when it printed none.
     std::optional<nlohmann::json> poll();
 
 private:
     void stop();
+#ifdef __EMSCRIPTEN__
+    std::optional<nlohmann::json> report_;  // the finished check's, until polled
+#else
     pid_t pid_ = -1;
     int fd_ = -1;
     std::string output_;
+#endif
 };
-
-// The student's two files' modification times and sizes: a save changes it.
-std::string student_files_stamp(const ExerciseConfig& cfg, const Exercise& exercise);
 
 }  // namespace lightlab

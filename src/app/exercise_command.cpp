@@ -176,26 +176,6 @@ void write_step_images(const Exercise& exercise, const CheckReport& report, cons
 
 }  // namespace
 
-std::optional<Exercise> load_exercise(const ExerciseConfig& cfg) {
-    try {
-        return load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
-    } catch (const ExerciseError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return std::nullopt;
-    }
-}
-
-std::optional<std::string> missing_student_file(const ExerciseConfig& cfg, const Exercise& exercise) {
-    std::error_code ec;
-    if (!fs::is_directory(cfg.dir, ec)) return cfg.dir + ": not a folder";
-    for (const std::string& f : {exercise.vertex_file, exercise.fragment_file})
-        if (!fs::exists(fs::path(cfg.dir) / f, ec))
-            return cfg.dir + ": no " + f + " (lightlab exercise new " + cfg.dir + " writes the starting point)";
-    return std::nullopt;
-}
-
-std::string default_exercise_path() { return (fs::path(data_dir()) / "exercises" / "lights.json").string(); }
-
 ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
     ExerciseCommands c;
     c.exercise = app.add_subcommand(
@@ -216,6 +196,8 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
     c.exercise->add_flag_callback("--no-vsync", [&cfg] { cfg.vsync = false; }, "Start with vsync off");
     c.exercise->add_flag("--auto-orbit", cfg.auto_orbit,
                          "Turn the camera about its target by itself (every frame draws the three views again)");
+    c.exercise->add_flag("--editor", cfg.editor,
+                         "Edit the two shaders in the window, under the views (Ctrl+S saves and checks)");
     c.exercise->add_option("--exercise", cfg.exercise_path, "The exercise file (default: exercises/lights.json)")
         ->check(CLI::ExistingFile);
     c.exercise->require_subcommand(0, 1);
@@ -239,34 +221,12 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
 int run_exercise_new(const ExerciseConfig& cfg) {
     std::optional<Exercise> loaded = load_exercise(cfg);
     if (!loaded) return kExitBadInput;
-    const Exercise& exercise = *loaded;
-    std::error_code ec;
-    const fs::path dir(cfg.dir);
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-        std::fprintf(stderr, "%s: not a folder\n", cfg.dir.c_str());
+    const StarterFiles files = write_starter_files(cfg, *loaded);  // app/exercise_files.cpp
+    if (!files.error.empty()) {
+        std::fprintf(stderr, "%s\n", files.error.c_str());
         return kExitBadInput;
     }
-    const std::pair<std::string, std::string> files[] = {{exercise.vertex_file, skeleton_vertex_shader()},
-                                                         {exercise.fragment_file, skeleton_fragment_shader()}};
-    for (const auto& [name, text] : files)
-        if (fs::exists(dir / name, ec) || fs::is_symlink(dir / name, ec)) {
-            std::fprintf(stderr, "%s: exists already (exercise new never overwrites)\n", (dir / name).string().c_str());
-            return kExitBadInput;
-        }
-    fs::create_directories(dir, ec);
-    if (ec) {
-        std::fprintf(stderr, "%s: cannot make the folder (%s)\n", cfg.dir.c_str(), ec.message().c_str());
-        return kExitBadInput;
-    }
-    for (const auto& [name, text] : files) {
-        std::ofstream out(dir / name, std::ios::binary);
-        out << text;
-        if (!out.flush()) {
-            std::fprintf(stderr, "%s: cannot be written\n", (dir / name).string().c_str());
-            return kExitBadInput;
-        }
-        std::printf("%s\n", (dir / name).string().c_str());
-    }
+    for (const std::string& path : files.written) std::printf("%s\n", path.c_str());
     return 0;
 }
 

@@ -19,7 +19,7 @@ std::unique_ptr<Texture> upload_nearest(const Image& image) {
 }  // namespace
 
 ExerciseViews::ExerciseViews(const Exercise& exercise)
-    : exercise_(exercise), width_(exercise.width), height_(exercise.height), geometry_(exercise.scenes.size()) {}
+    : width_(exercise.width), height_(exercise.height), geometry_(exercise.scenes.size()) {}
 
 void ExerciseViews::refresh(const ExerciseScene& shown, std::size_t scene, StudentProgram* program,
                             const std::optional<std::array<int, 2>>& marker) {

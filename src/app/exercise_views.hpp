@@ -41,7 +41,6 @@ public:
     int height() const { return height_; }
 
 private:
-    const Exercise& exercise_;
     int width_, height_;
     std::vector<std::vector<ObjectGeometry>> geometry_;  // per scene, built on first use
     TextureCache images_;

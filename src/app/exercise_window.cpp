@@ -14,6 +14,7 @@
 #include "app/exercise_views.hpp"
 #include "app/frame_timing.hpp"
 #include "app/imgui_session.hpp"
+#include "app/shader_editor.hpp"
 #include "exercise/judge.hpp"
 #include "gpu/frame_target.hpp"
 #include "gpu/screen_capture.hpp"
@@ -25,6 +26,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -55,7 +57,7 @@ private:
     void log(const std::string& line) { std::fprintf(stderr, "exercise: %s\n", line.c_str()); }
 
     const ExerciseConfig cfg_;  // a copy: in a browser the frames outlive the caller
-    const Exercise& exercise_;
+    const Exercise exercise_;  // a copy: in a browser the frames outlive the caller
     SdlWindow window_;
     std::optional<ImGuiSession> imgui_;
     ExerciseScene shown_;  // the scene as the user has moved it
@@ -65,11 +67,13 @@ private:
     BackgroundCheck check_;
     std::optional<CheckReport> report_;  // the last check's
     ExercisePanelState panel_;
+    ShaderEditor editor_;  // under the views with --editor (app/shader_editor)
     std::string stamp_;
     Clock::time_point last_poll_ = Clock::now(), frame_start_ = Clock::now(), last_present_ = Clock::now();
     FrameTiming timing_;
     bool views_dirty_ = true, camera_moved_ = false, announce_marker_ = false, screenshot_now_ = false, quit_ = false;
     int frames_after_report_ = 0, screenshots_ = 0, frame_ = 0;
+    std::string gl_renderer_ = window_.renderer();
 };
 
 ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
@@ -89,6 +93,7 @@ ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
     for (std::size_t i = 0; i < exercise.scenes.size(); ++i)
         if (exercise.scenes[i].name == "textured_plane") select_scene(i);  // the sheet's scene first
     stamp_ = student_files_stamp(cfg, exercise);
+    editor_.load(cfg, exercise);
     if (!check_.start(cfg)) panel_.status = "the check could not be started";
 }
 
@@ -111,11 +116,14 @@ void ExerciseApp::handle_events() {
         if (e.type == SDL_QUIT) quit_ = true;
         if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) quit_ = true;
         if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_F12) screenshot_now_ = true;
+        if (cfg_.editor && e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_s && (e.key.keysym.mod & KMOD_CTRL))
+            editor_.save();  // the stamp changes: update() starts the check
         if (camera_.handle_event(e, ui_mouse, float(exercise_.height))) camera_moved_ = views_dirty_ = true;
     }
 }
 
 void ExerciseApp::take_report(const nlohmann::json& json) {
+    page_status_report(json.dump());  // a browser's scripts read the checklist there (platform/frame_loop.hpp)
     CheckReport fresh;
     try {
         fresh = read_report_json(exercise_, json);
@@ -158,6 +166,7 @@ void ExerciseApp::update() {
         last_poll_ = now;
         if (std::string s = student_files_stamp(cfg_, exercise_); s != stamp_) {
             stamp_ = s;
+            editor_.load(cfg_, exercise_);  // saved here or elsewhere; unsaved edits stay
             check_.start(cfg_);
         }
     }
@@ -191,7 +200,10 @@ void ExerciseApp::build_ui() {
     panel_.report = report_ ? &*report_ : nullptr;
     const ExercisePanelRequests rq = draw_exercise_panel(exercise_, cfg_.language, panel_, shown_,
                                                          views_dirty_ ? nullptr : &views_, kPanelWidth, float(ws.height));
-    draw_exercise_views(views_, panel_.marker, kPanelWidth, float(ws.width) - kPanelWidth, float(ws.height));
+    // With the editor, the views take the upper part and the editor the rest.
+    const float views_height = cfg_.editor ? std::floor(float(ws.height) * 0.42f) : float(ws.height);
+    draw_exercise_views(views_, panel_.marker, kPanelWidth, float(ws.width) - kPanelWidth, views_height);
+    if (cfg_.editor) editor_.draw(kPanelWidth, views_height, float(ws.width) - kPanelWidth, float(ws.height) - views_height);
     if (rq.scene) select_scene(*rq.scene);
     if (rq.reset) select_scene(panel_.scene);
     if (rq.step_selected) announce_marker_ = true, views_dirty_ = true;
@@ -221,6 +233,7 @@ void ExerciseApp::present() {
         }
     }
     window_.swap();
+    page_status_frame(gl_renderer_);
     // From one frame on screen to the next (the waits for input included:
     // --timing is meant with --auto-orbit, where nothing waits).
     const Clock::time_point end = Clock::now();

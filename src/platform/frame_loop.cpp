@@ -27,7 +27,7 @@ struct PageStatus {
     std::string renderer, error;
     bool stopped = false;
     int exit_code = 0;
-    std::string probe = "null";
+    std::string probe = "null", report = "null";
     bool capture_requested = false;
     long long captures = 0;
 };
@@ -41,7 +41,8 @@ void write_status() {
     const PageStatus& s = status();
     nlohmann::json j = {{"ready", s.ready},       {"frames", s.frames}, {"renderer", s.renderer},
                         {"error", s.error},       {"stopped", s.stopped}, {"exit_code", s.exit_code},
-                        {"captures", s.captures}, {"probe", nlohmann::json::parse(s.probe, nullptr, false)}};
+                        {"captures", s.captures}, {"probe", nlohmann::json::parse(s.probe, nullptr, false)},
+                        {"report", nlohmann::json::parse(s.report, nullptr, false)}};
     const std::string text = j.dump();
     EM_ASM({ var e = document.getElementById('status'); if (e) e.textContent = UTF8ToString($0); }, text.c_str());
 }
@@ -85,11 +86,24 @@ void page_status_probe(const std::string& json_object) {
     write_status();
 }
 
+void page_status_report(const std::string& json_object) {
+    status().report = json_object;
+    write_status();
+}
+
 bool page_capture_requested() { return std::exchange(status().capture_requested, false); }
 void page_request_capture() { status().capture_requested = true; }
 void page_capture_written() {
     ++status().captures;
     write_status();
+}
+
+void page_persist_files() {
+    EM_ASM({
+        FS.syncfs(false, function(err) {
+            if (err) console.error('LightLab: the exercise folder was not stored in the browser: ' + err);
+        });
+    });
 }
 
 void page_offer_download(const std::string& path) {
@@ -118,7 +132,9 @@ int run_frame_loop(std::function<bool()> frame, std::function<int()> finish) {
 void page_status_frame(const std::string&) {}
 void page_status_error(const std::string&) {}
 void page_status_probe(const std::string&) {}
+void page_status_report(const std::string&) {}
 void page_offer_download(const std::string&) {}
+void page_persist_files() {}
 bool page_capture_requested() { return false; }
 void page_request_capture() {}
 void page_capture_written() {}

@@ -21,6 +21,8 @@ void page_status_frame(const std::string& renderer);
 void page_status_error(const std::string& message);
 // The pixel probe's last result, a JSON object's text (the status's "probe").
 void page_status_probe(const std::string& json_object);
+// The exercise check's last report, its JSON (docs/exercise.md; the status's "report").
+void page_status_report(const std::string& json_object);
 
 // Tests and scripts of the page ask for the next frame as a PNG
 // (lightlab_web_capture() in web/web_main.cpp): true once per request. The
@@ -30,6 +32,11 @@ inline constexpr const char* kPageCapturePath = "/capture.png";
 bool page_capture_requested();
 void page_request_capture();
 void page_capture_written();
+
+// In a browser: what was written under /persist (the student's exercise
+// folder) is copied to the browser's storage (IndexedDB, web/shell.html),
+// where the next visit finds it; nothing on the desktop.
+void page_persist_files();
 
 // In a browser: the file at `path` (in the page's memory file system) is
 // handed to the user as a download of the same name; nothing on the desktop,

@@ -256,7 +256,11 @@ namespace lightlab {
     /* --- background model loading (the window's progress bar; %d: counts) --- */                              \
     X(LoadingModel, "Loading", "Betöltés:")                                                                      \
     X(LoadingFiles, "file %d of %d done", "%d. fájl kész (összesen %d)")                                        \
-    X(LoadingQueued, "%d more waiting", "még %d vár")
+    X(LoadingQueued, "%d more waiting", "még %d vár")                                                          \
+    /* --- the exercise window's shader editor (app/shader_editor) --- */                                        \
+    X(ShaderEditor, "Your shaders", "A shadereid")                                                               \
+    X(SaveAndCheck, "Save and check (Ctrl+S)", "Mentés és ellenőrzés (Ctrl+S)")                                \
+    X(EditorModified, "modified, not saved", "módosítva, nincs mentve")
 
 enum class StringId {
 #define LIGHTLAB_STRING_ID(id, en, hu) id,

@@ -132,10 +132,15 @@ function compareToReference(name, img, refFile, meanLimit, p99Limit) {
 }
 
 const W = 320, H = 240;
+// The exercise's steps the correct shaders pass in headless Chromium's
+// SwiftShader (check 6).
+const TICKS_ON_SWIFTSHADER = ['world_position', 'ambient', 'diffuse', 'specular', 'specular_gate'];
 try {
+  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise
+  const run = (name) => !only || only === name;
   // (1) The canvas with panel=0 is `lightlab render --msaa 0` of the same
   // scene and size, in each shading mode.
-  for (const shading of ['flat', 'gouraud', 'phong']) {
+  for (const shading of run('render') ? ['flat', 'gouraud', 'phong'] : []) {
     const { page, status, loadMs } = await openPage(`panel=0&size=${W}x${H}&shading=${shading}`, W, H);
     check(`loads-${shading}`, status.ready && !status.error, `status ${JSON.stringify(status)} in ${loadMs} ms`);
     const img = await canvasImage(page, path.join(outDir, `render-${shading}.png`));
@@ -144,7 +149,7 @@ try {
   }
 
   // (2) The grid view: nine cells, all different.
-  {
+  if (run('grid')) {
     const { page } = await openPage(`panel=0&size=960x720&view=grid`, 960, 720);
     const img = await canvasImage(page, path.join(outDir, 'grid.png'));
     const cells = [];
@@ -162,7 +167,7 @@ try {
 
   // (3) Keys and the mouse, as on the desktop: 1 flat, 3 Phong, G the grid
   // (the same picture as view=grid), a drag orbits.
-  {
+  if (run('keys')) {
     const grid = await openPage(`panel=0&size=${W}x${H}&view=grid`, W, H);
     const gridRef = await canvasImage(grid.page, path.join(outDir, 'grid-small.png'));
     await grid.page.close();
@@ -193,7 +198,7 @@ try {
 
   // (4) A click on the sphere probes its pixel: the equation's numbers (in
   // the panel's probe window; the status carries the same numbers).
-  {
+  if (run('probe')) {
     const { page } = await openPage(`size=900x600`, 900, 600);
     const before = await canvasImage(page, path.join(outDir, 'before-probe.png'));
     // As a hand does it: there, then down, then up, a frame apart.
@@ -216,7 +221,7 @@ try {
 
   // (5) A model file through the file input appears; (7) a broken scene
   // file shows a message and the scene stays.
-  {
+  if (run('files')) {
     const { page } = await openPage(`size=900x600`, 900, 600);
     const before = await canvasImage(page, path.join(outDir, 'before-upload.png'));
     const input = await page.$('#files');
@@ -238,8 +243,47 @@ try {
     await page.close();
   }
 
+  // (6) The exercise with its editor: the sheet's starting point fails its
+  // steps; the correct shaders saved into the student's folder turn the
+  // crosses into ticks, as a save does on the desktop.
+  if (run('exercise')) {
+    const { page, status } = await openPage(`exercise=1&size=1280x800`, 1280, 800);
+    const first = await waitStatus(page, (s) => s.report || s.error, 60000);
+    const failing = first.report ? first.report.steps.filter((st) => !st.passed).map((st) => st.id) : [];
+    check('exercise-starts-with-crosses', !!first.report && failing.length > 0 && !status.error,
+          first.report ? `failing at the start: ${failing.join(', ')}` : `no report (error "${first.error}")`);
+    // The correct files saved into the student's folder, as the editor's
+    // Ctrl+S saves them (typing them through ImGui from a script loses
+    // keys: ImGui 1.86 reads keys once a frame, and puppeteer types '/',
+    // '*', '-', '+' as keypad keys).
+    for (const f of ['lights.vert', 'lights.frag']) {
+      const text = fs.readFileSync(path.join(root, 'tests/data/exercise/correct_sheet', f), 'utf8');
+      await page.evaluate((n, t) => Module.FS.writeFile('/persist/exercise/' + n, t), f, text);
+    }
+    // Every save is checked; the window may see the first file saved before
+    // the second: the report where the five steps below pass, or the last.
+    const fixed = await waitStatus(page, (s) => s.report && TICKS_ON_SWIFTSHADER.every((id) => s.report.steps.some((st) => st.id === id && st.passed)), 60000);
+    const ticks = fixed.report ? fixed.report.steps.filter((st) => st.passed).map((st) => st.id) : [];
+    const turned = failing.filter((id) => ticks.includes(id));
+    if (fixed.report) for (const st of fixed.report.steps) if (!st.passed) console.log(`  ${st.id}: ${st.message}`);
+    // On SwiftShader four steps stay crosses (docs/web.md): their pictures
+    // differ from the CPU reference by a few levels (world_normal max 4,
+    // point_light 6, directional_light 11, texture 64), more than the
+    // exercise allows; llvmpipe draws them within it on the desktop.
+    check('exercise-save-turns-crosses-to-ticks', fixed.report && fixed.report.compile.ok && fixed.report.finished &&
+          TICKS_ON_SWIFTSHADER.every((id) => failing.includes(id) && turned.includes(id)),
+          `now passing: ${ticks.join(', ') || 'none'}${fixed.report && fixed.report.compile.ok ? '' : ' (did not compile: ' + JSON.stringify(fixed.report && fixed.report.compile.log) + ')'}`);
+    if (!(fixed.report && fixed.report.passed)) {
+      for (const f of ['lights.vert', 'lights.frag']) {  // what the editor saved, for the failure
+        const saved = await page.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), f);
+        fs.writeFileSync(path.join(outDir, 'exercise-' + f), saved);
+      }
+    }
+    await page.close();
+  }
+
   // The README's screenshot: the default page with its panel.
-  {
+  if (!only) {
     const { page } = await openPage(`size=1280x720`, 1280, 720);
     await settle(page, 2);
     // Chromium's screenshot (the page as shown, file input included); a

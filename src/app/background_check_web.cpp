@@ -1,0 +1,44 @@
+// The exercise's check in the page (see background_check.hpp): a browser
+// runs no processes, so the student's program is built and drawn here, in
+// the window's own GL context, and judged as `lightlab check` judges it
+// (exercise/judge). What the desktop's child process guards against, a
+// shader that never finishes, the browser guards against itself: WebGL
+// loses a context whose draw takes too long, and the page says so.
+#include "app/background_check.hpp"
+
+#include "exercise/judge.hpp"
+#include "gpu/student_program.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace lightlab {
+
+bool BackgroundCheck::start(const ExerciseConfig& cfg) {
+    stop();
+    std::optional<Exercise> exercise = load_exercise(cfg);  // its message on stderr
+    if (!exercise) return false;
+    ReferenceRenders refs(*exercise);
+    CheckReport report;
+    if (std::optional<std::string> missing = missing_student_file(cfg, *exercise)) {
+        report = unfinished_report(*exercise, *missing);
+    } else {
+        StudentProgram program(cfg.dir, exercise->vertex_file, exercise->fragment_file);
+        if (!program.ok()) {
+            report = compile_failure_report(*exercise, program.log());
+        } else {
+            std::vector<Image> images;
+            for (const ExerciseScene& scene : exercise->scenes)
+                images.push_back(program.render(scene, exercise->width, exercise->height));
+            report = judge_exercise(*exercise, images, refs);
+        }
+    }
+    report_ = nlohmann::json::parse(report_json(*exercise, report));
+    return true;
+}
+
+std::optional<nlohmann::json> BackgroundCheck::poll() { return std::exchange(report_, std::nullopt); }
+
+void BackgroundCheck::stop() { report_.reset(); }
+
+}  // namespace lightlab
