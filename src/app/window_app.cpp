@@ -32,6 +32,7 @@
 #include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/geometry_job.hpp"
+#include "scene/model_import.hpp"
 #include "scene/scene_file.hpp"
 #include "ui/load_progress_bar.hpp"
 #include "ui/overlay.hpp"
@@ -46,7 +47,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -579,9 +579,7 @@ void WindowApp::add_model(const std::string& path) {
 // browser (web/shell.html sends it as the same SDL_DROPFILE): a scene file
 // replaces the scene, any other file is added as a model.
 void WindowApp::open_dropped(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".json") {
+    if (lower_extension(path) == ".json") {  // scene/model_import.hpp
         st_.load_path = path;
         load(path);
     } else {

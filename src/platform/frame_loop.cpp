@@ -27,7 +27,7 @@ struct PageStatus {
     std::string renderer, error;
     bool stopped = false;
     int exit_code = 0;
-    std::string probe = "null", report = "null";
+    nlohmann::json probe, report;  // parsed once when given, written every frame
     bool capture_requested = false;
     long long captures = 0;
 };
@@ -41,8 +41,8 @@ void write_status() {
     const PageStatus& s = status();
     nlohmann::json j = {{"ready", s.ready},       {"frames", s.frames}, {"renderer", s.renderer},
                         {"error", s.error},       {"stopped", s.stopped}, {"exit_code", s.exit_code},
-                        {"captures", s.captures}, {"probe", nlohmann::json::parse(s.probe, nullptr, false)},
-                        {"report", nlohmann::json::parse(s.report, nullptr, false)}};
+                        {"captures", s.captures}, {"probe", s.probe},
+                        {"report", s.report}};
     const std::string text = j.dump();
     EM_ASM({ var e = document.getElementById('status'); if (e) e.textContent = UTF8ToString($0); }, text.c_str());
 }
@@ -82,12 +82,12 @@ void page_status_error(const std::string& message) {
 }
 
 void page_status_probe(const std::string& json_object) {
-    status().probe = json_object;
+    status().probe = nlohmann::json::parse(json_object, nullptr, false);
     write_status();
 }
 
 void page_status_report(const std::string& json_object) {
-    status().report = json_object;
+    status().report = nlohmann::json::parse(json_object, nullptr, false);
     write_status();
 }
 

@@ -26,6 +26,13 @@ void throw_if_cancelled(const std::string& path, const ModelOptions& options) {
     if (options.cancel && options.cancel->load()) throw LoadCancelled(path + ": loading cancelled");
 }
 
+void check_byte_count(const std::string& name, std::uintmax_t bytes) {
+    if (bytes == 0) throw GeometryError(name + ": empty file");
+    if (bytes > kMaxModelFileBytes)
+        throw GeometryError(name + ": file is " + std::to_string(bytes >> 20) + " MiB, larger than the limit of " +
+                            std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+}
+
 void check_file(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -35,10 +42,7 @@ void check_file(const std::string& path) {
     if (!fs::is_regular_file(st)) throw GeometryError(path + ": not a regular file");
     std::uintmax_t bytes = fs::file_size(path, ec);
     if (ec) throw GeometryError(path + ": cannot read: " + ec.message());
-    if (bytes == 0) throw GeometryError(path + ": empty file");
-    if (bytes > kMaxModelFileBytes)
-        throw GeometryError(path + ": file is " + std::to_string(bytes >> 20) + " MiB, larger than the limit of " +
-                            std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+    check_byte_count(path, bytes);
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw GeometryError(path + ": cannot open: permission denied or unreadable");
 }

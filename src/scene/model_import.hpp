@@ -33,6 +33,9 @@ void throw_if_cancelled(const std::string& path, const ModelOptions& options);
 // ".obj" for "a/B.OBJ"; empty without an extension.
 std::string lower_extension(const std::string& path);
 
+// A model's size in bytes: not empty, not over kMaxModelFileBytes (`name` in the message).
+void check_byte_count(const std::string& name, std::uintmax_t bytes);
+
 // The file exists, is a regular readable file, not empty, not over kMaxModelFileBytes.
 void check_file(const std::string& path);
 

@@ -549,10 +549,7 @@ ObjectGeometry load_model_from_memory(const std::string& name, std::span<const s
                                       const ModelOptions& options, ModelStats* stats) {
     return guarded(name, stats, [&](ModelStats& s) {
         throw_if_cancelled(name, options);
-        if (bytes.empty()) throw GeometryError(name + ": empty file");
-        if (bytes.size() > kMaxModelFileBytes)
-            throw GeometryError(name + ": file is " + std::to_string(bytes.size() >> 20) +
-                                " MiB, larger than the limit of " + std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+        check_byte_count(name, bytes.size());
         const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         check_declared_counts(name, all.substr(0, 4096), bytes.size(),
                               [&] { return all.find("end_header") != std::string_view::npos; });

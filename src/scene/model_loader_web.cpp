@@ -356,10 +356,7 @@ ObjectGeometry load_model_from_memory(const std::string& name, std::span<const s
                                       const ModelOptions& options, ModelStats* stats) {
     return guarded(name, stats, [&](ModelStats& s) {
         throw_if_cancelled(name, options);
-        if (bytes.empty()) throw GeometryError(name + ": empty file");
-        if (bytes.size() > kMaxModelFileBytes)
-            throw GeometryError(name + ": file is " + std::to_string(bytes.size() >> 20) +
-                                " MiB, larger than the limit of " + std::to_string(kMaxModelFileBytes >> 20) + " MiB");
+        check_byte_count(name, bytes.size());
         const std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         return clean_up(name, options, import_bytes(name, text), s);
     });
