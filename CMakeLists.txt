@@ -251,6 +251,12 @@ target_compile_definitions(test_gl PRIVATE
 set_target_properties(test_gl PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh")
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl.")
 
+# A plain clone (no ../shared): the ray-traced reference tests skip, none
+# fails, checked in place with the folder hidden (tests/plain_clone/).
+add_test(NAME plain_clone.reference_tests_skip
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/plain_clone/reference_tests_skip.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/test-env.sh $<TARGET_FILE:test_gl>)
+
 # The layer check (.ci/check-layers.sh): includes and library lists one way.
 add_test(NAME lint.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-layers.sh ${CMAKE_CURRENT_SOURCE_DIR})
 # The figures check (.ci/check-figures.sh): docs/figures/ made from the current scene files.
