@@ -108,7 +108,7 @@ say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra"
 : >"$OUT/check.ll"
 for ((r = 0; r < ROUNDS; ++r)); do
   t0=$(now_ms)
-  "$LL" check "$ROOT/tests/data/exercise/correct_sheet" >/dev/null || say "lightlab check of correct_sheet failed"
+  "$LL" check "$ROOT/exercises/solutions/lights" >/dev/null || say "lightlab check of the exercise's solution failed"
   t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/check.ll"
 done
 say "lightlab check of a correct exercise folder: $(median <"$OUT/check.ll") ms (target < 3000)"
@@ -138,7 +138,7 @@ if command -v Xvfb >/dev/null; then
   # the CPU reference and the heat map again (docs/exercise.md).
   : >"$OUT/exercise.fps"
   for ((r = 0; r < ROUNDS; ++r)); do
-    (cd "$OUT" && DISPLAY=$D "$LL" exercise "$ROOT/tests/data/exercise/correct_sheet" --window-size 1280x720 --no-vsync \
+    (cd "$OUT" && DISPLAY=$D "$LL" exercise "$ROOT/exercises/solutions/lights" --window-size 1280x720 --no-vsync \
       --auto-orbit --frames 150 --timing 2>/dev/null) | tail -1 | jq -r .fps >>"$OUT/exercise.fps"
   done
   kill "$XVFB"; wait "$XVFB" 2>/dev/null || true

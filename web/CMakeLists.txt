@@ -99,7 +99,7 @@ set(font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 target_link_options(lightlab PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sFULL_ES3=1
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sTOTAL_STACK=4MB
-  -sEXPORTED_RUNTIME_METHODS=ccall,FS -sEXPORTED_FUNCTIONS=_main,_lightlab_web_open_file,_lightlab_web_capture
+  -sEXPORTED_RUNTIME_METHODS=ccall,FS -sEXPORTED_FUNCTIONS=_main,_lightlab_web_open_file,_lightlab_web_capture,_lightlab_web_paste
   -sFORCE_FILESYSTEM=1 -lidbfs.js
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/shaders@/lightlab/shaders"
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/scenes@/lightlab/scenes"

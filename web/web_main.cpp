@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/exercise_files.hpp"
 #include "app/exercise_window.hpp"
+#include "app/imgui_session.hpp"
 #include "app/window_app.hpp"
 #include "app/window_options.hpp"
 #include "platform/frame_loop.hpp"
@@ -159,6 +160,10 @@ int main() {
 // status's "captures" goes up when it is there): the browser tests' view of
 // the canvas, exactly the pixels drawn, as the desktop's --screenshot.
 extern "C" EMSCRIPTEN_KEEPALIVE void lightlab_web_capture() { page_request_capture(); }
+
+// Text from the page's paste event (web/shell.html: Ctrl+V or Cmd+V, or
+// the browser's Paste), for the active text field: the shader editor.
+extern "C" EMSCRIPTEN_KEEPALIVE void lightlab_web_paste(const char* text) { ImGuiSession::paste_text(text); }
 
 // The page's file input (web/shell.html) wrote the file, and the files it
 // refers to, into the page's file system; this hands it to the window.

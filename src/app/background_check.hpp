@@ -9,12 +9,14 @@
 
 #include "app/exercise_files.hpp"
 #include "exercise/exercise.hpp"
+#include "scene/image.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
 #include <sys/types.h>
+#include <vector>
 
 namespace lightlab {
 
@@ -42,6 +44,7 @@ private:
     void stop();
 #ifdef __EMSCRIPTEN__
     std::optional<nlohmann::json> report_;  // the finished check's, until polled
+    std::vector<Image> solution_;           // the exercise's solution on this GPU, drawn at the first check
 #else
     pid_t pid_ = -1;
     int fd_ = -1;

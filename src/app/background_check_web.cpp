@@ -27,10 +27,8 @@ bool BackgroundCheck::start(const ExerciseConfig& cfg) {
         if (!program.ok()) {
             report = compile_failure_report(*exercise, program.log());
         } else {
-            std::vector<Image> images;
-            for (const ExerciseScene& scene : exercise->scenes)
-                images.push_back(program.render(scene, exercise->width, exercise->height));
-            report = judge_exercise(*exercise, images, refs);
+            if (solution_.empty()) solution_ = render_exercise_solution(*exercise);  // the same every check
+            report = judge_exercise(*exercise, render_exercise_scenes(program, *exercise), refs, solution_);
         }
     }
     report_ = nlohmann::json::parse(report_json(*exercise, report));

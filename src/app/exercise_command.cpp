@@ -47,8 +47,10 @@ bool write_all(int fd, const void* data, std::size_t size) {
     return true;
 }
 
-// Writes: 4 bytes of header length, the header (JSON: ok and the log), then
-// if ok width * height * 3 bytes per scene, in the exercise's order.
+// Writes: 4 bytes of header length, the header (JSON: ok, the log and how
+// many solution images follow), then if ok width * height * 3 bytes per
+// scene, in the exercise's order: the student's, then the exercise's
+// solution drawn by the same GPU (exercise/judge.hpp says why).
 [[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, int fd) {
     int code = 0;
     try {
@@ -56,14 +58,19 @@ bool write_all(int fd, const void* data, std::size_t size) {
         StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file);
         nlohmann::json log = nlohmann::json::array();
         for (const ShaderMessage& m : program.log()) log.push_back({m.file, m.line, m.message});
-        const std::string header = nlohmann::json{{"ok", program.ok()}, {"log", log}}.dump();
+        std::vector<Image> images;
+        if (program.ok()) {
+            images = render_exercise_scenes(program, exercise);
+            std::vector<Image> solution = render_exercise_solution(exercise);
+            images.insert(images.end(), std::make_move_iterator(solution.begin()), std::make_move_iterator(solution.end()));
+        }
+        const bool with_solution = images.size() == 2 * exercise.scenes.size();
+        const std::string header =
+            nlohmann::json{{"ok", program.ok()}, {"log", log}, {"solution", with_solution}}.dump();
         const std::uint32_t size = std::uint32_t(header.size());
         if (!write_all(fd, &size, sizeof size) || !write_all(fd, header.data(), header.size())) _exit(3);
-        if (program.ok())
-            for (const ExerciseScene& scene : exercise.scenes) {
-                Image image = program.render(scene, exercise.width, exercise.height);
-                if (!write_all(fd, image.pixels.data(), image.pixels.size())) _exit(3);
-            }
+        for (const Image& image : images)
+            if (!write_all(fd, image.pixels.data(), image.pixels.size())) _exit(3);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lightlab: %s\n", e.what());
         code = 4;
@@ -78,6 +85,7 @@ struct ChildResult {
     bool ok = false;
     std::vector<ShaderMessage> log;
     std::vector<Image> images;
+    std::vector<Image> solution;  // the exercise's solution, same GPU; empty when it has none
 };
 
 // The parent's side: the references are made while the child draws.
@@ -147,11 +155,12 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
     std::size_t at = sizeof size + size;
     if (out.ok) {
         const std::size_t bytes = std::size_t(exercise.width) * exercise.height * 3;
-        for (std::size_t s = 0; s < exercise.scenes.size(); ++s, at += bytes) {
+        const std::size_t count = exercise.scenes.size() * (header.value("solution", false) ? 2 : 1);
+        for (std::size_t s = 0; s < count; ++s, at += bytes) {
             if (data.size() < at + bytes) return crashed();
             Image image(exercise.width, exercise.height, 3);
             std::memcpy(image.pixels.data(), data.data() + at, bytes);
-            out.images.push_back(std::move(image));
+            (s < exercise.scenes.size() ? out.images : out.solution).push_back(std::move(image));
         }
     }
     out.finished = true;
@@ -251,7 +260,7 @@ int run_check(const ExerciseConfig& cfg) {
     ChildResult child = run_student_shaders(exercise, cfg.dir, cfg.timeout_seconds, refs);
     CheckReport report = !child.finished ? unfinished_report(exercise, child.failure)
                          : !child.ok     ? compile_failure_report(exercise, child.log)
-                                         : judge_exercise(exercise, child.images, refs);
+                                         : judge_exercise(exercise, child.images, refs, child.solution);
     if (!cfg.out_dir.empty() && child.finished && child.ok)
         write_step_images(exercise, report, child.images, refs, cfg.out_dir);
     const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);

@@ -2,9 +2,11 @@
 #include "app/imgui_session.hpp"
 
 #include "gpu/imgui_gl.hpp"
+#include "platform/frame_loop.hpp"
 #include "platform/sdl_window.hpp"
 #include "ui/ui_font.hpp"
 
+#include <SDL.h>
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
@@ -26,6 +28,12 @@ ImGuiSession::ImGuiSession(SdlWindow& window, std::string* font_error) {
     if (load_ui_font(15.0f * font_scale, &error)) io.FontGlobalScale = 1.0f / font_scale;
     else if (font_error) *font_error = error;
     ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
+#ifdef __EMSCRIPTEN__
+    io.SetClipboardTextFn = [](void*, const char* text) {
+        SDL_SetClipboardText(text);  // SDL's own copy, inside the page
+        page_copy_text(text);        // and the system's
+    };
+#endif
     imgui_gl_init();
 }
 
@@ -37,9 +45,23 @@ ImGuiSession::~ImGuiSession() {
 
 void ImGuiSession::process_event(const SDL_Event& e) { ImGui_ImplSDL2_ProcessEvent(&e); }
 
+namespace {
+std::string& pending_paste() {
+    static std::string text;  // one ImGui context per window, one window per page
+    return text;
+}
+}  // namespace
+
+void ImGuiSession::paste_text(const std::string& text) { pending_paste() += text; }
+
 void ImGuiSession::new_frame() {
     imgui_gl_new_frame();
     ImGui_ImplSDL2_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    if (!pending_paste().empty() && !io.KeyCtrl && !io.KeySuper) {
+        io.AddInputCharactersUTF8(pending_paste().c_str());
+        pending_paste().clear();
+    }
     ImGui::NewFrame();
 }
 

@@ -24,6 +24,12 @@ public:
     void process_event(const SDL_Event& e);
     void new_frame();  // the backends, then ImGui::NewFrame()
     void render();     // ImGui::Render(), then its draw data into the bound framebuffer
+
+    // Text pasted into a browser page (web/shell.html: the system clipboard,
+    // which SDL cannot read there), typed into the active text field at the
+    // next frame where Ctrl (or Cmd) is up: ImGui 1.86 drops typed
+    // characters while Ctrl is held, as it is when Ctrl+V pastes.
+    static void paste_text(const std::string& text);
 };
 
 }  // namespace lightlab

@@ -178,7 +178,7 @@ Exercise parse_exercise(const std::string& json_text, const std::string& name, c
         r.fail("", std::string("not valid JSON (") + e.what() + ")");
     }
     r.object(root, "");
-    r.known_keys(root, "", {"exercise", "title", "files", "image_size", "tolerance", "scenes", "steps", "mistakes"});
+    r.known_keys(root, "", {"exercise", "title", "files", "solution", "image_size", "tolerance", "scenes", "steps", "mistakes"});
     Exercise ex;
     ex.path = name;
     ex.name = r.identifier(r.member(root, "", "exercise"), "exercise");
@@ -191,6 +191,15 @@ Exercise parse_exercise(const std::string& json_text, const std::string& name, c
         for (const auto* f : {&ex.vertex_file, &ex.fragment_file})
             if (f->find('/') != std::string::npos || f->find('\\') != std::string::npos || *f == "." || *f == "..")
                 r.fail(f == &ex.vertex_file ? "files.vertex" : "files.fragment", "expected a file name without a folder");
+    }
+    if (auto it = root.find("solution"); it != root.end()) {
+        namespace fs = std::filesystem;
+        const std::string folder = r.string(*it, "solution");
+        ex.solution_dir = (fs::path(base_dir) / folder).string();
+        std::error_code ec;
+        for (const std::string* f : {&ex.vertex_file, &ex.fragment_file})
+            if (!fs::is_regular_file(fs::path(ex.solution_dir) / *f, ec))
+                r.fail("solution", "the folder " + folder + " has no " + *f);
     }
     if (auto it = root.find("image_size"); it != root.end()) {
         if (!it->is_array() || it->size() != 2) r.fail("image_size", "expected [width, height], got " + Reader::kind(*it));

@@ -65,6 +65,10 @@ struct Exercise {
     std::string name;  // "lights"
     BilingualText title;
     std::string vertex_file = "lights.vert", fragment_file = "lights.frag";
+    // The exercise's own solution: a folder (the file's "solution", beside
+    // it) holding the same two files. The checker draws it on the student's
+    // GPU as a second reference (exercise/judge.hpp); empty when none.
+    std::string solution_dir;
     int width = 128, height = 128;
     ImageTolerance tolerance;
     std::vector<ExerciseScene> scenes;

@@ -134,7 +134,8 @@ bool CheckReport::passed() const {
     return std::all_of(steps.begin(), steps.end(), [](const StepResult& s) { return s.passed; });
 }
 
-CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs) {
+CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs,
+                           const std::vector<Image>& solution) {
     CheckReport report;
     for (const ExerciseStep& step : exercise.steps) {
         StepResult r;
@@ -143,7 +144,12 @@ CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& s
         bool first = true;
         for (std::size_t s : step.scenes) {
             const ReferenceImage& ref = refs.correct(s);
-            ImageDiff d = compare_images(student.at(s), ref.to_image(), judged_pixels(ref));
+            const std::vector<std::uint8_t> mask = judged_pixels(ref);
+            ImageDiff d = compare_images(student.at(s), ref.to_image(), mask);
+            if (!within(d, exercise.tolerance) && s < solution.size()) {
+                const ImageDiff same_gpu = compare_images(student.at(s), solution[s], mask);
+                if (within(same_gpu, exercise.tolerance)) d = same_gpu;
+            }
             r.passed = r.passed && within(d, exercise.tolerance);
             if (first || d.max > r.diff.max || (d.max == r.diff.max && d.mean > r.diff.mean)) {
                 r.diff = d;

@@ -78,7 +78,16 @@ struct CheckReport {
 };
 
 // Judge every step: `student[i]` is the student's image of exercise.scenes[i].
-CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs);
+// A scene's picture passes when it is within the tolerance of the CPU
+// reference, or of `solution[i]`: the exercise's own solution drawn by the
+// same GPU (gpu/student_program.hpp), where there is one. GPUs rasterize
+// and round differently (SwiftShader snaps vertices to 1/16 pixel, llvmpipe
+// to 1/256; pow and normalize differ by an ulp or more), so a correct
+// shader can miss the CPU reference by a few levels on a student's laptop;
+// it cannot then also miss the solution that the same GPU drew, while a
+// mistake still differs from both by far more (docs/exercise.md).
+CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs,
+                           const std::vector<Image>& solution = {});
 // Every step failed for one reason: the shaders did not build / finish.
 CheckReport compile_failure_report(const Exercise& exercise, std::vector<ShaderMessage> log);
 CheckReport unfinished_report(const Exercise& exercise, const std::string& reason);

@@ -2,6 +2,7 @@
 #include "gpu/student_program.hpp"
 
 #include "gpu/framebuffer.hpp"
+#include "gpu/gl_features.hpp"
 #include "gpu/mesh_buffer.hpp"
 #include "scene/geometry.hpp"
 
@@ -112,7 +113,10 @@ GLuint StudentProgram::texture(const std::string& path) {
     // then filters in float as the reference does, where with 8-bit texels
     // its bilinear result is rounded to 8 bits (about half a level off on
     // half the textured pixels). The checker judges the student's equation,
-    // not the sampler's precision.
+    // not the sampler's precision. OpenGL ES 3.0 (WebGL2) cannot filter
+    // 32-bit float textures (GL_OES_texture_float_linear is optional): a
+    // linear filter makes one incomplete, and it samples black. Half floats
+    // filter everywhere and hold texel / 255 within 0.12 of a level.
     const Image& image = images_.get(path);
     std::vector<float> texels(std::size_t(image.width) * image.height * 4, 1.0f);
     for (int y = 0; y < image.height; ++y)  // GL's row 0 is the bottom row
@@ -125,7 +129,8 @@ GLuint StudentProgram::texture(const std::string& path) {
     GLuint id = 0;
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT, texels.data());
+    const GLint internal = gl_is_es() ? GL_RGBA16F : GL_RGBA32F;
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, image.width, image.height, 0, GL_RGBA, GL_FLOAT, texels.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -189,6 +194,24 @@ Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
     Image image = target.read_rgb();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;
+}
+
+std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercise& exercise) {
+    std::vector<Image> images;
+    for (const ExerciseScene& scene : exercise.scenes) images.push_back(program.render(scene, exercise.width, exercise.height));
+    return images;
+}
+
+std::vector<Image> render_exercise_solution(const Exercise& exercise) {
+    if (exercise.solution_dir.empty()) return {};
+    StudentProgram solution(exercise.solution_dir, exercise.vertex_file, exercise.fragment_file);
+    if (!solution.ok()) {
+        const std::string why = solution.log().empty() ? "it does not build" : solution.log()[0].message;
+        std::fprintf(stderr, "%s: the solution in %s does not build (%s); judged against the CPU reference only\n",
+                     exercise.path.c_str(), exercise.solution_dir.c_str(), why.c_str());
+        return {};
+    }
+    return render_exercise_scenes(solution, exercise);
 }
 
 }  // namespace lightlab

@@ -52,4 +52,14 @@ private:
     std::map<std::string, FloatTexture> textures_;  // by resolved path; "" white
 };
 
+// Every scene of `exercise` drawn by `program` at the exercise's image
+// size, in the exercise's order (the judge's `student` images). Needs ok().
+std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercise& exercise);
+
+// The exercise's own solution (Exercise::solution_dir) drawn the same way
+// on this GPU: the judge's second reference (exercise/judge.hpp). Empty
+// when the exercise has none; a solution that does not build is the
+// exercise file's fault, said on stderr, and the judge has only the CPU's.
+std::vector<Image> render_exercise_solution(const Exercise& exercise);
+
 }  // namespace lightlab

@@ -121,6 +121,17 @@ void page_offer_download(const std::string& path) {
         path.c_str());
 }
 
+void page_copy_text(const char* text) {
+    EM_ASM(
+        {
+            // A secure page (https or localhost) only; elsewhere the copy
+            // stays inside the page, as it is without this.
+            if (navigator.clipboard && navigator.clipboard.writeText)
+                navigator.clipboard.writeText(UTF8ToString($0)).catch(function() {});
+        },
+        text);
+}
+
 #else
 
 int run_frame_loop(std::function<bool()> frame, std::function<int()> finish) {
@@ -135,6 +146,7 @@ void page_status_probe(const std::string&) {}
 void page_status_report(const std::string&) {}
 void page_offer_download(const std::string&) {}
 void page_persist_files() {}
+void page_copy_text(const char*) {}
 bool page_capture_requested() { return false; }
 void page_request_capture() {}
 void page_capture_written() {}

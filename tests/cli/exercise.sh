@@ -3,6 +3,7 @@
 # every kind of bad student file, and an endless loop stopped by the time limit.
 source "$(dirname "$0")/cli_lib.bash"
 D="$ROOT/tests/data/exercise"
+SOL="$ROOT/exercises/solutions/lights"  # the exercise's own solution: as the sheet writes it
 W="$OUT/exercise"
 rm -rf "$W"; mkdir -p "$W"
 
@@ -10,10 +11,10 @@ rm -rf "$W"; mkdir -p "$W"
 json_get() { jq -c "$2" "$1"; }
 
 # --- A correct folder: exit 0, every step ticked, the JSON says so ---
-"$BIN" check "$D/correct_sheet" >"$W/ok.txt" 2>"$W/ok.err"; rc=$?
-[[ $rc -eq 0 ]] || fail "correct_sheet: exit $rc, expected 0 ($(cat "$W/ok.txt" "$W/ok.err"))"
-grep -q "9 of 9 steps pass" "$W/ok.txt" || fail "correct_sheet: checklist $(cat "$W/ok.txt")"
-[[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 9 ]] || fail "correct_sheet: nine ticks"
+"$BIN" check "$SOL" >"$W/ok.txt" 2>"$W/ok.err"; rc=$?
+[[ $rc -eq 0 ]] || fail "the solution: exit $rc, expected 0 ($(cat "$W/ok.txt" "$W/ok.err"))"
+grep -q "9 of 9 steps pass" "$W/ok.txt" || fail "the solution: checklist $(cat "$W/ok.txt")"
+[[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 9 ]] || fail "the solution: nine ticks"
 "$BIN" check "$D/correct_max" --json >"$W/ok.json"; rc=$?
 [[ $rc -eq 0 ]] || fail "correct_max --json: exit $rc"
 [[ $(json_get "$W/ok.json" '[.passed, .compile.ok, (.steps | length), all(.steps[]; .passed and .mistake == null and .pixel == null)]') == '[true,true,9,true]' ]] \
@@ -61,8 +62,8 @@ bad_file "$D/empty" 'lights\.frag: the file is empty'
 bad_file "$D/binary" 'lights\.frag(:[0-9]+)?: not a text file'
 bad_file "$D/missing_main" 'lights\.frag: no main function'
 bad_file "$D/wrong_type" 'lights\.frag:10: uniform light_pos is declared vec3; the exercise.s interface has uniform vec4 light_pos'
-mkdir -p "$W/long"; cp "$D/correct_sheet/lights.vert" "$W/long/"
-{ cat "$D/correct_sheet/lights.frag"; for i in $(seq 40000); do echo "// padding line $i"; done; } >"$W/long/lights.frag"
+mkdir -p "$W/long"; cp "$SOL/lights.vert" "$W/long/"
+{ cat "$SOL/lights.frag"; for i in $(seq 40000); do echo "// padding line $i"; done; } >"$W/long/lights.frag"
 bad_file "$W/long" 'lights\.frag: [0-9]+ bytes: longer than a shader may be here'
 
 # --- An endless loop: stopped by the time limit, exit 1 ---
@@ -77,8 +78,8 @@ start=$(date +%s)
 expect_exit 2 'only_vertex: no lights\.frag' "$BIN" check "$D/only_vertex"
 expect_exit 2 'nosuch: not a folder' "$BIN" check "$W/nosuch"
 expect_exit 2 '' "$BIN" check
-expect_exit 2 '' "$BIN" check "$D/correct_sheet" --timeout 0
-expect_exit 2 'not a folder' "$BIN" exercise new "$D/correct_sheet/lights.vert"
+expect_exit 2 '' "$BIN" check "$SOL" --timeout 0
+expect_exit 2 'not a folder' "$BIN" exercise new "$SOL/lights.vert"
 # The window refuses the same folders before it opens (no display needed).
 expect_exit 2 'exercise: a folder is needed' "$BIN" exercise
 expect_exit 2 'nosuch: not a folder' "$BIN" exercise "$W/nosuch"

@@ -231,6 +231,38 @@ TEST(ExerciseJudge, EqualPicturesPassAMistakesPictureIsNamedAndTwinsTogether) {
     EXPECT_GE(unknown.steps[0].diff.x, 0);
 }
 
+// Another GPU's correct picture, a few levels off the CPU reference (its
+// rounding), passes where the exercise's solution drawn by that same GPU
+// matches it; without that second reference it fails, and a mistake's
+// picture fails whatever the solution looks like.
+TEST(ExerciseJudge, TheSolutionOnTheSameGpuIsTheSecondReference) {
+    const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
+    ReferenceRenders refs(ex);
+    Image other_gpu = refs.correct(0).to_image();
+    for (auto& p : other_gpu.pixels) p = std::uint8_t(std::min(255, p + 4));  // 4 levels: over the tolerance's max 2
+    EXPECT_FALSE(judge_exercise(ex, {other_gpu}, refs).passed());
+    CheckReport both = judge_exercise(ex, {other_gpu}, refs, {other_gpu});
+    EXPECT_TRUE(both.passed());
+    EXPECT_EQ(both.steps[0].diff.max, 0);  // reported against the reference it matched
+    EXPECT_FALSE(judge_exercise(ex, {other_gpu}, refs, {refs.correct(0).to_image()}).passed());
+    CheckReport mistake = judge_exercise(ex, {refs.with(0, 0).to_image()}, refs, {other_gpu});
+    EXPECT_FALSE(mistake.passed());
+    EXPECT_EQ(mistake.steps[0].mistakes, (std::vector<std::size_t>{0, 1}));
+}
+
+// The exercise file's "solution": a folder beside it with both files.
+TEST(ExerciseFile, TheSolutionFolderMustHoldBothFiles) {
+    const Exercise ex = load_exercise_file(lights_json());
+    EXPECT_TRUE(std::filesystem::is_regular_file(ex.solution_dir + "/lights.frag")) << ex.solution_dir;
+    std::string text = small_exercise();
+    const std::string key = "\"exercise\":";
+    ASSERT_NE(text.find(key), std::string::npos);
+    text.insert(text.find(key), "\"solution\": \"no-such-folder\", ");
+    EXPECT_EQ(error_of(text), "x.json: solution: the folder no-such-folder has no lights.vert");
+    text.replace(text.find("\"no-such-folder\""), std::string("\"no-such-folder\"").size(), "3");
+    EXPECT_EQ(error_of(text), "x.json: solution: expected a non-empty string, got 3");
+}
+
 TEST(ExerciseJudge, JsonHasTheIssuesFormat) {
     const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
     ReferenceRenders refs(ex);

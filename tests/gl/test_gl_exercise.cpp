@@ -20,6 +20,8 @@ using namespace lightlab::test;
 namespace {
 
 std::string folder(const std::string& name) { return std::string(LIGHTLAB_TEST_DATA) + "/exercise/" + name; }
+// The exercise's own solution, as the sheet writes it (exercises/lights.json's "solution").
+std::string solution_folder() { return std::string(LIGHTLAB_SOURCE_DATA_DIR) + "/exercises/solutions/lights"; }
 
 class GlExercise : public GlTest {
 protected:
@@ -36,10 +38,9 @@ protected:
         StudentProgram program(dir, "lights.vert", "lights.frag");
         EXPECT_TRUE(program.ok()) << dir << ": " << (program.log().empty() ? "" : program.log()[0].message);
         if (!program.ok()) return {};
-        std::vector<Image> images;
-        for (const ExerciseScene& s : exercise().scenes)
-            images.push_back(program.render(s, exercise().width, exercise().height));
-        return judge_exercise(exercise(), images, refs());
+        static const std::vector<Image> solution = render_exercise_solution(exercise());
+        EXPECT_EQ(solution.size(), exercise().scenes.size()) << "the exercise's solution did not draw";
+        return judge_exercise(exercise(), render_exercise_scenes(program, exercise()), refs(), solution);
     }
     static std::vector<std::string> failed(const CheckReport& r) {
         std::vector<std::string> ids;
@@ -62,8 +63,8 @@ protected:
 }  // namespace
 
 TEST_F(GlExercise, ThreeCorrectSolutionsPassEveryStep) {
-    for (const char* name : {"correct_sheet", "correct_max", "correct_vec3"}) {
-        CheckReport r = check(folder(name));
+    for (const std::string& name : {solution_folder(), folder("correct_max"), folder("correct_vec3")}) {
+        CheckReport r = check(name);
         ASSERT_EQ(r.steps.size(), 9u);
         EXPECT_TRUE(r.passed()) << name << ":\n" << report_text(exercise(), r, Language::English);
     }

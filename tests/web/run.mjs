@@ -132,9 +132,6 @@ function compareToReference(name, img, refFile, meanLimit, p99Limit) {
 }
 
 const W = 320, H = 240;
-// The exercise's steps the correct shaders pass in headless Chromium's
-// SwiftShader (check 6).
-const TICKS_ON_SWIFTSHADER = ['world_position', 'ambient', 'diffuse', 'specular', 'specular_gate'];
 try {
   const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise
   const run = (name) => !only || only === name;
@@ -257,23 +254,60 @@ try {
     // keys: ImGui 1.86 reads keys once a frame, and puppeteer types '/',
     // '*', '-', '+' as keypad keys).
     for (const f of ['lights.vert', 'lights.frag']) {
-      const text = fs.readFileSync(path.join(root, 'tests/data/exercise/correct_sheet', f), 'utf8');
+      const text = fs.readFileSync(path.join(root, 'exercises/solutions/lights', f), 'utf8');
       await page.evaluate((n, t) => Module.FS.writeFile('/persist/exercise/' + n, t), f, text);
     }
     // Every save is checked; the window may see the first file saved before
-    // the second: the report where the five steps below pass, or the last.
-    const fixed = await waitStatus(page, (s) => s.report && TICKS_ON_SWIFTSHADER.every((id) => s.report.steps.some((st) => st.id === id && st.passed)), 60000);
+    // the second: the report where every step passes, or the last.
+    const fixed = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
     const ticks = fixed.report ? fixed.report.steps.filter((st) => st.passed).map((st) => st.id) : [];
     const turned = failing.filter((id) => ticks.includes(id));
     if (fixed.report) for (const st of fixed.report.steps) if (!st.passed) console.log(`  ${st.id}: ${st.message}`);
-    // On SwiftShader four steps stay crosses (docs/web.md): their pictures
-    // differ from the CPU reference by a few levels (world_normal max 4,
-    // point_light 6, directional_light 11, texture 64), more than the
-    // exercise allows; llvmpipe draws them within it on the desktop.
+    // Every step, on SwiftShader too: four of them miss the CPU reference
+    // by a few levels there (its 1/16-pixel vertex snapping at the meshes'
+    // small triangles, its pow), and match the exercise's solution drawn by
+    // the same WebGL (exercise/judge.hpp).
     check('exercise-save-turns-crosses-to-ticks', fixed.report && fixed.report.compile.ok && fixed.report.finished &&
-          TICKS_ON_SWIFTSHADER.every((id) => failing.includes(id) && turned.includes(id)),
+          fixed.report.passed && turned.length === failing.length,
           `now passing: ${ticks.join(', ') || 'none'}${fixed.report && fixed.report.compile.ok ? '' : ' (did not compile: ' + JSON.stringify(fixed.report && fixed.report.compile.log) + ')'}`);
-    if (!(fixed.report && fixed.report.passed)) {
+    // And back to a known mistake: the check still tells it from the
+    // solution drawn by the same WebGL, and names it.
+    const mistakeFrag = fs.readFileSync(path.join(root, 'tests/data/exercise/mistake_diffuse_without_clamp/lights.frag'), 'utf8');
+    await page.evaluate((t) => Module.FS.writeFile('/persist/exercise/lights.frag', t), mistakeFrag);
+    const broken = await waitStatus(page, (s) => s.report && !s.report.passed, 60000);
+    const diffuse = broken.report ? broken.report.steps.find((st) => st.id === 'diffuse') : null;
+    check('exercise-mistake-still-a-cross', diffuse && !diffuse.passed && diffuse.mistakes.includes('diffuse_without_clamp'),
+          diffuse ? `diffuse: ${diffuse.message}` : 'no report');
+    // Through the editor itself, as a student does it: a click into the
+    // fragment shader's field (the lower half of the editor, right of the
+    // 380-point panel), Ctrl+A, the solution pasted (the page's paste
+    // event, as Ctrl+V gives it), Ctrl+S: saved, checked, nine ticks again.
+    // Keys are held over a few frames: ImGui 1.86 reads them once a frame.
+    const solutionFrag = fs.readFileSync(path.join(root, 'exercises/solutions/lights/lights.frag'), 'utf8');
+    await page.mouse.click(380 + (1280 - 380) / 2, 800 - 40);
+    await settle(page, 2);
+    const chord = async (key) => {
+      await page.keyboard.down('Control');
+      await page.keyboard.down(key);
+      await settle(page, 2);
+      await page.keyboard.up(key);
+      await page.keyboard.up('Control');
+      await settle(page, 2);
+    };
+    await chord('a');
+    await page.evaluate((t) => {
+      const data = new DataTransfer();
+      data.setData('text/plain', t);
+      document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+    }, solutionFrag);
+    await settle(page, 3);
+    await chord('s');
+    const pasted = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
+    const savedFrag = await page.evaluate(() => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/lights.frag')));
+    check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
+          `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of 9 steps pass, ` +
+          `the saved lights.frag ${savedFrag === solutionFrag ? 'is' : 'is not'} the pasted text (${savedFrag.length} of ${solutionFrag.length} characters)`);
+    if (!(fixed.report && fixed.report.passed) || savedFrag !== solutionFrag) {
       for (const f of ['lights.vert', 'lights.frag']) {  // what the editor saved, for the failure
         const saved = await page.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), f);
         fs.writeFileSync(path.join(outDir, 'exercise-' + f), saved);

@@ -6,6 +6,7 @@
 # (student | reference | difference) before and after the fix.
 source "$(dirname "$0")/window_lib.bash"
 D="$ROOT/tests/data/exercise"
+SOL="$ROOT/exercises/solutions/lights"
 S="$OUT/student"
 rm -rf "$S"; mkdir -p "$S"
 cp "$D/mistake_normal_with_world/lights.vert" "$D/mistake_normal_with_world/lights.frag" "$S/"
@@ -32,7 +33,7 @@ keys F12
 wait_for_line "$OUT/run.log" "screenshot lightlab-exercise-2.png" 5 || fail "F12 wrote no screenshot of the selected step"
 
 # --- Save the fixed vertex shader: world_normal's cross becomes a tick ---
-cp "$D/correct_sheet/lights.vert" "$S/lights.vert"
+cp "$SOL/lights.vert" "$S/lights.vert"
 touch "$S/lights.vert"
 wait_for_line "$OUT/run.log" "exercise: world_normal now passes" 30 || fail "the fix did not tick world_normal: $(cat "$OUT/run.log")"
 wait_for_line "$OUT/run.log" "exercise: 9 of 9 steps pass" 5 || fail "not every step passes after the fix: $(cat "$OUT/run.log")"
