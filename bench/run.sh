@@ -25,6 +25,16 @@ say() { printf '%s\n' "$*" | tee -a "$RESULTS"; }
 median() { sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.3f", a / b}'; }
 fps_of() { jq -r .fps "$1"; }
+# start_xvfb: a display of our own in $D, its PID in $XVFB.
+start_xvfb() {
+  : >"$OUT/display.txt"
+  exec {dispfd}>"$OUT/display.txt"
+  Xvfb -displayfd "$dispfd" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
+  XVFB=$!
+  for _ in $(seq 100); do [[ -s "$OUT/display.txt" ]] && break; sleep 0.05; done
+  D=":$(head -1 "$OUT/display.txt")"
+}
+stop_xvfb() { kill "$XVFB"; wait "$XVFB" 2>/dev/null || true; }
 ms_of() { jq -r .median_ms "$1"; }
 
 say "LightLab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -120,11 +130,7 @@ say "OBJ $(jq -r .triangles "$OUT/load.json") triangles: assimp $(jq -r .assimp_
 # --- 7. The window's UI: panel shown against hidden, and against headless ---
 # Under Xvfb (a display of our own); frame times from `lightlab --timing`.
 if command -v Xvfb >/dev/null; then
-  exec {dispfd}>"$OUT/display.txt"
-  Xvfb -displayfd "$dispfd" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
-  XVFB=$!
-  for _ in $(seq 100); do [[ -s "$OUT/display.txt" ]] && break; sleep 0.05; done
-  D=":$(head -1 "$OUT/display.txt")"
+  start_xvfb
   : >"$OUT/ui.on"; : >"$OUT/ui.off"; : >"$OUT/ui.headless"
   for ((r = 0; r < ROUNDS; ++r)); do
     DISPLAY=$D "$LL" --scene "$SCENES/default-1light.json" --window-size 1280x720 --no-vsync --frames 150 --timing \
@@ -141,7 +147,7 @@ if command -v Xvfb >/dev/null; then
     (cd "$OUT" && DISPLAY=$D "$LL" exercise "$ROOT/exercises/solutions/lights" --window-size 1280x720 --no-vsync \
       --auto-orbit --frames 150 --timing 2>/dev/null) | tail -1 | jq -r .fps >>"$OUT/exercise.fps"
   done
-  kill "$XVFB"; wait "$XVFB" 2>/dev/null || true
+  stop_xvfb
   on=$(median <"$OUT/ui.on"); off=$(median <"$OUT/ui.off"); hl=$(median <"$OUT/ui.headless")
   say "window 1280x720, default-1light: panel shown $on fps, hidden $off fps (UI overhead $(ratio "$off" "$on")x frame time, target <= 1.10); headless bench $hl fps (window with panel / headless $(ratio "$on" "$hl"))"
   say "exercise split view 1280x720, camera turning (every view drawn each frame): $(median <"$OUT/exercise.fps") fps (target >= 30)"
@@ -150,20 +156,32 @@ else
 fi
 
 # --- 8. In the browser (docs/web.md): the web build's default scene at
-# 1280x720 in headless Chromium (SwiftShader, the CPU's WebGL2) beside the
-# native window's renderer on llvmpipe, the same scene and size ---
+# 1280x720 without the panel in headless Chromium, on SwiftShader (Chromium's
+# own CPU WebGL2) and on Mesa's llvmpipe through ANGLE (--use-angle=gl-egl:
+# the native program's rasterizer), beside the native window on llvmpipe
+# under Xvfb (both present every frame) and the headless bench ---
 WEB=${WEB_BUILD:-$ROOT/build-web}
-if [[ -f $WEB/index.wasm && -x /usr/bin/chromium && -d $ROOT/tests/web/node_modules/puppeteer-core ]]; then
-  : >"$OUT/web.fps"; : >"$OUT/native.fps"; : >"$OUT/web.first"
+if [[ -f $WEB/index.wasm && -x /usr/bin/chromium && -d $ROOT/tests/web/node_modules/puppeteer-core ]] &&
+   command -v Xvfb >/dev/null; then
+  start_xvfb
+  : >"$OUT/web.fps"; : >"$OUT/web-llvmpipe.fps"; : >"$OUT/native-window.fps"; : >"$OUT/native.fps"; : >"$OUT/web.first"
   for ((r = 0; r < ROUNDS; ++r)); do
     (cd "$ROOT/tests/web" && NODE_PATH= node fps.mjs "$WEB" 10) >"$OUT/web.json"
     jq -r .fps "$OUT/web.json" >>"$OUT/web.fps"; jq -r .first_frame_ms "$OUT/web.json" >>"$OUT/web.first"
+    (cd "$ROOT/tests/web" && WEB_GL_ARGS='--use-angle=gl-egl --ignore-gpu-blocklist' NODE_PATH= node fps.mjs "$WEB" 10) \
+      >"$OUT/web-llvmpipe.json"
+    jq -r .fps "$OUT/web-llvmpipe.json" >>"$OUT/web-llvmpipe.fps"
+    DISPLAY=$D "$LL" --window-size 1280x720 --no-panel --no-vsync --frames 150 --timing 2>/dev/null | tail -1 |
+      jq -r .fps >>"$OUT/native-window.fps"
     "$LL" bench --size 1280x720 --frames 100 | jq -r .fps >>"$OUT/native.fps"
   done
-  w=$(median <"$OUT/web.fps"); n=$(median <"$OUT/native.fps")
-  say "web build, default scene 1280x720: $w fps (SwiftShader in Chromium), native $n fps (llvmpipe), web/native $(ratio "$w" "$n") (goal >= 0.5); first frame $(median <"$OUT/web.first") ms after navigation (goal <= 3000); download $(jq -r .bytes "$OUT/web.json") bytes, $(jq -r .bytes_gzip "$OUT/web.json") gzipped (goal < 8 MB)"
+  stop_xvfb
+  one() { median | awk '{printf "%.1f", $1}'; }
+  ws=$(one <"$OUT/web.fps"); wl=$(one <"$OUT/web-llvmpipe.fps"); nw=$(one <"$OUT/native-window.fps")
+  say "web build, default scene 1280x720, no panel: $ws fps on SwiftShader, $wl fps on llvmpipe (ANGLE: $(jq -r .renderer "$OUT/web-llvmpipe.json")); native window $nw fps (llvmpipe, Xvfb), headless bench $(one <"$OUT/native.fps") fps; web/native window: $(ratio "$wl" "$nw") on the same llvmpipe, $(ratio "$ws" "$nw") on SwiftShader (goal >= 0.5)"
+  say "web build: first frame $(median <"$OUT/web.first") ms after navigation (SwiftShader; goal <= 3000); download $(jq -r .bytes "$OUT/web.json") bytes, $(jq -r .bytes_gzip "$OUT/web.json") gzipped (goal < 8 MB)"
 else
-  say "web build: skipped (make web, then make test-web once for the browser and its npm packages)"
+  say "web build: skipped (make web, then make test-web once for the browser and its npm packages; Xvfb)"
 fi
 
 # --- 9. The CPU side, and the plot ---

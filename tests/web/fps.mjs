@@ -4,7 +4,11 @@
 // 1280x720 without the panel, and prints one JSON line: the time from the
 // navigation to the first drawn frame, frames a second over SECONDS, and
 // the bytes the page downloads (raw and gzip -9).
-//   node tests/web/fps.mjs WEB_DIR [SECONDS]
+//   [WEB_GL_ARGS=...] node tests/web/fps.mjs WEB_DIR [SECONDS] [QUERY]
+// WEB_GL_ARGS: Chromium's WebGL back end, by default SwiftShader
+// ('--use-angle=swiftshader --enable-unsafe-swiftshader'); '--use-angle=gl-egl'
+// runs WebGL through ANGLE on Mesa's llvmpipe, the native program's renderer.
+// QUERY: more of the page's parameters (docs/web.md), e.g. shading=flat.
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -13,6 +17,7 @@ import puppeteer from 'puppeteer-core';
 
 const webDir = path.resolve(process.argv[2] || 'build-web');
 const seconds = Number(process.argv[3] || 10);
+const extraQuery = process.argv[4] ? '&' + process.argv[4] : '';
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm' };
 const server = http.createServer((req, res) => {
   const file = path.join(webDir, new URL(req.url, 'http://x').pathname);
@@ -23,20 +28,27 @@ const server = http.createServer((req, res) => {
 await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, protocolTimeout: 90000,
-  args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  args: ['--headless=new', '--no-sandbox', ...(process.env.WEB_GL_ARGS || '--use-angle=swiftshader --enable-unsafe-swiftshader').split(' '),
          '--disable-dev-shm-usage', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
 });
 const page = await browser.newPage();
 await page.setViewport({ width: 1280, height: 720 });
 const status = () => page.$eval('#status', (e) => { try { return JSON.parse(e.textContent); } catch { return {}; } });
 const t0 = Date.now();
-await page.goto(`http://127.0.0.1:${server.address().port}/index.html?panel=0&size=1280x720`);
+await page.goto(`http://127.0.0.1:${server.address().port}/index.html?panel=0&size=1280x720${extraQuery}`);
 let s;
 while (!(s = await status()).ready && !s.error && Date.now() - t0 < 60000) await new Promise((r) => setTimeout(r, 10));
 const firstFrameMs = Date.now() - t0;
 const f0 = (await status()).frames, c0 = Date.now();
 await new Promise((r) => setTimeout(r, seconds * 1000));
 const f1 = (await status()).frames, c1 = Date.now();
+// The rasterizer under the browser's WebGL (the status's renderer is the
+// masked "WebKit WebGL"): SwiftShader, or Mesa's llvmpipe through ANGLE.
+const unmasked = await page.evaluate(() => {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const ext = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  return ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : '';
+});
 await browser.close();
 server.close();
 let raw = 0, gz = 0;
@@ -46,4 +58,4 @@ for (const f of ['index.html', 'index.js', 'index.wasm', 'index.data']) {
   gz += zlib.gzipSync(bytes, { level: 9 }).length;
 }
 console.log(JSON.stringify({ first_frame_ms: firstFrameMs, fps: (f1 - f0) / ((c1 - c0) / 1000), frames: f1 - f0,
-                             bytes: raw, bytes_gzip: gz, renderer: s.renderer, error: s.error || '' }));
+                             bytes: raw, bytes_gzip: gz, renderer: unmasked || s.renderer, error: s.error || '' }));
