@@ -533,13 +533,20 @@ PanelRequests WindowApp::draw_windows(const FrameLayout& f) {
                       probe_opens_window_, float(f.win.width), float(f.win.height));
     probe_opens_window_ = false;
     if (st_.show_shadow_map) {
-        // Read back at most twice a second: the map is 2048x2048 floats.
+        // Read back at most twice a second: the 2048x2048 map drawn into a
+        // 512x512 image, then that image read (gpu/shadow_pass.hpp).
         const Clock::time_point now = Clock::now();
         if (now - shadow_view_time_ > std::chrono::milliseconds(500)) {
             shadow_view_time_ = now;
-            Image map = renderer_.shadow_map_image();
-            has_shadow_view_ = !map.empty() && scene_.shadows;
-            if (has_shadow_view_) shadow_view_ = Texture(map);
+            try {
+                Image map = renderer_.shadow_map_image();
+                has_shadow_view_ = !map.empty() && scene_.shadows;
+                if (has_shadow_view_) shadow_view_ = Texture(map);
+            } catch (const std::exception& e) {  // shadow_map_view.frag did not build: said, the window closes
+                message_error(e.what());
+                st_.show_shadow_map = false;
+                has_shadow_view_ = false;
+            }
             ui_layer_.invalidate();  // new pixels behind the same kind of draw data
         }
         draw_shadow_map_window(st_.show_shadow_map, has_shadow_view_ ? shadow_view_.id() : 0u);

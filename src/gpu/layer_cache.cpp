@@ -4,7 +4,7 @@
 namespace lightlab {
 
 LayerCache::LayerCache(const std::string& shader_dir)
-    : program_(shader_dir, {{GL_VERTEX_SHADER, "layer_composite.vert"}, {GL_FRAGMENT_SHADER, "layer_composite.frag"}}) {
+    : program_(shader_dir, {{GL_VERTEX_SHADER, "fullscreen_triangle.vert"}, {GL_FRAGMENT_SHADER, "layer_composite.frag"}}) {
     glGenVertexArrays(1, &vao_);  // core profile: a draw needs one, even without attributes
     glGenFramebuffers(1, &fbo_);
     glGenTextures(1, &texture_);

@@ -25,7 +25,8 @@ struct PixelRect {  // GL pixels, origin bottom-left
 
 class LayerCache {
 public:
-    // Compiles layer_composite.vert/.frag from `shader_dir`; throws ShaderError.
+    // Compiles fullscreen_triangle.vert and layer_composite.frag from
+    // `shader_dir`; throws ShaderError.
     explicit LayerCache(const std::string& shader_dir);
     ~LayerCache();
     LayerCache(const LayerCache&) = delete;

@@ -100,7 +100,8 @@ public:
 
     // The last shadow map drawn, as a grey image (near white, far black):
     // the lab's view of what the light sees. Empty if none was drawn.
-    Image shadow_map_image() const { return shadow_.image(); }
+    // Throws ShaderError when shadow_map_view.frag does not build.
+    Image shadow_map_image() { return shadow_.image(programs_.dir()); }
     static constexpr int kShadowMapSize = ShadowPass::kMapSize;
     static constexpr GLenum kShadowDepthFormat = ShadowPass::kDepthFormat;
 

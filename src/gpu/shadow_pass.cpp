@@ -1,6 +1,7 @@
 // The shadow map pass.
 #include "gpu/shadow_pass.hpp"
 
+#include "gpu/framebuffer.hpp"
 #include "scene/draw_order.hpp"
 #include "scene/shadows.hpp"
 
@@ -32,6 +33,7 @@ ShadowPass::ShadowPass() {
 }
 
 ShadowPass::~ShadowPass() {
+    if (view_vao_) glDeleteVertexArrays(1, &view_vao_);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteTextures(1, &depth_);
 }
@@ -94,23 +96,47 @@ void ShadowPass::bind(GLint unit) const {
     glActiveTexture(GL_TEXTURE0);
 }
 
-Image ShadowPass::image() const {
+Image ShadowPass::image(const std::string& shader_dir) {
     if (!drawn_) return {};
-    std::vector<float> depth(std::size_t(kMapSize) * kMapSize);
-    GLint previous = 0;
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glReadPixels(0, 0, kMapSize, kMapSize, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
-    const int out = 512, step = kMapSize / out;  // a 512x512 view is plenty
-    Image img(out, out, 3);
-    for (int y = 0; y < out; ++y)
-        for (int x = 0; x < out; ++x) {
-            float d = depth[std::size_t((out - 1 - y) * step) * kMapSize + std::size_t(x * step)];
-            std::uint8_t v = std::uint8_t(std::lround((1.0f - d) * 255.0f));
-            std::uint8_t* p = img.at(x, y);
-            p[0] = p[1] = p[2] = v;
-        }
+    if (!view_program_) {
+        view_program_ = std::make_unique<ShaderProgram>(
+            shader_dir, std::vector<ShaderSource>{{GL_VERTEX_SHADER, "fullscreen_triangle.vert"},
+                                                  {GL_FRAGMENT_SHADER, "shadow_map_view.frag"}});
+        glGenVertexArrays(1, &view_vao_);  // core profile: a draw needs one, even without attributes
+    }
+    constexpr int kOut = 512;  // a 512x512 view is plenty
+    GLint previous_fbo = 0, previous_program = 0, previous_vao = 0, previous_viewport[4];
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &previous_program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previous_vao);
+    glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    const GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST), blend = glIsEnabled(GL_BLEND),
+                    scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+
+    Framebuffer target(kOut, kOut, 0);
+    target.bind();
+    view_program_->use();
+    view_program_->set("depth_map", 0);
+    view_program_->set("step_texels", kMapSize / kOut);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, depth_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);  // the depth itself, not a comparison
+    glBindVertexArray(view_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    Image img = target.read_rgb();  // top row first
+
+    glBindVertexArray(GLuint(previous_vao));
+    glUseProgram(GLuint(previous_program));
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
+    glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+    if (depth_test) glEnable(GL_DEPTH_TEST);
+    if (blend) glEnable(GL_BLEND);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
     return img;
 }
 

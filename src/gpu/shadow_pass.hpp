@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace lightlab {
@@ -43,11 +45,15 @@ public:
     void bind(GLint unit) const;
 
     // The last map drawn, as a 512x512 grey image (near white, far black);
-    // empty if none was drawn.
-    Image image() const;
+    // empty if none was drawn. Drawn through shadow_map_view.frag from
+    // `shader_dir` (built on first use; throws ShaderError), the same
+    // route on desktop GL and on ES, which has no depth read-back.
+    Image image(const std::string& shader_dir);
 
 private:
     GLuint fbo_ = 0, depth_ = 0;
+    std::unique_ptr<ShaderProgram> view_program_;  // image()'s
+    GLuint view_vao_ = 0;                          // its draw has no attributes
     bool drawn_ = false;
     bool allocated_ = false;  // the map has its full size
     // What the map was last drawn for.

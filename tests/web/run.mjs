@@ -133,7 +133,7 @@ function compareToReference(name, img, refFile, meanLimit, p99Limit) {
 
 const W = 320, H = 240;
 try {
-  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise
+  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise, shadowmap
   const run = (name) => !only || only === name;
   // (1) The canvas with panel=0 is `lightlab render --msaa 0` of the same
   // scene and size, in each shading mode.
@@ -324,6 +324,39 @@ try {
     // stalled one is given up after 60 s: the README picture is not a check.
     await Promise.race([page.screenshot({ path: path.join(outDir, 'browser.png') }),
                         new Promise((r) => setTimeout(r, 60000))]);
+    await page.close();
+  }
+
+  // (8) The shadow map window: the panel's "Shadow map" box (at its place
+  // in the default page at 1280x720) opens it, and it shows the map drawn
+  // into a colour image (WebGL2 reads no depth back: docs/web.md): near
+  // and far parts of the scene in different greys, not an empty window.
+  if (run('shadowmap')) {
+    const { page } = await openPage(`size=1280x720`, 1280, 720);
+    await settle(page, 2);
+    const before = await canvasImage(page, path.join(outDir, 'shadowmap-before.png'));
+    await page.mouse.click(229, 340);
+    await settle(page, 3);
+    await new Promise((r) => setTimeout(r, 700));  // the map is read twice a second
+    await settle(page, 2);
+    const after = await canvasImage(page, path.join(outDir, 'shadowmap-after.png'));
+    // The pixels that changed, and the greys among them (r = g = b): the map.
+    let changed = 0, lit = 0;
+    const greys = new Set();
+    for (let i = 0; i < after.data.length; i += 4) {
+      const d = Math.abs(after.data[i] - before.data[i]) + Math.abs(after.data[i + 1] - before.data[i + 1]) +
+                Math.abs(after.data[i + 2] - before.data[i + 2]);
+      if (d === 0) continue;
+      changed++;
+      if (after.data[i] === after.data[i + 1] && after.data[i] === after.data[i + 2]) {
+        greys.add(after.data[i]);
+        if (after.data[i] > 80) lit++;  // the map's near parts: an empty window is dark grey at most
+      }
+    }
+    const status = await readStatus(page);
+    check('shadow-map-window-shows-the-map', changed > 20000 && greys.size > 16 && lit > 5000 && !status.error,
+          `${changed} pixels changed, ${greys.size} grey levels among them (> 16: the map's depths), ` +
+          `${lit} of them brighter than 80 (> 5000), error "${status.error || ''}"`);
     await page.close();
   }
 } catch (e) {
