@@ -7,8 +7,11 @@
 #include "app/background_check.hpp"
 
 #include "exercise/judge.hpp"
+#include "exercise/loop_guard.hpp"
 #include "gpu/student_program.hpp"
 
+#include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -23,12 +26,20 @@ bool BackgroundCheck::start(const ExerciseConfig& cfg) {
     if (std::optional<std::string> missing = missing_student_file(cfg, *exercise)) {
         report = unfinished_report(*exercise, *missing);
     } else {
-        StudentProgram program(cfg.dir, exercise->vertex_file, exercise->fragment_file);
+        // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
+        StudentProgram program(cfg.dir, exercise->vertex_file, exercise->fragment_file, /*guard_loops=*/true);
         if (!program.ok()) {
             report = compile_failure_report(*exercise, program.log());
         } else {
-            if (solution_.empty()) solution_ = render_exercise_solution(*exercise);  // the same every check
-            report = judge_exercise(*exercise, render_exercise_scenes(program, *exercise), refs, solution_);
+            std::vector<Image> images = render_exercise_scenes(program, *exercise);
+            if (std::any_of(images.begin(), images.end(), shows_capped_loop)) {
+                report = unfinished_report(*exercise, "the shaders did not finish: a loop ran over " +
+                                                          std::to_string(kLoopGuardLimit) +
+                                                          " times for one pixel (an endless loop?), and was stopped");
+            } else {
+                if (solution_.empty()) solution_ = render_exercise_solution(*exercise);  // the same every check
+                report = judge_exercise(*exercise, images, refs, solution_);
+            }
         }
     }
     report_ = nlohmann::json::parse(report_json(*exercise, report));

@@ -1,11 +1,15 @@
 // The student's program: build, interface check, draw (see student_program.hpp).
 #include "gpu/student_program.hpp"
 
+#include "exercise/loop_guard.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_features.hpp"
 #include "gpu/mesh_buffer.hpp"
+#include "scene/atomic_file.hpp"
 #include "scene/geometry.hpp"
 
+#include <cstdio>
+#include <filesystem>
 #include <regex>
 
 namespace lightlab {
@@ -30,7 +34,7 @@ const char* glsl_type_name(GLenum type) {
 }  // namespace
 
 StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
-                               const std::string& fragment_file)
+                               const std::string& fragment_file, bool guard)
     : vertex_file_(vertex_file), fragment_file_(fragment_file) {
     ShaderFile vs = read_shader_file(dir, vertex_file), fs = read_shader_file(dir, fragment_file);
     for (const ShaderFile* f : {&vs, &fs})
@@ -43,7 +47,32 @@ StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex
         return;
     }
     check_interface(vs.text, fs.text);
-    if (!log_.empty()) program_ = ShaderProgram();
+    if (!log_.empty()) {
+        program_ = ShaderProgram();
+        return;
+    }
+    if (guard) use_guarded_copy(vs.text, fs.text);
+}
+
+void StudentProgram::use_guarded_copy(const std::string& vertex_text, const std::string& fragment_text) {
+    namespace fs = std::filesystem;
+    const std::string output = fragment_output_name(fragment_text);
+    // A stopped vertex goes outside the clip volume: nothing is drawn of it.
+    const std::optional<std::string> v =
+        guard_loops(vertex_text, kLoopGuardLimit, "gl_Position = vec4(2.0, 2.0, 2.0, 1.0);");
+    const std::optional<std::string> f = guard_loops(
+        fragment_text, kLoopGuardLimit, output.empty() ? std::string() : output + " = " + kLoopCappedColour + ";");
+    if (!v || !f) return;
+    try {
+        const fs::path dir = fs::temp_directory_path() / "lightlab-guarded";
+        fs::create_directories(dir);
+        write_file_atomically((dir / vertex_file_).string(), *v);
+        write_file_atomically((dir / fragment_file_).string(), *f);
+        program_ = ShaderProgram(dir.string(), {{GL_VERTEX_SHADER, vertex_file_}, {GL_FRAGMENT_SHADER, fragment_file_}});
+    } catch (const std::exception& e) {  // the shaders as written still draw, unguarded
+        std::fprintf(stderr, "lightlab: the guarded copy of the shaders did not build (%s); drawn as written\n",
+                     e.what());
+    }
 }
 
 void StudentProgram::check_interface(const std::string& vertex_text, const std::string& fragment_text) {

@@ -23,7 +23,12 @@ public:
     // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles,
     // links and checks the interface. Never throws for the student's mistakes:
     // ok() is false and log() says what and where. Needs a current GL context.
-    StudentProgram(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file);
+    // With `guard_loops` (in a browser: exercise/loop_guard.hpp) the program
+    // that draws is a copy of the shaders whose loops stop after
+    // kLoopGuardLimit iterations; the shaders as written are still what is
+    // compiled first and checked, so the log is the student's own.
+    StudentProgram(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file,
+                   bool guard_loops = false);
 
     bool ok() const { return program_.valid(); }
     const std::vector<ShaderMessage>& log() const { return log_; }
@@ -34,6 +39,8 @@ public:
 
 private:
     void check_interface(const std::string& vertex_text, const std::string& fragment_text);
+    // program_ becomes the guarded copy, if it builds (else it stays as written).
+    void use_guarded_copy(const std::string& vertex_text, const std::string& fragment_text);
     GLuint texture(const std::string& path);
 
     // A float texture of the image's texels, level 0 only (texture() says why).

@@ -8,6 +8,7 @@
 
 #include "exercise/exercise.hpp"
 #include "exercise/judge.hpp"
+#include "exercise/loop_guard.hpp"
 #include "gpu/student_program.hpp"
 
 #include <filesystem>
@@ -131,6 +132,23 @@ TEST_F(GlExercise, NormalW1IsInvisibleWithTheTrueInverseTranspose) {
     EXPECT_FALSE(within(
         compare_images(wrong.render(exercise().scenes[ellipsoid], exercise().width, exercise().height), truth.to_image(), mask),
         tol));
+}
+
+// In a browser the check draws in the page (exercise/loop_guard.hpp): the
+// endless loop, guarded, finishes, and its pixels show the marker colour;
+// the correct solution guarded draws what it draws unguarded.
+TEST_F(GlExercise, GuardedLoopsFinishAndShowTheMarker) {
+    StudentProgram endless(folder("endless_loop"), "lights.vert", "lights.frag", /*guard_loops=*/true);
+    ASSERT_TRUE(endless.ok());
+    const ExerciseScene& scene = exercise().scenes.at(0);
+    EXPECT_TRUE(shows_capped_loop(endless.render(scene, exercise().width, exercise().height)));
+    StudentProgram plain(solution_folder(), "lights.vert", "lights.frag");
+    StudentProgram guarded(solution_folder(), "lights.vert", "lights.frag", /*guard_loops=*/true);
+    ASSERT_TRUE(guarded.ok());
+    const Image a = plain.render(scene, exercise().width, exercise().height);
+    const Image b = guarded.render(scene, exercise().width, exercise().height);
+    EXPECT_FALSE(shows_capped_loop(b));
+    EXPECT_EQ(a.pixels, b.pixels);
 }
 
 TEST_F(GlExercise, TheSkeletonFailsEveryStep) {

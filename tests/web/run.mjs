@@ -307,6 +307,16 @@ try {
     check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
           `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of 9 steps pass, ` +
           `the saved lights.frag ${savedFrag === solutionFrag ? 'is' : 'is not'} the pasted text (${savedFrag.length} of ${solutionFrag.length} characters)`);
+    // An endless loop saved: the page's check stops it (its loops are
+    // guarded, exercise/loop_guard.hpp) and says so; the page goes on.
+    const endlessFrag = fs.readFileSync(path.join(root, 'tests/data/exercise/endless_loop/lights.frag'), 'utf8');
+    await page.evaluate((t) => Module.FS.writeFile('/persist/exercise/lights.frag', t), endlessFrag);
+    const stopped = await waitStatus(page, (s) => s.report && s.report.finished === false, 60000);
+    const framesThen = (await readStatus(page)).frames;
+    const goesOn = await settle(page, 3);
+    check('exercise-endless-loop-stopped', stopped.report && stopped.report.finished === false &&
+          /a loop ran over 4096 times/.test(stopped.report.steps[0].message) && goesOn.frames >= framesThen + 3,
+          stopped.report ? `"${stopped.report.steps[0].message}", frames go on (${framesThen} -> ${goesOn.frames})` : 'no report');
     if (!(fixed.report && fixed.report.passed) || savedFrag !== solutionFrag) {
       for (const f of ['lights.vert', 'lights.frag']) {  // what the editor saved, for the failure
         const saved = await page.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), f);
