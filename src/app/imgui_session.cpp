@@ -6,7 +6,6 @@
 #include "platform/sdl_window.hpp"
 #include "ui/ui_font.hpp"
 
-#include <SDL.h>
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
@@ -29,10 +28,7 @@ ImGuiSession::ImGuiSession(SdlWindow& window, std::string* font_error) {
     else if (font_error) *font_error = error;
     ImGui_ImplSDL2_InitForOpenGL(window.handle(), window.gl_context());
 #ifdef __EMSCRIPTEN__
-    io.SetClipboardTextFn = [](void*, const char* text) {
-        SDL_SetClipboardText(text);  // SDL's own copy, inside the page
-        page_copy_text(text);        // and the system's
-    };
+    io.SetClipboardTextFn = [](void*, const char* text) { page_copy_text(text); };  // SDL's copy and the system's
 #endif
     imgui_gl_init();
 }

@@ -2,6 +2,7 @@
 #include "platform/frame_loop.hpp"
 
 #ifdef __EMSCRIPTEN__
+#include <SDL.h>
 #include <emscripten.h>
 
 #include <nlohmann/json.hpp>
@@ -122,6 +123,7 @@ void page_offer_download(const std::string& path) {
 }
 
 void page_copy_text(const char* text) {
+    SDL_SetClipboardText(text);  // SDL's own copy, inside the page (ImGui's paste reads it)
     EM_ASM(
         {
             // A secure page (https or localhost) only; elsewhere the copy

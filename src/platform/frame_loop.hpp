@@ -43,9 +43,9 @@ void page_persist_files();
 // where the file is already on the user's disk.
 void page_offer_download(const std::string& path);
 
-// In a browser: `text` (what ImGui's Ctrl+C or Ctrl+X took) is also put on
-// the system clipboard, which SDL cannot reach there; the desktop's SDL
-// does it itself. Pasting goes the other way through the page's paste
+// In a browser: `text` (what ImGui's Ctrl+C or Ctrl+X took) goes to SDL's
+// clipboard, and also to the system's, which SDL cannot reach there; the
+// desktop's SDL does both itself. Pasting goes the other way through the page's paste
 // event (web/shell.html, ImGuiSession::paste_text).
 void page_copy_text(const char* text);
 
