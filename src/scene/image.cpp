@@ -12,37 +12,34 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <system_error>
+#include <vector>
 
 namespace lightlab {
 
 namespace {
 
-// The header check and decoding shared by files and bytes in memory: `info`
-// and `load` are stb_image's file or memory entry points.
-template <typename Info, typename Load>
-Image decode_checked(const std::string& name, Info&& info, Load&& load) {
-    int w = 0, h = 0, n = 0;
-    // Check the header first so an enormous image is refused before it is decoded.
-    if (!info(&w, &h, &n)) {
-        const char* why = stbi_failure_reason();
-        throw ImageError(name + ": not a readable image (" + (why ? why : "unknown format") + ")");
+// A PNG's chunks must each fit in the file. stb_image grows its buffer to
+// an IDAT chunk's stated length before it reads it: a 94-byte file that
+// claims a 1.2 GB chunk made it allocate over 2 GB (found by
+// fuzz_texture_decode). Walked up to IEND; anything after it is ignored,
+// as decoders do.
+void check_png_chunks(const std::string& name, std::span<const std::uint8_t> bytes) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) return;  // not a PNG
+    std::size_t at = 8;
+    while (at + 8 <= bytes.size()) {
+        const std::uint32_t length = std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
+                                     std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
+        const bool iend = std::memcmp(&bytes[at + 4], "IEND", 4) == 0;
+        if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4)
+            throw ImageError(name + ": not a readable image (a PNG chunk of " + std::to_string(length) +
+                             " bytes runs past the end of the file)");
+        if (iend) return;
+        at += 12 + std::size_t(length);
     }
-    if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
-        throw ImageError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
-                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +
-                         std::to_string(kMaxImagePixels >> 20) + " Mpx");
-    unsigned char* data = load(&w, &h, &n);
-    if (!data || w <= 0 || h <= 0) {
-        stbi_image_free(data);
-        const char* why = stbi_failure_reason();
-        throw ImageError(name + ": cannot decode image (" + (why ? why : "unknown") + ")");
-    }
-    Image img(w, h, 4);
-    std::memcpy(img.pixels.data(), data, img.pixels.size());
-    stbi_image_free(data);
-    return img;
 }
 
 }  // namespace
@@ -53,21 +50,45 @@ Image load_image(const std::string& path) {
     if (ec || !std::filesystem::exists(st)) throw ImageError(path + ": cannot open: No such file or directory");
     if (std::filesystem::is_directory(st)) throw ImageError(path + ": is a directory, not an image");
     if (!std::filesystem::is_regular_file(st)) throw ImageError(path + ": not a regular file");
-    if (std::filesystem::file_size(path, ec) == 0 && !ec) throw ImageError(path + ": empty file");
-    return decode_checked(
-        path, [&](int* w, int* h, int* n) { return stbi_info(path.c_str(), w, h, n); },
-        [&](int* w, int* h, int* n) { return stbi_load(path.c_str(), w, h, n, 4); });
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw ImageError(path + ": cannot read: " + ec.message());
+    if (size == 0) throw ImageError(path + ": empty file");
+    if (size > std::uintmax_t(std::numeric_limits<int>::max())) throw ImageError(path + ": file too large for an image");
+    // Read whole, then decoded as bytes in memory: one route, checked the same way.
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size())))
+        throw ImageError(path + ": cannot read");
+    return decode_image(path, bytes);
 }
 
 Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes) {
     if (bytes.empty()) throw ImageError(name + ": empty file");
     if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
         throw ImageError(name + ": file too large for an image");
+    check_png_chunks(name, bytes);
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int size = int(bytes.size());
-    return decode_checked(
-        name, [&](int* w, int* h, int* n) { return stbi_info_from_memory(data, size, w, h, n); },
-        [&](int* w, int* h, int* n) { return stbi_load_from_memory(data, size, w, h, n, 4); });
+    int w = 0, h = 0, n = 0;
+    // The header first, so that an enormous image is refused before it is decoded.
+    if (!stbi_info_from_memory(data, size, &w, &h, &n)) {
+        const char* why = stbi_failure_reason();
+        throw ImageError(name + ": not a readable image (" + (why ? why : "unknown format") + ")");
+    }
+    if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
+        throw ImageError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +
+                         std::to_string(kMaxImagePixels >> 20) + " Mpx");
+    unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &n, 4);
+    if (!pixels || w <= 0 || h <= 0) {
+        stbi_image_free(pixels);
+        const char* why = stbi_failure_reason();
+        throw ImageError(name + ": cannot decode image (" + (why ? why : "unknown") + ")");
+    }
+    Image img(w, h, 4);
+    std::memcpy(img.pixels.data(), pixels, img.pixels.size());
+    stbi_image_free(pixels);
+    return img;
 }
 
 void write_png(const Image& image, const std::string& path) {

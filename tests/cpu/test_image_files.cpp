@@ -59,6 +59,9 @@ TEST(ImageFiles, BrokenImagesAreRefusedWithTheFileName) {
     expect_refused("broken/truncated.png", "");
     // The header claims 9000x9000: refused before any pixel is decoded.
     expect_refused("broken/huge_claim.png", "larger than the limit");
+    // A 94-byte PNG whose second IDAT chunk claims 1.2 GB: refused before
+    // stb_image allocates for it (fuzz_texture_decode found it).
+    expect_refused("broken/chunk_claim.png", "a PNG chunk of 1224736781 bytes runs past the end of the file");
 }
 
 TEST(ImageFiles, ResizeToFitKeepsTheAspectAndTheColour) {
