@@ -9,10 +9,14 @@
 
 #include "app/exercise_files.hpp"
 #include "exercise/exercise.hpp"
+#ifdef __EMSCRIPTEN__
+#include "exercise/judge.hpp"
+#endif
 #include "scene/image.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <sys/types.h>
@@ -44,7 +48,11 @@ private:
     void stop();
 #ifdef __EMSCRIPTEN__
     std::optional<nlohmann::json> report_;  // the finished check's, until polled
-    std::vector<Image> solution_;           // the exercise's solution on this GPU, drawn at the first check
+    // Made at the first check and kept: in a page the exercise file, its
+    // CPU references and its solution drawn on this GPU stay the same.
+    std::unique_ptr<Exercise> exercise_;
+    std::unique_ptr<ReferenceRenders> refs_;  // of *exercise_
+    std::vector<Image> solution_;
 #else
     pid_t pid_ = -1;
     int fd_ = -1;

@@ -2,8 +2,8 @@
 // runs no processes, so the student's program is built and drawn here, in
 // the window's own GL context, and judged as `lightlab check` judges it
 // (exercise/judge). What the desktop's child process guards against, a
-// shader that never finishes, the browser guards against itself: WebGL
-// loses a context whose draw takes too long, and the page says so.
+// shader that never finishes, is guarded against in the shaders: their
+// loops stop after kLoopGuardLimit iterations (exercise/loop_guard.hpp).
 #include "app/background_check.hpp"
 
 #include "exercise/judge.hpp"
@@ -19,9 +19,13 @@ namespace lightlab {
 
 bool BackgroundCheck::start(const ExerciseConfig& cfg) {
     stop();
-    std::optional<Exercise> exercise = load_exercise(cfg);  // its message on stderr
-    if (!exercise) return false;
-    ReferenceRenders refs(*exercise);
+    if (!exercise_) {
+        std::optional<Exercise> loaded = load_exercise(cfg);  // its message on stderr
+        if (!loaded) return false;
+        exercise_ = std::make_unique<Exercise>(std::move(*loaded));
+        refs_ = std::make_unique<ReferenceRenders>(*exercise_);  // each scene drawn once, at its first use
+    }
+    const Exercise* exercise = exercise_.get();
     CheckReport report;
     if (std::optional<std::string> missing = missing_student_file(cfg, *exercise)) {
         report = unfinished_report(*exercise, *missing);
@@ -38,7 +42,7 @@ bool BackgroundCheck::start(const ExerciseConfig& cfg) {
                                                           " times for one pixel (an endless loop?), and was stopped");
             } else {
                 if (solution_.empty()) solution_ = render_exercise_solution(*exercise);  // the same every check
-                report = judge_exercise(*exercise, images, refs, solution_);
+                report = judge_exercise(*exercise, images, *refs_, solution_);
             }
         }
     }
