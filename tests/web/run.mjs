@@ -244,6 +244,11 @@ try {
   // steps; the correct shaders saved into the student's folder turn the
   // crosses into ticks, as a save does on the desktop.
   if (run('exercise')) {
+    // The student's folder in the page (/persist/exercise), as a save from
+    // the editor writes it and as the check reads it.
+    const writeStudent = (pg, name, text) => pg.evaluate((n, t) => Module.FS.writeFile('/persist/exercise/' + n, t), name, text);
+    const readStudent = (pg, name) =>
+      pg.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), name);
     const { page, status } = await openPage(`exercise=1&size=1280x800`, 1280, 800);
     const first = await waitStatus(page, (s) => s.report || s.error, 60000);
     const failing = first.report ? first.report.steps.filter((st) => !st.passed).map((st) => st.id) : [];
@@ -255,7 +260,7 @@ try {
     // '*', '-', '+' as keypad keys).
     for (const f of ['lights.vert', 'lights.frag']) {
       const text = fs.readFileSync(path.join(root, 'exercises/solutions/lights', f), 'utf8');
-      await page.evaluate((n, t) => Module.FS.writeFile('/persist/exercise/' + n, t), f, text);
+      await writeStudent(page, f, text);
     }
     // Every save is checked; the window may see the first file saved before
     // the second: the report where every step passes, or the last.
@@ -273,7 +278,7 @@ try {
     // And back to a known mistake: the check still tells it from the
     // solution drawn by the same WebGL, and names it.
     const mistakeFrag = fs.readFileSync(path.join(root, 'tests/data/exercise/mistake_diffuse_without_clamp/lights.frag'), 'utf8');
-    await page.evaluate((t) => Module.FS.writeFile('/persist/exercise/lights.frag', t), mistakeFrag);
+    await writeStudent(page, 'lights.frag', mistakeFrag);
     const broken = await waitStatus(page, (s) => s.report && !s.report.passed, 60000);
     const diffuse = broken.report ? broken.report.steps.find((st) => st.id === 'diffuse') : null;
     check('exercise-mistake-still-a-cross', diffuse && !diffuse.passed && diffuse.mistakes.includes('diffuse_without_clamp'),
@@ -303,14 +308,14 @@ try {
     await settle(page, 3);
     await chord('s');
     const pasted = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
-    const savedFrag = await page.evaluate(() => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/lights.frag')));
+    const savedFrag = await readStudent(page, 'lights.frag');
     check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
           `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of 9 steps pass, ` +
           `the saved lights.frag ${savedFrag === solutionFrag ? 'is' : 'is not'} the pasted text (${savedFrag.length} of ${solutionFrag.length} characters)`);
     // An endless loop saved: the page's check stops it (its loops are
     // guarded, exercise/loop_guard.hpp) and says so; the page goes on.
     const endlessFrag = fs.readFileSync(path.join(root, 'tests/data/exercise/endless_loop/lights.frag'), 'utf8');
-    await page.evaluate((t) => Module.FS.writeFile('/persist/exercise/lights.frag', t), endlessFrag);
+    await writeStudent(page, 'lights.frag', endlessFrag);
     const stopped = await waitStatus(page, (s) => s.report && s.report.finished === false, 60000);
     const framesThen = (await readStatus(page)).frames;
     const goesOn = await settle(page, 3);
@@ -319,7 +324,7 @@ try {
           stopped.report ? `"${stopped.report.steps[0].message}", frames go on (${framesThen} -> ${goesOn.frames})` : 'no report');
     if (!(fixed.report && fixed.report.passed) || savedFrag !== solutionFrag) {
       for (const f of ['lights.vert', 'lights.frag']) {  // what the editor saved, for the failure
-        const saved = await page.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), f);
+        const saved = await readStudent(page, f);
         fs.writeFileSync(path.join(outDir, 'exercise-' + f), saved);
       }
     }
