@@ -78,6 +78,9 @@ add_library(lightlab_scene STATIC
   src/scene/shapes.cpp
   src/scene/teapot_data.cpp
   src/scene/scene_file.cpp
+  src/scene/scene_file_write.cpp
+  src/scene/shape_params.cpp
+  src/scene/float_text.cpp
   src/scene/json_reader.cpp
   src/scene/enum_names.cpp
   src/scene/atomic_file.cpp
@@ -87,12 +90,15 @@ add_library(lightlab_scene STATIC
   src/scene/shadows.cpp
   src/scene/model_loader.cpp
   src/scene/model_import.cpp
+  src/scene/model_import_assimp.cpp
+  src/scene/importer_process.cpp
   src/scene/mesh_cache.cpp
   src/scene/asset_cache.cpp
   src/scene/embedded_texture.cpp
   src/scene/geometry_job.cpp
   src/scene/mesh_repair.cpp
   src/scene/image.cpp
+  src/scene/image_compare.cpp
   src/scene/orbit_camera.cpp
 )
 target_link_libraries(lightlab_scene PUBLIC lightlab_lighting nlohmann_json::nlohmann_json PkgConfig::STB
@@ -142,6 +148,7 @@ target_link_libraries(lightlab_gpu PUBLIC lightlab_scene lightlab_exercise PkgCo
 add_library(lightlab_platform STATIC
   src/platform/egl_context.cpp
   src/platform/driver_pin.cpp
+  src/platform/page_services.cpp
 )
 target_include_directories(lightlab_platform PUBLIC src)
 target_link_libraries(lightlab_platform PUBLIC PkgConfig::EPOXY ${CMAKE_DL_LIBS})
@@ -192,10 +199,15 @@ add_library(lightlab_app STATIC
   src/app/exercise_views.cpp
   src/app/exercise_panel.cpp
   src/app/pitfall_visibility.cpp
+  src/app/pitfall_demos.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
   src/app/window_app.cpp
+  src/app/window_loads.cpp
+  src/app/window_pitfalls.cpp
+  src/app/window_probe.cpp
+  src/app/window_session.cpp
   src/app/camera_input.cpp
   src/app/key_bindings.cpp
   src/app/exercise_window.cpp
@@ -213,12 +225,29 @@ target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
-# The window's load queue and the view layout are tested without a window
-# or GL: they need scene code only.
-add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp)
+# The window's load queue, the view layout and the pitfalls' demonstrations
+# are tested without a window or GL: they need scene and ui code only.
+add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
+  src/app/pitfall_demos.cpp src/app/data_dir.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# Importers that crash, loop or use too much memory on purpose, in place of
+# LightLab's (tests/importer/fake_importer.cpp): 5 GiB is over the 4 GiB
+# ceiling (kImporterMemoryBytes), 256 MiB within it.
+set(FAKE_IMPORTER_crash FAKE_IMPORTER_CRASH)
+set(FAKE_IMPORTER_loop FAKE_IMPORTER_LOOP)
+set(FAKE_IMPORTER_hog FAKE_IMPORTER_HOG_BYTES=5368709120ull)
+set(FAKE_IMPORTER_hog_within FAKE_IMPORTER_HOG_BYTES=268435456ull)
+foreach(name crash loop hog hog_within)
+  add_executable(fake_importer_${name} tests/importer/fake_importer.cpp)
+  target_link_libraries(fake_importer_${name} PRIVATE lightlab_scene)
+  target_compile_definitions(fake_importer_${name} PRIVATE ${FAKE_IMPORTER_${name}})
+  add_dependencies(test_cpu fake_importer_${name})
+endforeach()
+target_compile_definitions(test_cpu PRIVATE LIGHTLAB_FAKE_IMPORTER_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# The real importer is LightLab (LIGHTLAB_IMPORTER below).
+add_dependencies(test_cpu lightlab)
 # Every test runs with this environment: the mesh cache, embedded textures
 # and Mesa's shader cache (all under XDG_CACHE_HOME) and anything else that
 # looks in the home folder land in the build tree, never in the user's.
@@ -229,7 +258,12 @@ set(LIGHTLAB_TEST_ENV
   "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-cache"
   "XDG_CONFIG_HOME=${LIGHTLAB_TEST_HOME}/.config"
   "XDG_DATA_HOME=${LIGHTLAB_TEST_HOME}/.local/share"
-  "LIGHTLAB_TEST_HOME=${LIGHTLAB_TEST_HOME}")
+  "LIGHTLAB_TEST_HOME=${LIGHTLAB_TEST_HOME}"
+  # The model importer process (scene/importer_process.hpp) is LightLab
+  # itself: the GoogleTest binaries are not, so they are told where it is,
+  # in the environment rather than compiled in, so that the launcher below,
+  # the scripts and a hand-run binary all name the same one.
+  "LIGHTLAB_IMPORTER=$<TARGET_FILE:lightlab>")
 file(MAKE_DIRECTORY "${LIGHTLAB_TEST_HOME}")
 # gtest_discover_tests splits a list given in its PROPERTIES (CMake 3.25
 # keeps only the first of several ENVIRONMENT entries), so the GoogleTest
@@ -237,14 +271,15 @@ file(MAKE_DIRECTORY "${LIGHTLAB_TEST_HOME}")
 # of both the discovery and each test (cpu.TestEnvironment.* checks it).
 list(JOIN LIGHTLAB_TEST_ENV "' '" LIGHTLAB_TEST_ENV_WORDS)  # each quoted: a build folder may have spaces
 set(LIGHTLAB_TEST_ENV_WORDS "'${LIGHTLAB_TEST_ENV_WORDS}'")
-file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh" CONTENT "#!/bin/sh\nexec env ${LIGHTLAB_TEST_ENV_WORDS} \"$@\"\n")
-file(CHMOD "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh" CONTENT "#!/bin/sh\nexec env ${LIGHTLAB_TEST_ENV_WORDS} \"$@\"\n"
+     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 set_target_properties(test_cpu PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_CURRENT_BINARY_DIR}/test-env.sh")
 gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
 add_executable(test_gl ${GL_TEST_SOURCES})
 target_link_libraries(test_gl PRIVATE lightlab_app GTest::gtest_main)
+add_dependencies(test_gl lightlab)  # the model importer (LIGHTLAB_IMPORTER below)
 target_compile_definitions(test_gl PRIVATE
   LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference"
@@ -260,6 +295,8 @@ add_test(NAME plain_clone.reference_tests_skip
 
 # The layer check (.ci/check-layers.sh): includes and library lists one way.
 add_test(NAME lint.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-layers.sh ${CMAKE_CURRENT_SOURCE_DIR})
+# Whose crash a fuzzer's crash log shows (scripts/fuzz-crash-owner.sh, used by make fuzz), on saved logs.
+add_test(NAME lint.fuzz_crash_owner COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/crash_owner_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
 # The figures check (.ci/check-figures.sh): docs/figures/ made from the current scene files.
 add_test(NAME lint.figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/.ci/check-figures.sh ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -47,9 +47,8 @@ bench: build
 # boundary for a pre-2.25 glibc one and reads a bogus range from the two
 # words before it; LeakSanitizer's tracer then dies scanning it at exit
 # ("Tracer caught signal 11" after a passing test). Which test it hits
-# depends on where malloc puts libLLVM's TLS blocks, so it came and went
-# with unrelated changes, on the CI machine for the same test every time
-# (google/sanitizers#1322). Without the interceptor those blocks are still
+# depends on where malloc puts libLLVM's TLS blocks, so it moves with
+# unrelated changes (google/sanitizers#1322). Without the interceptor those blocks are still
 # scanned as the dynamic linker's allocations.
 # The contexts are torn down fully at exit, joining Mesa's threads, with
 # the driver pinned (src/platform/driver_pin.hpp). Mesa's shader disk cache

@@ -16,6 +16,7 @@ BASE="$BUILD/lightlab_baseline"
 SCENES="$ROOT/bench/scenes"
 FRAMES=${FRAMES:-30}
 export XDG_CACHE_HOME="$OUT/cache"  # the mesh cache of these runs, not the user's
+export LIGHTLAB_IMPORTER="$(realpath "$LL")"  # load_bench and cpu_bench are not LightLab: its importer process
 RESULTS="$OUT/results.txt"
 PLOT="$OUT/plot-data.txt"
 : >"$RESULTS"

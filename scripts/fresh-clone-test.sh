@@ -3,7 +3,8 @@
 # folder, with no ../shared beside it, and runs `make test` there (the
 # package install, the build and the whole suite). The ray-traced reference
 # images are then not checked, and one skipped test says so; everything
-# else must pass. CI runs this after the suite with ../shared present.
+# else must pass. `make test` holds the same check in less time
+# (tests/plain_clone/reference_tests_skip.sh).
 #   scripts/fresh-clone-test.sh [JOBS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

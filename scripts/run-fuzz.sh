@@ -6,15 +6,16 @@
 #
 # fuzz_model_memory runs assimp in this process, so it meets assimp 5.2's own
 # crashes and endless loops, which the program survives only because its
-# importer runs in a child (docs/files.md). It runs in libFuzzer's fork mode
-# and goes on past them (its exit status is then that of the last job, so
-# the run is judged by its log and its kept inputs, not by the status).
+# importer runs in a process of its own (docs/files.md). It runs in
+# libFuzzer's fork mode and goes on past them (its exit status is then that
+# of the last job, so the run is judged by its log and its kept inputs, not
+# by the status).
 # Every input it kept is judged twice: a crash is run once more in-process,
-# and the first stack frame outside the C/C++ and sanitizer runtimes must be
-# in libassimp (else the bug is ours and the run fails); and every kept
-# input (crash, timeout, out-of-memory) is run through fuzz_model_import,
-# the program's real path (fork, watchdog, memory ceiling), which must
-# survive it.
+# and the first stack frame outside the runtimes and libFuzzer must be in
+# libassimp (scripts/fuzz-crash-owner.sh; else the bug is ours and the run
+# fails); and every kept input (crash, timeout, out-of-memory) is run
+# through fuzz_model_import, the program's real path (the importer process,
+# watchdog, memory ceiling), which must survive it.
 set -euo pipefail
 build=${1:?build dir}; seconds=${2:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -47,11 +48,8 @@ for target in scene_file model_memory texture_decode model_import; do
       [[ -f $input ]] || continue
       if [[ $(basename "$input") == crash-* ]]; then
         "$build/fuzz_model_memory" "$input" > "$build/fuzz-crash.log" 2>&1 || true
-        frame=$(grep -E '^ +#[0-9]+ ' "$build/fuzz-crash.log" |
-                grep -vE 'libc\.so|libstdc\+\+|libgcc|ld-linux|compiler-rt|/sanitizer_common/|/asan/|/ubsan/|__asan|__sanitizer|__interceptor' |
-                head -1)
-        if [[ $frame != *libassimp* ]]; then
-          echo "fuzz: model_memory: $(basename "$input") crashes in our code, not assimp's:" >&2
+        if ! owner=$("$root/scripts/fuzz-crash-owner.sh" "$build/fuzz-crash.log"); then
+          echo "fuzz: model_memory: $(basename "$input") crashes in our code, not assimp's ($owner):" >&2
           grep -E 'ERROR:|SUMMARY:|^ +#[0-9]+ ' "$build/fuzz-crash.log" | head -12 >&2
           status=1
           continue

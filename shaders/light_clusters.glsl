@@ -8,10 +8,25 @@
 // CLUSTER_TILES_X, CLUSTER_TILES_Y, CLUSTER_SLICES: LightClusters' grid, from
 // the program builder (shader_constant_defines(), src/gpu/program_variants.cpp).
 
-// Both in rows of BUFFER_ROW texels (gpu/texture_buffer.hpp).
-uniform usampler2D cluster_lists;   // per cluster: offset, count into cluster_lights
-uniform usampler2D cluster_lights;  // light indices
-uvec4 buffer_texel(usampler2D s, int i) { return texelFetch(s, ivec2(i % BUFFER_ROW, i / BUFFER_ROW), 0); }
+// Texture buffers, or under ES 2D textures (gpu/texture_buffer.hpp): the
+// lists a depth slice a row, the indices in rows of BUFFER_ROW texels.
+#ifdef TEXTURE_BUFFERS
+uniform usamplerBuffer cluster_lists;   // per cluster: offset, count into cluster_lights
+uniform usamplerBuffer cluster_lights;  // light indices
+uvec2 cluster_texel(ivec2 tile, int slice) {
+    return texelFetch(cluster_lists, (slice * CLUSTER_TILES_Y + tile.y) * CLUSTER_TILES_X + tile.x).rg;
+}
+uint light_index_texel(int i) { return texelFetch(cluster_lights, i).r; }
+#else
+uniform usampler2D cluster_lists;
+uniform usampler2D cluster_lights;
+uvec2 cluster_texel(ivec2 tile, int slice) {
+    return texelFetch(cluster_lists, ivec2(tile.y * CLUSTER_TILES_X + tile.x, slice), 0).rg;
+}
+uint light_index_texel(int i) {
+    return texelFetch(cluster_lights, ivec2(i & (BUFFER_ROW - 1), i >> BUFFER_ROW_SHIFT), 0).r;  // i >= 0
+}
+#endif
 uniform vec2 cluster_viewport_origin;   // pixels: gl_FragCoord of the viewport's corner
 uniform vec2 cluster_tile_size;         // pixels per tile
 uniform vec4 cluster_view_z;            // row 2 of the view matrix: z_view = dot(row, vec4(p, 1))
@@ -24,8 +39,7 @@ ivec2 cluster_list(vec3 position_world) {
     float depth = -dot(cluster_view_z, vec4(position_world, 1.0));
     int slice = int(floor(log(max(depth, cluster_depth.x) / cluster_depth.x) * cluster_depth.y));
     slice = clamp(slice, 0, CLUSTER_SLICES - 1);
-    int cluster = (slice * CLUSTER_TILES_Y + tile.y) * CLUSTER_TILES_X + tile.x;
-    return ivec2(buffer_texel(cluster_lists, cluster).rg);
+    return ivec2(cluster_texel(tile, slice));
 }
 
 // shade() of lighting.glsl with the point lights' loop over this cluster's
@@ -41,7 +55,7 @@ vec3 shade_clustered(vec3 position_world, vec3 n, vec3 eye_world) {
     ivec2 list = cluster_list(position_world);
     if (has_point_lights)
         for (int k = 0; k < list.y; ++k) {
-            int i = light_ends.x + int(buffer_texel(cluster_lights, list.x + k).r);
+            int i = light_ends.x + int(light_index_texel(list.x + k));
             color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
         }
     add_spot_and_directional(color, position_world, n, to_eye);

@@ -63,13 +63,18 @@ layout(std140) uniform Lights {
 };
 Light light_at(int i) { return lights[i]; }
 #else
-// 6 RGBA32F texels a light, in rows of BUFFER_ROW texels (gpu/texture_buffer.hpp).
+// LIGHT_TEXELS RGBA32F texels a light: a texture buffer, or under ES a 2D
+// texture of one light a row (gpu/texture_buffer.hpp).
+#ifdef TEXTURE_BUFFERS
+uniform samplerBuffer light_data;
+vec4 light_texel(int i, int k) { return texelFetch(light_data, LIGHT_TEXELS * i + k); }
+#else
 uniform sampler2D light_data;
-vec4 light_texel(int t) { return texelFetch(light_data, ivec2(t % BUFFER_ROW, t / BUFFER_ROW), 0); }
+vec4 light_texel(int i, int k) { return texelFetch(light_data, ivec2(k, i), 0); }
+#endif
 Light light_at(int i) {
-    int t = 6 * i;
-    return Light(light_texel(t), light_texel(t + 1), light_texel(t + 2),
-                 light_texel(t + 3), light_texel(t + 4), light_texel(t + 5));
+    return Light(light_texel(i, 0), light_texel(i, 1), light_texel(i, 2),
+                 light_texel(i, 3), light_texel(i, 4), light_texel(i, 5));
 }
 #endif
 

@@ -35,8 +35,8 @@ foreach(h glm nlohmann CLI stb tiny_obj_loader.h tiny_gltf.h)
 endforeach()
 
 # --- SDL2 from Debian's source, with the configuration SDL ships for
-# emscripten (include/SDL_config_emscripten.h): no configure step, whose
-# hundreds of emcc link checks took 5 min 40 s on this machine. ---
+# emscripten (include/SDL_config_emscripten.h): no configure step and its
+# hundreds of slow emcc link checks. ---
 set(SDL "${LIGHTLAB_WEB_DEPS}/SDL2")
 set(sdl_dirs . atomic audio audio/disk audio/dummy audio/emscripten cpuinfo events file filesystem/emscripten
   haptic haptic/dummy joystick joystick/emscripten joystick/virtual libm loadso/dlopen locale locale/emscripten
@@ -72,15 +72,18 @@ target_compile_options(imgui_web PRIVATE -w)
 file(GLOB_RECURSE lightlab_sources CONFIGURE_DEPENDS "${LIGHTLAB_ROOT}/src/*.cpp")
 # Desktop only: the headless EGL context and the driver pin (the browser
 # gives the context), the CLI commands that need them (bench,
-# check), assimp's importer in its own process (no fork in a
+# check), assimp's importer in its own process (no processes in a
 # browser: scene/model_loader_web.cpp reads OBJ and glTF in-process),
 # the exercise's background check in a child process (the page runs it
-# inline: app/background_check_web.cpp), and main() with the command line
-# (web/web_main.cpp reads the page's query).
+# inline: app/background_check_web.cpp), the frame loop and the page's
+# services of the desktop (platform/frame_loop_web.cpp,
+# platform/page_services_web.cpp are the page's), and main() with the
+# command line (web/web_main.cpp reads the page's query).
 set(desktop_only
   platform/egl_context.cpp platform/driver_pin.cpp
   app/main.cpp app/cli.cpp app/bench_command.cpp app/exercise_command.cpp
-  scene/model_loader.cpp app/background_check.cpp)
+  scene/model_import_assimp.cpp scene/importer_process.cpp app/background_check.cpp
+  platform/frame_loop.cpp platform/page_services.cpp)
 foreach(f ${desktop_only})
   list(REMOVE_ITEM lightlab_sources "${LIGHTLAB_ROOT}/src/${f}")
 endforeach()

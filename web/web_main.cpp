@@ -9,7 +9,7 @@
 #include "app/imgui_session.hpp"
 #include "app/window_app.hpp"
 #include "app/window_options.hpp"
-#include "platform/frame_loop.hpp"
+#include "platform/page_services.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene_file.hpp"
 

@@ -1,21 +1,46 @@
-// The check in a child process (see background_check.hpp).
+// The desktop's check (see background_check.hpp): `lightlab check` in a
+// child process, its JSON read back when the child ends.
 #include "app/background_check.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <filesystem>
 #include <vector>
 
 extern char** environ;
 
 namespace lightlab {
 
-bool BackgroundCheck::start(const ExerciseConfig& cfg) {
+namespace {
+
+class ChildProcessCheck final : public BackgroundCheck {
+public:
+    explicit ChildProcessCheck(const Exercise& exercise) : exercise_(exercise) {}
+    ~ChildProcessCheck() override { stop(); }
+    ChildProcessCheck(const ChildProcessCheck&) = delete;
+    ChildProcessCheck& operator=(const ChildProcessCheck&) = delete;
+
+    bool start(const ExerciseConfig& cfg) override;
+    bool running() const override { return pid_ > 0; }
+    std::optional<CheckOutcome> poll() override;
+
+private:
+    void stop();
+    const Exercise& exercise_;
+    pid_t pid_ = -1;
+    int fd_ = -1;
+    std::string output_;
+};
+
+// Starts this binary with --timeout 5, its stdout into a non-blocking pipe.
+bool ChildProcessCheck::start(const ExerciseConfig& cfg) {
     stop();
     int fds[2];
     if (::pipe(fds) != 0) return false;
@@ -43,7 +68,7 @@ bool BackgroundCheck::start(const ExerciseConfig& cfg) {
     return true;
 }
 
-std::optional<nlohmann::json> BackgroundCheck::poll() {
+std::optional<CheckOutcome> ChildProcessCheck::poll() {
     if (pid_ <= 0) return std::nullopt;
     char buf[65536];
     for (;;) {
@@ -60,11 +85,17 @@ std::optional<nlohmann::json> BackgroundCheck::poll() {
     int status = 0;
     ::waitpid(pid_, &status, 0);
     pid_ = -1;
-    nlohmann::json report = nlohmann::json::parse(output_, nullptr, false);
-    return report.is_discarded() ? nlohmann::json() : report;
+    const nlohmann::json json = nlohmann::json::parse(output_, nullptr, false);
+    CheckOutcome outcome;
+    try {  // text that is no report (none printed, or another's) says so, in one line
+        outcome.report = read_report_json(exercise_, json.is_discarded() ? nlohmann::json() : json);
+    } catch (const ExerciseError& e) {
+        outcome.error = e.what();
+    }
+    return outcome;
 }
 
-void BackgroundCheck::stop() {
+void ChildProcessCheck::stop() {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
     if (pid_ > 0) {
@@ -72,6 +103,12 @@ void BackgroundCheck::stop() {
         ::waitpid(pid_, nullptr, 0);
     }
     pid_ = -1;
+}
+
+}  // namespace
+
+std::unique_ptr<BackgroundCheck> make_background_check(const Exercise& exercise) {
+    return std::make_unique<ChildProcessCheck>(exercise);
 }
 
 }  // namespace lightlab

@@ -1,14 +1,15 @@
-// The exercise's check in the page (see background_check.hpp): a browser
-// runs no processes, so the student's program is built and drawn here, in
-// the window's own GL context, and judged as `lightlab check` judges it
-// (exercise/judge). What the desktop's child process guards against, a
-// shader that never finishes, is guarded against in the shaders: their
-// loops stop after kLoopGuardLimit iterations (exercise/loop_guard.hpp).
+// The page's check (see background_check.hpp): a browser runs no
+// processes, so the student's program is built and drawn here, in the
+// window's own GL context, and judged as `lightlab check` judges it
+// (exercise/judge), its CheckReport kept for the next poll(). What the
+// desktop's child process guards against, a shader that never finishes, is
+// guarded against in the shaders: their loops stop after kLoopGuardLimit
+// iterations (exercise/loop_guard.hpp).
 #include "app/background_check.hpp"
 
-#include "exercise/judge.hpp"
 #include "exercise/loop_guard.hpp"
 #include "gpu/student_program.hpp"
+#include "scene/image.hpp"
 
 #include <algorithm>
 #include <string>
@@ -17,41 +18,58 @@
 
 namespace lightlab {
 
-bool BackgroundCheck::start(const ExerciseConfig& cfg) {
-    stop();
-    if (!exercise_) {
-        std::optional<Exercise> loaded = load_exercise(cfg);  // its message on stderr
-        if (!loaded) return false;
-        exercise_ = std::make_unique<Exercise>(std::move(*loaded));
-        refs_ = std::make_unique<ReferenceRenders>(*exercise_);  // each scene drawn once, at its first use
-    }
-    const Exercise* exercise = exercise_.get();
-    CheckReport report;
-    if (std::optional<std::string> missing = missing_student_file(cfg, *exercise)) {
-        report = unfinished_report(*exercise, *missing);
-    } else {
-        // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
-        StudentProgram program(cfg.dir, exercise->vertex_file, exercise->fragment_file, /*guard_loops=*/true);
-        if (!program.ok()) {
-            report = compile_failure_report(*exercise, program.log());
-        } else {
-            std::vector<Image> images = render_exercise_scenes(program, *exercise);
-            if (std::any_of(images.begin(), images.end(), shows_capped_loop)) {
-                report = unfinished_report(*exercise, "the shaders did not finish: a loop ran over " +
-                                                          std::to_string(kLoopGuardLimit) +
-                                                          " times for one pixel (an endless loop?), and was stopped");
-            } else {
-                if (solution_.empty()) solution_ = render_exercise_solution(*exercise);  // the same every check
-                report = judge_exercise(*exercise, images, *refs_, solution_);
-            }
-        }
-    }
-    report_ = nlohmann::json::parse(report_json(*exercise, report));
+namespace {
+
+class PageCheck final : public BackgroundCheck {
+public:
+    explicit PageCheck(const Exercise& exercise) : exercise_(exercise) {}
+
+    bool start(const ExerciseConfig& cfg) override;
+    bool running() const override { return report_.has_value(); }
+    std::optional<CheckOutcome> poll() override;
+
+private:
+    CheckReport check(const ExerciseConfig& cfg);
+    const Exercise& exercise_;
+    std::optional<CheckReport> report_;  // the finished check's, until polled
+    // Made at the first check and kept: in a page the exercise's CPU
+    // references and its solution drawn on this GPU stay the same.
+    std::unique_ptr<ReferenceRenders> refs_;
+    std::vector<Image> solution_;
+};
+
+bool PageCheck::start(const ExerciseConfig& cfg) {
+    report_ = check(cfg);
     return true;
 }
 
-std::optional<nlohmann::json> BackgroundCheck::poll() { return std::exchange(report_, std::nullopt); }
+CheckReport PageCheck::check(const ExerciseConfig& cfg) {
+    if (std::optional<std::string> missing = missing_student_file(cfg, exercise_))
+        return unfinished_report(exercise_, *missing);
+    // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
+    StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true);
+    if (!program.ok()) return compile_failure_report(exercise_, program.log());
+    std::vector<Image> images = render_exercise_scenes(program, exercise_);
+    if (std::any_of(images.begin(), images.end(), shows_capped_loop))
+        return unfinished_report(exercise_, "the shaders did not finish: a loop ran over " +
+                                                std::to_string(kLoopGuardLimit) +
+                                                " times for one pixel (an endless loop?), and was stopped");
+    if (!refs_) refs_ = std::make_unique<ReferenceRenders>(exercise_);  // each scene drawn once, at its first use
+    if (solution_.empty()) solution_ = render_exercise_solution(exercise_);  // the same every check
+    return judge_exercise(exercise_, images, *refs_, solution_);
+}
 
-void BackgroundCheck::stop() { report_.reset(); }
+std::optional<CheckOutcome> PageCheck::poll() {
+    if (!report_) return std::nullopt;
+    CheckOutcome outcome;
+    outcome.report = std::exchange(report_, std::nullopt);
+    return outcome;
+}
+
+}  // namespace
+
+std::unique_ptr<BackgroundCheck> make_background_check(const Exercise& exercise) {
+    return std::make_unique<PageCheck>(exercise);
+}
 
 }  // namespace lightlab

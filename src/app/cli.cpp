@@ -17,6 +17,7 @@
 #include "platform/egl_context.hpp"
 #include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
+#include "scene/importer_process.hpp"
 #include "scene/scene_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -120,6 +121,13 @@ int run_cli(int argc, char** argv) {
     CLI::App* keys = app.add_subcommand("keys", "List the window's keys as docs/controls.md's table (app/key_bindings.hpp)");
     ExerciseConfig exercise_cfg;
     const ExerciseCommands exercise = add_exercise_commands(app, exercise_cfg);  // app/exercise_command.cpp
+    // The model importer's process (scene/importer_process.hpp): LightLab
+    // started again by itself; hidden from --help (no group).
+    std::string import_path;
+    bool import_progress = false;
+    CLI::App* importer = app.add_subcommand(kImporterSubcommand, "")->group("");
+    importer->add_option("--model", import_path)->required();
+    importer->add_flag("--progress", import_progress);
     app.require_subcommand(0, 1);
 
     try {
@@ -140,6 +148,7 @@ int run_cli(int argc, char** argv) {
     if (!cell_text.empty()) std::tie(cfg.cell_width, cfg.cell_height) = parse_size(cell_text);
     cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
 
+    if (importer->parsed()) run_model_importer(import_path, import_progress);
     try {
         if (bench->parsed()) return run_bench(bench_cfg);
         if (keys->parsed()) {

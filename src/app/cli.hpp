@@ -2,6 +2,7 @@
 // `lightlab grid`. Parses into one RunConfig shared by every command.
 #pragma once
 
+#include "scene/language.hpp"
 #include "scene/scene.hpp"
 
 #include <optional>
@@ -21,7 +22,7 @@ struct WindowOptions {
     bool vsync = true;               // --no-vsync
     Pitfalls pitfalls;               // --pitfall NAME (repeatable): switched on at start
     double frame_time_ms = 0.0;      // --frame-time MS: animations step this much per frame; 0 = the clock
-    bool hungarian = false;          // --language hu: the UI in Hungarian (the course's language)
+    Language language = Language::English;  // --language en|hu: the UI's (Hungarian: the course's)
     bool timing = false;             // --timing: at exit, one JSON line of frame times on stdout
 };
 

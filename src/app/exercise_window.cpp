@@ -1,25 +1,26 @@
 // The exercise window (see exercise_window.hpp): run_exercise_window() reads
 // as Init, then per frame Events / Update / UI / Draw / Present, as the main
 // window's run_window() does; the steps are ExerciseApp's methods below. The
-// check runs in a child (app/background_check), its pictures are
+// check runs beside the window (app/background_check), its pictures are
 // app/exercise_views, its ImGui app/exercise_panel; the camera is the main
-// window's (app/camera_input: drag to orbit, wheel to zoom, right-drag to pan).
+// window's (app/camera_input: drag to orbit, wheel to zoom, right-drag to pan);
+// the window, ImGui, screenshots and timing are the main window's too
+// (app/window_session), and so are one frame's events (platform/frame_events).
 #include "app/exercise_window.hpp"
 
 #include "platform/frame_loop.hpp"
+#include "platform/page_services.hpp"
 
 #include "app/background_check.hpp"
 #include "app/camera_input.hpp"
 #include "app/exercise_panel.hpp"
 #include "app/exercise_views.hpp"
-#include "app/frame_timing.hpp"
-#include "app/imgui_session.hpp"
 #include "app/shader_editor.hpp"
+#include "app/window_session.hpp"
 #include "exercise/judge.hpp"
 #include "gpu/frame_target.hpp"
-#include "gpu/screen_capture.hpp"
 #include "gpu/student_program.hpp"
-#include "platform/sdl_window.hpp"
+#include "platform/frame_events.hpp"
 #include "ui/strings.hpp"
 
 #include <SDL.h>
@@ -53,48 +54,46 @@ public:
 
 private:
     void select_scene(std::size_t i);
-    void take_report(const nlohmann::json& json);
+    void take_report(CheckOutcome outcome);
     void log(const std::string& line) { std::fprintf(stderr, "exercise: %s\n", line.c_str()); }
 
     const ExerciseConfig cfg_;  // a copy: in a browser the frames outlive the caller
     const Exercise exercise_;  // a copy: in a browser the frames outlive the caller
-    SdlWindow window_;
-    std::optional<ImGuiSession> imgui_;
+    WindowSession session_;  // the window, ImGui, screenshots, --timing
+    SdlWindow& window_ = session_.window();
+    FrameEvents events_;
     ExerciseScene shown_;  // the scene as the user has moved it
     CameraController camera_;
     ExerciseViews views_;
     std::optional<StudentProgram> program_;  // the last good one
-    BackgroundCheck check_;
+    std::unique_ptr<BackgroundCheck> check_ = make_background_check(exercise_);
     std::optional<CheckReport> report_;  // the last check's
     ExercisePanelState panel_;
     ShaderEditor editor_;  // under the views with --editor (app/shader_editor)
     std::string stamp_;
     Clock::time_point last_poll_ = Clock::now(), frame_start_ = Clock::now(), last_present_ = Clock::now();
-    FrameTiming timing_;
     bool views_dirty_ = true, camera_moved_ = false, announce_marker_ = false, screenshot_now_ = false, quit_ = false;
-    int frames_after_report_ = 0, screenshots_ = 0, frame_ = 0;
-    std::string gl_renderer_ = window_.renderer();
+    int frames_after_report_ = 0, screenshots_ = 0, frame_ = 0, exit_code_ = 0;
 };
 
 ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
     : cfg_(cfg),
       exercise_(exercise),
-      window_("LightLab exercise: " + cfg.dir, cfg.window_width, cfg.window_height),
+      session_("LightLab exercise: " + cfg.dir, cfg.window_width, cfg.window_height, cfg.timing, cfg.frames),
       shown_(exercise.scenes[0]),
       camera_(exercise.scenes[0].scene.camera),
-      views_(exercise),
-      timing_(cfg.timing, cfg.frames) {
+      views_(exercise) {
     window_.set_vsync(cfg.vsync);
     set_language(cfg.language);
     std::string font_error;
-    imgui_.emplace(window_, &font_error);
+    session_.open_imgui(&font_error);
     if (!font_error.empty()) log(font_error);
     camera_.auto_orbit = cfg.auto_orbit;
     for (std::size_t i = 0; i < exercise.scenes.size(); ++i)
         if (exercise.scenes[i].name == "textured_plane") select_scene(i);  // the sheet's scene first
     stamp_ = student_files_stamp(cfg, exercise);
     editor_.load(cfg, exercise);
-    if (!check_.start(cfg)) panel_.status = "the check could not be started";
+    if (!check_->start(cfg)) panel_.status = "the check could not be started";
 }
 
 void ExerciseApp::select_scene(std::size_t i) {
@@ -106,13 +105,14 @@ void ExerciseApp::select_scene(std::size_t i) {
 }
 
 void ExerciseApp::handle_events() {
-    SDL_Event e;
-    // Waits for input when nothing moves (an idle window costs nothing).
-    const bool moving = camera_.auto_orbit || views_dirty_;
-    bool any = (moving ? SDL_PollEvent(&e) : SDL_WaitEventTimeout(&e, 50)) != 0;
+    // Waits for input when nothing moves (an idle window costs nothing);
+    // the event stays queued for the frame's events.
+    if (!camera_.auto_orbit && !views_dirty_) SDL_WaitEventTimeout(nullptr, 50);
     const bool ui_mouse = ImGui::GetIO().WantCaptureMouse;
-    for (; any; any = SDL_PollEvent(&e) != 0) {
-        imgui_->process_event(e);
+    events_.begin_frame();
+    SDL_Event e;
+    while (events_.next(e)) {
+        session_.imgui().process_event(e);
         if (e.type == SDL_QUIT) quit_ = true;
         if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) quit_ = true;
         if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_F12) screenshot_now_ = true;
@@ -122,17 +122,16 @@ void ExerciseApp::handle_events() {
     }
 }
 
-void ExerciseApp::take_report(const nlohmann::json& json) {
-    page_status_report(json.dump());  // a browser's scripts read the checklist there (platform/frame_loop.hpp)
-    CheckReport fresh;
-    try {
-        fresh = read_report_json(exercise_, json);
-    } catch (const ExerciseError& e) {  // not the check's report: said, and nothing else changes
+void ExerciseApp::take_report(CheckOutcome outcome) {
+    if (!outcome.report) {  // not the check's report: said, and nothing else changes
         report_.reset();
-        panel_.status = e.what();
+        panel_.status = outcome.error;
         log(panel_.status);
         return;
     }
+    CheckReport& fresh = *outcome.report;
+    // A browser's scripts read the checklist there (platform/page_services.hpp).
+    page_status_report(report_json(exercise_, fresh));
     if (report_)
         for (const std::string& change : report_changes(*report_, fresh)) log(change);
     report_ = std::move(fresh);
@@ -167,11 +166,11 @@ void ExerciseApp::update() {
         if (std::string s = student_files_stamp(cfg_, exercise_); s != stamp_) {
             stamp_ = s;
             editor_.load(cfg_, exercise_);  // saved here or elsewhere; unsaved edits stay
-            check_.start(cfg_);
+            check_->start(cfg_);
         }
     }
-    if (std::optional<nlohmann::json> r = check_.poll()) take_report(*r);
-    panel_.checking = check_.running();
+    if (std::optional<CheckOutcome> r = check_->poll()) take_report(std::move(*r));
+    panel_.checking = check_->running();
     camera_.update(std::chrono::duration<float>(now - frame_start_).count(), ImGui::GetIO().WantCaptureKeyboard);
     frame_start_ = now;
     if (camera_.auto_orbit) camera_moved_ = views_dirty_ = true;
@@ -195,7 +194,7 @@ void ExerciseApp::update() {
 }
 
 void ExerciseApp::build_ui() {
-    imgui_->new_frame();
+    session_.imgui().new_frame();
     const WindowSize ws = window_.window_size();
     panel_.report = report_ ? &*report_ : nullptr;
     const ExercisePanelRequests rq = draw_exercise_panel(exercise_, cfg_.language, panel_, shown_,
@@ -214,36 +213,34 @@ void ExerciseApp::draw() {
     const WindowSize ds = window_.drawable_size();
     bind_default_framebuffer();
     clear_frame(ds.width, ds.height, {0.1f, 0.1f, 0.12f});
-    imgui_->render();
+    session_.imgui().render();
 }
 
 void ExerciseApp::present() {
-    const WindowSize ds = window_.drawable_size();
     // --frames counts from the first report, so a script's screenshot shows the checklist.
     if (report_ && !views_dirty_ && cfg_.frames > 0 && ++frames_after_report_ >= cfg_.frames) quit_ = true;
-    if (quit_ && !cfg_.screenshot_path.empty()) write_png(read_back_buffer(ds.width, ds.height), cfg_.screenshot_path);
+    const WindowSize ds = window_.drawable_size();
+    std::string error;
+    if (quit_ && !cfg_.screenshot_path.empty() && !session_.write_screenshot(cfg_.screenshot_path, ds, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());  // one line naming the file, as the main window's
+        exit_code_ = 2;
+    }
     if (screenshot_now_) {  // F12: into the current folder
         screenshot_now_ = false;
         const std::string path = "lightlab-exercise-" + std::to_string(++screenshots_) + ".png";
-        try {
-            write_png(read_back_buffer(ds.width, ds.height), path);
-            log("screenshot " + path);
-        } catch (const std::exception& ex) {
-            log(ex.what());
-        }
+        log(session_.write_screenshot(path, ds, &error) ? "screenshot " + path : error);
     }
-    window_.swap();
-    page_status_frame(gl_renderer_);
+    session_.present();  // then the page's status (platform/frame_loop.hpp)
     // From one frame on screen to the next (the waits for input included:
     // --timing is meant with --auto-orbit, where nothing waits).
     const Clock::time_point end = Clock::now();
-    timing_.add(++frame_, std::chrono::duration<double, std::milli>(end - last_present_).count());
+    session_.timing().add(++frame_, std::chrono::duration<double, std::milli>(end - last_present_).count());
     last_present_ = end;
 }
 
 int ExerciseApp::finish() {
-    if (timing_.enabled()) timing_.print(window_.drawable_size());
-    return 0;  // the GL objects (program, views, ImGui) go before the window: declared after it
+    if (session_.timing().enabled()) session_.timing().print(window_.drawable_size());
+    return exit_code_;  // the GL objects (program, views, ImGui) go before the window: declared after it
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 #include "app/imgui_session.hpp"
 
 #include "gpu/imgui_gl.hpp"
-#include "platform/frame_loop.hpp"
+#include "platform/page_services.hpp"
 #include "platform/sdl_window.hpp"
 #include "ui/ui_font.hpp"
 

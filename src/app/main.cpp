@@ -8,8 +8,7 @@ int main(int argc, char** argv) {
     // 1M-triangle mesh. Above glibc's mmap threshold (at most 32 MiB) each
     // is a fresh mmap, every page of it a page fault, and unmapped again at
     // the end of the draw. Kept in the heap, the next draw reuses the same
-    // pages: lightlab bench on the 1M-triangle sphere at 64x64 took 570 ms a
-    // frame without this and 100 ms with it (docs/performance.md).
+    // pages (docs/performance.md: large meshes' frames several times faster).
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
     return lightlab::run_cli(argc, argv);

@@ -7,9 +7,11 @@
 // the scene as it is drawn, small, with that mistake alone against without
 // it. Where it does not show, the window says why in one line and offers a
 // demonstration scene where it does (scenes/demos/).
+// The sentences and demonstration scenes are in app/pitfall_demos.hpp.
 // See also tests/gl/test_gl_pitfall_demos.cpp, docs/lab-maths.md.
 #pragma once
 
+#include "app/pitfall_demos.hpp"  // shown beside a measurement: what a mistake needs, its demonstration
 #include "gpu/renderer.hpp"
 #include "scene/enum_names.hpp"
 #include "scene/scene.hpp"
@@ -37,15 +39,5 @@ constexpr int kMeasureWidth = 160, kMeasureHeight = 120;
 // scene's camera. Needs a current GL context; binds the default framebuffer after.
 std::vector<PitfallShown> measure_pitfalls(Renderer& renderer, const Scene& scene, const ViewSettings& base,
                                            int width = kMeasureWidth, int height = kMeasureHeight);
-
-// What a mistake needs to show, one sentence in the UI's language.
-const char* pitfall_needs(std::string_view name);
-// The demonstration scene for a mistake (data_dir()/scenes/demos/...), and
-// the mistakes to switch on there (normal_w1 shows only with normal_with_world).
-struct PitfallDemo {
-    std::string scene_path;
-    Pitfalls pitfalls;
-};
-PitfallDemo pitfall_demo(std::string_view name);
 
 }  // namespace lightlab

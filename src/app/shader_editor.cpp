@@ -1,7 +1,7 @@
 // The exercise window's shader editor (see shader_editor.hpp).
 #include "app/shader_editor.hpp"
 
-#include "platform/frame_loop.hpp"
+#include "platform/page_services.hpp"
 #include "scene/atomic_file.hpp"
 #include "ui/strings.hpp"
 
@@ -43,7 +43,7 @@ bool ShaderEditor::save() {
             f.saved = f.text;
             message_ = "saved " + f.name;
             any = true;
-            page_persist_files();  // in a browser: kept for the next visit (platform/frame_loop.hpp)
+            page_persist_files();  // in a browser: kept for the next visit (platform/page_services.hpp)
         } catch (const std::exception& e) {
             message_ = e.what();  // the text stays in the editor
         }

@@ -85,11 +85,6 @@ std::vector<ViewCell> layout_views(ViewLayout layout, const Viewport& area, cons
     return cells;
 }
 
-ViewLayout layout_from_name(const std::string& name) {
-    if (name == "grid") return ViewLayout::Grid;
-    if (name == "row") return ViewLayout::Row;
-    if (name == "pitfall-split") return ViewLayout::PitfallSplit;
-    return ViewLayout::Single;
-}
+ViewLayout layout_from_name(const std::string& name) { return from_name<ViewLayout>(name).value_or(ViewLayout::Single); }
 
 }  // namespace lightlab

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "gpu/renderer.hpp"
+#include "scene/enum_names.hpp"
 #include "scene/scene.hpp"
 #include "ui/scene_panel.hpp"
 
@@ -35,7 +36,7 @@ struct ViewCell {
 // half without the pitfalls and its right half with them.
 std::vector<ViewCell> layout_views(ViewLayout layout, const Viewport& area, const ViewSettings& base, int gap);
 
-// "single", "grid", "row", "pitfall-split" (as --view names them); anything else: single.
+// The layout by its name (scene/enum_names.hpp, as --view names them); anything else: single.
 ViewLayout layout_from_name(const std::string& name);
 
 }  // namespace lightlab

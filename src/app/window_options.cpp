@@ -20,7 +20,7 @@ void add_window_options(CLI::App& app, RunConfig& cfg, std::string& window_size_
                    "for reproducible scripts")
         ->check(CLI::Range(0.001, 1000.0));
     app.add_option_function<std::string>(
-           "--language", [&cfg](const std::string& v) { cfg.window.hungarian = v == "hu"; },
+           "--language", [&cfg](const std::string& v) { cfg.window.language = v == "hu" ? Language::Hungarian : Language::English; },
            "The UI's language: en (English, the default) or hu (magyar)")
         ->check(CLI::IsMember({"en", "hu"}));
     app.add_flag_callback("--grid", [&cfg] { cfg.window.view = "grid"; }, "Start with the 3x3 grid (= --view grid)");

@@ -35,34 +35,7 @@ bool flat(const Image& image, const std::vector<std::uint8_t>& mask, const Image
 
 }  // namespace
 
-ImageDiff compare_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
-    ImageDiff d;
-    if (a.width != b.width || a.height != b.height || a.channels < 3 || b.channels < 3) {
-        d.max = 255;  // nothing comparable: as different as can be
-        d.mean = 255;
-        return d;
-    }
-    double sum = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            const std::size_t i = std::size_t(y) * a.width + x;
-            if (!mask.empty() && !mask[i]) continue;
-            const std::uint8_t *p = a.at(x, y), *q = b.at(x, y);
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(p[c]) - int(q[c])));
-            sum += worst;
-            ++d.compared;
-            if (worst > d.max) {
-                d.max = worst;
-                d.x = x;
-                d.y = y;
-            }
-        }
-    d.mean = d.compared ? sum / d.compared : 0.0;
-    return d;
-}
-
-bool within(const ImageDiff& d, const ImageTolerance& t) { return d.mean < t.mean && d.max <= t.max; }
+bool within(const ImageDifference& d, const ImageTolerance& t) { return d.mean < t.mean && d.max <= t.max; }
 
 std::vector<std::uint8_t> judged_pixels(const ReferenceImage& ref) {
     std::vector<std::uint8_t> mask(ref.covered.size());
@@ -80,8 +53,7 @@ Image difference_heat_map(const Image& a, const Image& b, const std::vector<std:
                 o[0] = 16, o[1] = 16, o[2] = 48;  // not judged
                 continue;
             }
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])));
+            const int worst = pixel_difference(a.at(x, y), b.at(x, y));
             const float t = std::min(1.0f, worst / 64.0f);  // 64 levels and more: white
             o[0] = std::uint8_t(std::lround(255 * std::min(1.0f, t * 3.0f)));
             o[1] = std::uint8_t(std::lround(255 * std::clamp(t * 3.0f - 1.0f, 0.0f, 1.0f)));
@@ -145,9 +117,9 @@ CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& s
         for (std::size_t s : step.scenes) {
             const ReferenceImage& ref = refs.correct(s);
             const std::vector<std::uint8_t> mask = judged_pixels(ref);
-            ImageDiff d = compare_images(student.at(s), ref.to_image(), mask);
+            ImageDifference d = compare_images(student.at(s), ref.to_image(), mask);
             if (!within(d, exercise.tolerance) && s < solution.size()) {
-                const ImageDiff same_gpu = compare_images(student.at(s), solution[s], mask);
+                const ImageDifference same_gpu = compare_images(student.at(s), solution[s], mask);
                 if (within(same_gpu, exercise.tolerance)) d = same_gpu;
             }
             r.passed = r.passed && within(d, exercise.tolerance);

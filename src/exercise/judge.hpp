@@ -10,6 +10,7 @@
 #include "reference/rasterizer.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
+#include "scene/image_compare.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -21,15 +22,10 @@
 
 namespace lightlab {
 
-// Per pixel, the largest of |dR|, |dG|, |dB| in 8-bit levels, over `mask`.
-struct ImageDiff {
-    double mean = 0.0;
-    int max = 0;
-    int x = -1, y = -1;  // where it is largest (top row 0); -1 when nothing differs
-    int compared = 0;    // pixels in the mask
-};
-ImageDiff compare_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
-bool within(const ImageDiff& d, const ImageTolerance& t);
+// A student's image against a reference is compared by compare_images()
+// (scene/image_compare.hpp) over judged_pixels(): within the tolerance when
+// its mean is below the tolerance's mean and its max at most the tolerance's.
+bool within(const ImageDifference& d, const ImageTolerance& t);
 
 // The pixels judged: covered by the reference and no triangle edge within
 // its edge margin (GPU and CPU may pick the neighbouring triangle there).
@@ -63,7 +59,7 @@ private:
 struct StepResult {
     std::string id;
     bool passed = false;
-    ImageDiff diff;                    // in the worst scene
+    ImageDifference diff;              // in the worst scene
     std::size_t scene = 0;             // that scene (into Exercise::scenes)
     std::vector<std::size_t> mistakes;  // matching mistakes (into Exercise::mistakes)
     std::string failure;               // set when the step could not be judged (compile, timeout)

@@ -13,7 +13,10 @@ std::size_t max_cluster_indices() { return std::min<std::size_t>(TextureBuffer::
 
 }  // namespace
 
-ClusterUpload::ClusterUpload() : lists_(GL_RG32UI, 0), lights_(GL_R32UI, 0) {
+// The lists a depth slice a row in the 2D route: a cluster's at (tile, slice),
+// no index maths (light_clusters.glsl cluster_list).
+ClusterUpload::ClusterUpload()
+    : lists_(GL_RG32UI, 0, LightClusters::kTilesX * LightClusters::kTilesY), lights_(GL_R32UI, 0) {
     points_.reserve(kMaxLights);  // assigned each build: no allocation per frame
 }
 

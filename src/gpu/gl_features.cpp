@@ -1,6 +1,7 @@
 // The context's kind and the shader header it takes.
 #include "gpu/gl_features.hpp"
 
+#include <cstdlib>
 #include <cstring>
 
 namespace lightlab {
@@ -11,6 +12,20 @@ bool gl_is_es() {
 }
 
 bool gl_has_geometry_shaders() { return !gl_is_es(); }
+
+bool gl_has_texture_buffers() {
+    const char* rows = std::getenv("LIGHTLAB_TEXTURE_ROWS");
+    return !gl_is_es() && !(rows && std::strcmp(rows, "1") == 0);
+}
+
+void gl_tex_buffer(GLenum internal_format, GLuint buffer) {
+#ifdef GL_TEXTURE_BUFFER
+    glTexBuffer(GL_TEXTURE_BUFFER, internal_format, buffer);
+#else
+    (void)internal_format;
+    (void)buffer;
+#endif
+}
 
 const std::string& glsl_header() {
     static const std::string desktop = "#version 330 core\n";

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lightlab {
 
@@ -19,7 +20,8 @@ void copy3(float* dst, const glm::vec3& v, float w) {
 
 }  // namespace
 
-LightBuffer::LightBuffer() : texture_buffer_(GL_RGBA32F, sizeof(packed_)) {
+// A light a row in the 2D route: its texels at (k, i), no index maths (LIGHT_TEXELS).
+LightBuffer::LightBuffer() : texture_buffer_(GL_RGBA32F, sizeof(packed_), kLightTexels) {
     glGenBuffers(1, &ubo_);
     glBindBuffer(GL_UNIFORM_BUFFER, ubo_);
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kMaxUniformLights * sizeof(PackedLight)), nullptr, GL_DYNAMIC_DRAW);
@@ -65,11 +67,22 @@ const LightLayout& LightBuffer::pack(std::span<const Light> all, int shadow_ligh
 
 void LightBuffer::upload(bool uniform_block) {
     const std::size_t bytes = std::size_t(layout_.count) * sizeof(PackedLight);
+    // The same lights as the last upload (the grid's nine views, a still
+    // scene) are not written again: on llvmpipe writing a buffer that queued
+    // draws still read first waits for those draws to be rasterized.
+    const bool same = bytes == uploaded_bytes_ && std::memcmp(uploaded_.data(), packed_.data(), bytes) == 0;
     if (uniform_block) {
         glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, ubo_);
-        if (bytes > 0) glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(bytes), packed_.data());
+        if (bytes > 0 && !(same && ubo_current_)) glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(bytes), packed_.data());
     }
-    if (bytes > 0) texture_buffer_.write(packed_.data(), bytes);
+    if (bytes > 0 && !same) {
+        texture_buffer_.write(packed_.data(), bytes);
+        std::memcpy(uploaded_.data(), packed_.data(), bytes);
+    }
+    // The uniform block is written only by draws that read it: it holds
+    // these lights if this draw wrote it, or it held them and they stayed.
+    ubo_current_ = uniform_block || (same && ubo_current_);
+    uploaded_bytes_ = bytes;
     texture_buffer_.bind(kUnitLights);
 }
 

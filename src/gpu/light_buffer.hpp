@@ -48,8 +48,12 @@ private:
     LightLayout layout_;
     std::array<PackedLight, kMaxLights> packed_{};  // reused: no allocation per frame
     std::vector<Light> point_lights_;                // kMaxLights, the first layout_.points used
+    std::array<PackedLight, kMaxLights> uploaded_{};  // what the GPU holds: unchanged lights are not written again
+    std::size_t uploaded_bytes_ = 0;
+    bool ubo_current_ = false;                       // the uniform block holds uploaded_ too
     GLuint ubo_ = 0;                                 // the first kMaxUniformLights lights
     TextureBuffer texture_buffer_;                   // all of them, 6 RGBA32F texels each
+    static_assert(sizeof(PackedLight) == kLightTexels * 4 * sizeof(float));
 };
 
 }  // namespace lightlab

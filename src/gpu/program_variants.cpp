@@ -62,11 +62,13 @@ void define_bool(std::string& d, const char* name, std::uint32_t value) {  // GL
 }  // namespace
 
 const std::string& shader_constant_defines() {
-    static const std::string d = [] {
+    static const std::string rows = [] {
         std::string s;
         define(s, "MAX_LIGHTS", kMaxLights);
         define(s, "MAX_UNIFORM_LIGHTS", kMaxUniformLights);
+        define(s, "LIGHT_TEXELS", kLightTexels);
         define(s, "BUFFER_ROW", TextureBuffer::kRow);
+        define(s, "BUFFER_ROW_SHIFT", TextureBuffer::kRowShift);
         define(s, "CLUSTER_TILES_X", LightClusters::kTilesX);
         define(s, "CLUSTER_TILES_Y", LightClusters::kTilesY);
         define(s, "CLUSTER_SLICES", LightClusters::kSlices);
@@ -85,7 +87,9 @@ const std::string& shader_constant_defines() {
         define(s, "DEBUG_NORMAL", int(DebugView::Normal));
         return s;
     }();
-    return d;
+    // The lists' route is the context's (gpu/texture_buffer.hpp).
+    static const std::string buffers = rows + "#define TEXTURE_BUFFERS\n";
+    return gl_has_texture_buffers() ? buffers : rows;
 }
 
 std::vector<ShaderSource> pass_sources(int pass) {

@@ -17,12 +17,15 @@
 namespace lightlab {
 
 inline constexpr int kMaxLights = 1024;        // MAX_LIGHTS: lights in the texture buffer
+inline constexpr int kLightTexels = 6;         // LIGHT_TEXELS: the vec4s of a Light (shaders/lighting.glsl)
 inline constexpr int kMaxUniformLights = 128;  // MAX_UNIFORM_LIGHTS: fewer, in a uniform block (read faster)
 inline constexpr int kMaxFixedLights = 8;      // up to this many, light_ends is fixed in a variant
 
 // "#define MAX_LIGHTS 1024\n..." for the lighting shaders: the light limits
 // above, the cluster grid (lighting/light_culling.hpp) and the values of
-// LightType, TermSet, SpecularModel and DebugView (lighting/lighting.hpp).
+// LightType, TermSet, SpecularModel and DebugView (lighting/lighting.hpp);
+// TEXTURE_BUFFERS where the light and cluster lists are texture buffers
+// (gpu/texture_buffer.hpp).
 const std::string& shader_constant_defines();
 
 // The passes: flat, Gouraud, Phong, Phong with clustered lights.

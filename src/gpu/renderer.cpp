@@ -126,8 +126,8 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     Frame f{scene, view, vp, {}};
     if (shadow_light >= 0) {
         // The program first: built on demand, and only then is its uniform's
-        // location known (as arguments of one call the two were evaluated
-        // in either order, and the first headless draw had no shadow).
+        // location known (as arguments of one call the two may be evaluated
+        // in either order).
         ShaderProgram& shadow_program = programs_.shadow();
         const GLint light_mvp = programs_.shadow_light_MVP();
         f.shadow_matrix = shadow_.draw(scene, scene.lights[std::size_t(shadow_light)], objects_, shadow_program, light_mvp);
@@ -140,7 +140,7 @@ void Renderer::draw(const Scene& scene, const ViewSettings& view, const Viewport
     f.view_proj = projection * scene.camera.view();
     f.pass = choose_pass(f, projection);
     // The clustered pass reads lights by an index from its list: a texture
-    // buffer is faster for that on llvmpipe than a uniform block (measured).
+    // buffer is faster for that on llvmpipe than a uniform block (docs/performance.md).
     const bool uniform_block = f.pass != kPhongClustered && f.lights.count <= kMaxUniformLights;
     f.view_key = view_key(f.pass, view, f.lights.shadow_type, uniform_block);
     f.layout_key = settled_layout_key(f.lights);

@@ -2,6 +2,7 @@
 #include "gpu/shadow_pass.hpp"
 
 #include "gpu/framebuffer.hpp"
+#include "gpu/gl_state_scope.hpp"
 #include "scene/draw_order.hpp"
 #include "scene/shadows.hpp"
 
@@ -64,9 +65,7 @@ glm::mat4 ShadowPass::draw(const Scene& scene, const Light& light, const std::ve
         glBindTexture(GL_TEXTURE_2D, 0);
         allocated_ = true;
     }
-    GLint previous_fbo = 0, previous_viewport[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
-    glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    const TargetStateScope restore_target;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, kMapSize, kMapSize);
     glDisable(GL_SCISSOR_TEST);
@@ -84,8 +83,6 @@ glm::mat4 ShadowPass::draw(const Scene& scene, const Light& light, const std::ve
             if (part.material.opacity >= 1.0f) part.mesh.draw();  // translucent surfaces cast no shadow
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
-    glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
     drawn_ = true;
     return shadow_texture_matrix(light_vp);
 }
@@ -105,13 +102,11 @@ Image ShadowPass::image(const std::string& shader_dir) {
         glGenVertexArrays(1, &view_vao_);  // core profile: a draw needs one, even without attributes
     }
     constexpr int kOut = 512;  // a 512x512 view is plenty
-    GLint previous_fbo = 0, previous_program = 0, previous_vao = 0, previous_viewport[4];
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous_fbo);
+    const TargetStateScope restore_target;
+    GLint previous_program = 0, previous_vao = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &previous_program);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previous_vao);
-    glGetIntegerv(GL_VIEWPORT, previous_viewport);
-    const GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST), blend = glIsEnabled(GL_BLEND),
-                    scissor = glIsEnabled(GL_SCISSOR_TEST);
+    const GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST), blend = glIsEnabled(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -132,11 +127,8 @@ Image ShadowPass::image(const std::string& shader_dir) {
 
     glBindVertexArray(GLuint(previous_vao));
     glUseProgram(GLuint(previous_program));
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
-    glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
     if (depth_test) glEnable(GL_DEPTH_TEST);
     if (blend) glEnable(GL_BLEND);
-    if (scissor) glEnable(GL_SCISSOR_TEST);
     return img;
 }
 

@@ -3,9 +3,8 @@
 //
 // Why: LeakSanitizer runs at exit and stops every live thread to scan its
 // stack; sanitizer builds tear the contexts down first so that llvmpipe's
-// worker threads are joined, not scanned mid-work (the tracer crash that
-// prompted this turned out to be the runtime's TLS interceptor: Makefile,
-// test-asan). Destroying the context and terminating the display also
+// worker threads are joined, not scanned mid-work (the tracer's own crash at
+// exit is the runtime's TLS interceptor: Makefile, test-asan). Destroying the context and terminating the display also
 // unloads the driver, and its allocations kept
 // until exit would then be reported at addresses of no library, which
 // tests/lsan.supp cannot name. Pinned, they stay attributed to Mesa.

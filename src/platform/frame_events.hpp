@@ -1,4 +1,5 @@
-// The window's SDL events of one frame (the frame loop: app/window_app.cpp).
+// The windows' SDL events of one frame (the frame loops: app/window_app.cpp,
+// app/exercise_window.cpp).
 // ImGui 1.86 reads key state once per frame: a key pressed and released
 // within one slow frame (llvmpipe, a script) would be lost, so such a
 // release waits for the next frame.

@@ -1,10 +1,12 @@
-// The frame loop's driver: a plain loop on the desktop; in a browser the
-// page's animation frames (emscripten_set_main_loop), since a page that
-// never returns to the browser shows nothing (docs/web.md).
+// The frame loop's driver: a plain loop on the desktop
+// (platform/frame_loop.cpp); in a browser the page's animation frames
+// (platform/frame_loop_web.cpp: emscripten_set_main_loop), since a page that
+// never returns to the browser shows nothing (docs/web.md). What else the
+// page offers (its status, downloads, the clipboard) is
+// platform/page_services.hpp.
 #pragma once
 
 #include <functional>
-#include <string>
 
 namespace lightlab {
 
@@ -13,40 +15,5 @@ namespace lightlab {
 // loop; `finish` runs after the last one. The functions own what they
 // capture (by value: the caller's stack is gone in a browser).
 int run_frame_loop(std::function<bool()> frame, std::function<int()> finish);
-
-// The page's status for scripts and tests (<pre id="status">: ready, frame
-// count, GL renderer, last error); nothing on the desktop, where the window
-// title and stderr say the same.
-void page_status_frame(const std::string& renderer);
-void page_status_error(const std::string& message);
-// The pixel probe's last result, a JSON object's text (the status's "probe").
-void page_status_probe(const std::string& json_object);
-// The exercise check's last report, its JSON (docs/exercise.md; the status's "report").
-void page_status_report(const std::string& json_object);
-
-// Tests and scripts of the page ask for the next frame as a PNG
-// (lightlab_web_capture() in web/web_main.cpp): true once per request. The
-// window then writes it to kPageCapturePath and calls page_capture_written()
-// (the status's "captures" counts them). Never true on the desktop.
-inline constexpr const char* kPageCapturePath = "/capture.png";
-bool page_capture_requested();
-void page_request_capture();
-void page_capture_written();
-
-// In a browser: what was written under /persist (the student's exercise
-// folder) is copied to the browser's storage (IndexedDB, web/shell.html),
-// where the next visit finds it; nothing on the desktop.
-void page_persist_files();
-
-// In a browser: the file at `path` (in the page's memory file system) is
-// handed to the user as a download of the same name; nothing on the desktop,
-// where the file is already on the user's disk.
-void page_offer_download(const std::string& path);
-
-// In a browser: `text` (what ImGui's Ctrl+C or Ctrl+X took) goes to SDL's
-// clipboard, and also to the system's, which SDL cannot reach there; the
-// desktop's SDL does both itself. Pasting goes the other way through the page's paste
-// event (web/shell.html, ImGuiSession::paste_text).
-void page_copy_text(const char* text);
 
 }  // namespace lightlab

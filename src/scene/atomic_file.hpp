@@ -3,7 +3,7 @@
 // and the temporary is renamed over `path`. A reader, or a crash, sees the
 // old file or the new one, never half of one; on any failure the old file
 // is left as it was and the temporary is removed.
-// Used by every file LightLab writes: scene save (scene_file.cpp), PNGs
+// Used by every file LightLab writes: scene save (scene_file_write.cpp), PNGs
 // (image.cpp), embedded textures (embedded_texture.cpp) and the mesh cache
 // (mesh_cache.cpp). See also tests/cpu/test_atomic_file.cpp.
 #pragma once

@@ -23,6 +23,10 @@ constexpr Named<ShapeKind> kShapeKinds[] = {{"plane", ShapeKind::Plane},   {"sph
                                             {"teapot", ShapeKind::Teapot}, {"mesh", ShapeKind::Mesh}};
 static_assert(std::size(kShapeKinds) == 6 && kShapeKinds[5].value == ShapeKind::Mesh,
               "shape_key_names() leaves out the last entry");
+constexpr Named<ViewLayout> kViewLayouts[] = {{"single", ViewLayout::Single},
+                                              {"grid", ViewLayout::Grid},
+                                              {"row", ViewLayout::Row},
+                                              {"pitfall-split", ViewLayout::PitfallSplit}};
 constexpr NamedPitfall kPitfalls[] = {{"normal_with_world", &Pitfalls::normal_with_world, true},
                                       {"normal_w1", &Pitfalls::normal_w1, true},
                                       {"no_renormalize", &Pitfalls::no_renormalize, true},
@@ -44,6 +48,7 @@ std::span<const Named<DebugView>> name_table(DebugView) { return kDebugViews; }
 std::span<const Named<Gamma>> name_table(Gamma) { return kGammas; }
 std::span<const Named<ShapeKind>> name_table(ShapeKind) { return kShapeKinds; }
 std::span<const Named<ShapeKind>> shape_key_names() { return std::span(kShapeKinds).first(5); }
+std::span<const Named<ViewLayout>> name_table(ViewLayout) { return kViewLayouts; }
 std::span<const NamedPitfall> pitfall_names() { return kPitfalls; }
 
 }  // namespace lightlab

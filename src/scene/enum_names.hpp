@@ -1,6 +1,7 @@
 // The one name table of each enum the user can spell: the scene file's
 // values (docs/scene-format.md), the command line's options (app/cli.cpp,
-// app/bench_command.cpp) and the names tests and the UI print. The scene
+// app/bench_command.cpp, the window's --view) and the names tests and the
+// UI print. The scene
 // parser, its writer, the CLI and bench all read these tables; a new value
 // is added here once.
 // See also tests/cpu/test_enum_names.cpp.
@@ -21,6 +22,14 @@ namespace lightlab {
 enum class Gamma;
 enum class ShapeKind;
 
+// How the window's scene area is split (app/view_layout.hpp draws it).
+enum class ViewLayout {
+    Single,        // one view
+    Grid,          // 3x3: rows flat/Gouraud/Phong, columns a/ad/ads (G)
+    Row,           // 1x3: flat/Gouraud/Phong with the scene's terms
+    PitfallSplit,  // the right picture beside the one with the pitfalls on
+};
+
 template <class E>
 struct Named {
     std::string_view name;  // a literal: name.data() is NUL-terminated
@@ -29,7 +38,7 @@ struct Named {
 
 // One table per enum, in the order the values are listed to the user.
 // Found by argument-dependent lookup, so a table beside its enum elsewhere
-// (ui's ViewLayout) works with the functions below as well.
+// would work with the functions below as well.
 std::span<const Named<LightType>> name_table(LightType);
 std::span<const Named<ShadingMode>> name_table(ShadingMode);
 std::span<const Named<TermSet>> name_table(TermSet);
@@ -40,6 +49,8 @@ std::span<const Named<Gamma>> name_table(Gamma);
 // (a mesh is given by "mesh"): shape_key_names() leaves it out.
 std::span<const Named<ShapeKind>> name_table(ShapeKind);
 std::span<const Named<ShapeKind>> shape_key_names();
+// "single", "grid", "row", "pitfall-split" (the window's --view option).
+std::span<const Named<ViewLayout>> name_table(ViewLayout);
 
 // The pitfalls by name, each a flag of Pitfalls: the CLI's --pitfall and
 // the window take those the shaders have (`in_shaders`); the exercise

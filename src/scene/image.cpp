@@ -22,9 +22,8 @@ namespace lightlab {
 namespace {
 
 // A PNG's chunks must each fit in the file. stb_image grows its buffer to
-// an IDAT chunk's stated length before it reads it: a 94-byte file that
-// claims a 1.2 GB chunk made it allocate over 2 GB (found by
-// fuzz_texture_decode). Walked up to IEND; anything after it is ignored,
+// an IDAT chunk's stated length before it reads it, so a file of a few
+// bytes that claims a 1.2 GB chunk would allocate that much. Walked up to IEND; anything after it is ignored,
 // as decoders do.
 void check_png_chunks(const std::string& name, std::span<const std::uint8_t> bytes) {
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};

@@ -57,6 +57,7 @@ std::string line_column(std::string_view text, std::size_t offset) {
 }
 
 void Warnings::add(const std::string& path, const std::string& what) {
+    if (!first_) first_ = Problem{path, what};
     if (lines_.size() < max_warnings) lines_.push_back(name_ + ": " + path + ": " + what);
     else ++hidden_;
 }

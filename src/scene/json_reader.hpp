@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,11 +55,15 @@ public:
     explicit Warnings(std::string name) : name_(std::move(name)) {}
     void add(const std::string& path, const std::string& what);
     std::vector<std::string> take();
+    // The first warning as added, path and text apart (a reader that makes
+    // warnings errors, exercise/exercise.cpp, reports it at its own path).
+    const std::optional<Problem>& first() const { return first_; }
 
 private:
     std::string name_;
     std::vector<std::string> lines_;
     std::size_t hidden_ = 0;
+    std::optional<Problem> first_;
 };
 
 // Parse JSON text (at most max_text_bytes, nested at most max_depth deep).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,28 @@ std::string one_line(std::string s) {
     std::replace(s.begin(), s.end(), '\r', ' ');
     while (!s.empty() && s.back() == ' ') s.pop_back();
     return s.empty() ? "unknown error" : s;
+}
+
+void check_model_totals(const std::string& path, std::size_t meshes, std::size_t vertices, std::size_t faces) {
+    if (meshes > kMaxModelMeshes)
+        throw GeometryError(path + ": " + std::to_string(meshes) + " meshes, more than the limit of " +
+                            std::to_string(kMaxModelMeshes));
+    if (vertices > kMaxModelVertices)
+        throw GeometryError(path + ": " + std::to_string(vertices) + " vertices, more than the limit of " +
+                            std::to_string(kMaxModelVertices));
+    if (faces > kMaxModelTriangles)
+        throw GeometryError(path + ": " + std::to_string(faces) + " faces, more than the limit of " +
+                            std::to_string(kMaxModelTriangles));
+}
+
+// Colours are reflectances: a file's NaN or 1e30 must not reach the shader.
+glm::vec3 reflectance(glm::vec3 colour, glm::vec3 fallback) {
+    for (int i = 0; i < 3; ++i) colour[i] = std::isfinite(colour[i]) ? std::clamp(colour[i], 0.0f, 1.0f) : fallback[i];
+    return colour;
+}
+
+float shininess_or(float exponent, float fallback) {
+    return exponent > 0.0f && std::isfinite(exponent) ? std::min(exponent, kMaxShininess) : fallback;
 }
 
 void throw_if_cancelled(const std::string& path, const ModelOptions& options) {

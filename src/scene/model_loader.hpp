@@ -3,6 +3,7 @@
 #pragma once
 
 #include "scene/geometry.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <atomic>
 #include <cstddef>
@@ -13,22 +14,18 @@
 
 namespace lightlab {
 
-// What one model file may make us allocate; beyond these it is refused
-// with a message (docs/files.md).
-constexpr std::uintmax_t kMaxModelFileBytes = 256u << 20;  // 256 MiB on disk
-constexpr std::size_t kMaxModelVertices = 8'000'000;       // after import, all meshes
-constexpr std::size_t kMaxModelTriangles = 8'000'000;
-constexpr std::size_t kMaxModelMeshes = 65'536;
+// What one model file may make us allocate (kMaxModelFileBytes,
+// kMaxModelVertices, kMaxModelTriangles, kMaxModelMeshes) is in
+// scene/scene_limits.hpp; beyond it a file is refused with a message.
 // The importer process is killed when it has worked this many CPU seconds
 // without a sign of life (ModelOptions::importer_timeout_seconds). assimp
 // reports progress between its steps; the longest stretch of work between
-// two reports while a real 1M-triangle OBJ loads is 2.9 CPU s on this
-// project's machine (assimp joining identical vertices; docs/files.md), so
-// the limit leaves a wide margin, and a file that loops assimp is refused
-// in about 8 s on an idle machine. The sanitizer builds (LIGHTLAB_LEAK_CHECKED)
-// run our repair and normals 3 to 5 times slower and every allocation of
-// assimp's through ASan's allocator: there the same 1.2M-triangle file's
-// normals alone took more than 8 CPU s (window.background_load in CI).
+// two reports while a real 1M-triangle OBJ loads is about 3 CPU s (assimp
+// joining identical vertices; docs/files.md), so the limit leaves a wide
+// margin, and a file that loops assimp is refused in about 8 s. The
+// sanitizer builds (LIGHTLAB_LEAK_CHECKED) run our repair and normals 3 to
+// 5 times slower and every allocation of assimp's through ASan's
+// allocator: there a 1.2M-triangle file's normals alone take over 8 CPU s.
 #ifdef LIGHTLAB_LEAK_CHECKED
 constexpr int kImporterSilenceSeconds = 40;
 #else
@@ -37,23 +34,8 @@ constexpr int kImporterSilenceSeconds = 8;
 // A child that is silent without working (blocked) is killed after this
 // many times the limit by the clock.
 constexpr int kImporterWallSilenceFactor = 8;
-// A child that has used no CPU at all for this long while silent is stuck
-// (a lock copied by fork from another thread): killed and started again, up
-// to kImporterStuckAttempts processes in all. The sanitizer builds meet this
-// often: GCC 12's libasan does not lock its allocator around fork(), so a
-// child forked while another thread allocates blocks in its first malloc
-// (gdb: SizeClassAllocator64::GetFromAllocator's mutex; the window tests
-// under ASan in CI). glibc's malloc is fork-safe: the plain build should
-// never need the second process.
-#ifdef LIGHTLAB_LEAK_CHECKED
-constexpr int kImporterStuckSeconds = 3;
-constexpr int kImporterStuckAttempts = 8;
-#else
-constexpr int kImporterStuckSeconds = 10;
-constexpr int kImporterStuckAttempts = 2;
-#endif
-// Address space the importer process may add to what it inherits
-// (RLIMIT_AS): the 256 MiB file read whole, assimp's copy of 8M vertices
+// Address space the importer process may add to what it holds when it
+// starts (RLIMIT_AS): the 256 MiB file read whole, assimp's copy of 8M vertices
 // with normals and two UV sets (~480 MiB) and its vertex-joining tables,
 // our own copy (8M x 48 bytes) and the pipe's buffer, with room for the
 // allocator's slack. A header that makes assimp reserve more fails at once.
@@ -72,29 +54,18 @@ struct ModelOptions {
     bool fit_unit_box = false;           // the scene file's "fit": true
     float crease_angle_degrees = 60.0f;  // generated normals: sharper edges stay hard
     LoadProgress progress;               // may be empty
-    // Run assimp in a forked child process, so a file that crashes or hangs
-    // assimp is refused with a message instead of taking us down.
+    // Run assimp in a process of its own (scene/importer_process.hpp), so a
+    // file that crashes or hangs assimp is refused with a message instead of
+    // taking us down.
     bool isolate_importer = true;
     int importer_timeout_seconds = kImporterSilenceSeconds;  // CPU seconds without progress before it is killed
+    // The importer process's executable; empty: default_importer_executable()
+    // (LightLab itself, or $LIGHTLAB_IMPORTER).
+    std::string importer_executable;
     // Set from another thread to stop the load: the importer process is
     // killed (within about 0.1 s) and load_model throws LoadCancelled; the
     // clean-up checks it between its steps. May be null.
     const std::atomic<bool>* cancel = nullptr;
-    // Tests only: the importer process kills itself with SIGSEGV, to prove
-    // the caller survives an importer crash.
-    bool crash_importer_for_test = false;
-    // Tests only: the importer process loops forever, working, to prove
-    // the watchdog (importer_timeout_seconds).
-    bool hang_importer_for_test = false;
-    // A silent importer process that has used no CPU for this many seconds
-    // is stuck: killed and started again (kImporterStuckSeconds, kImporterStuckAttempts).
-    int importer_stuck_seconds = kImporterStuckSeconds;
-    // Tests only: the importer process blocks (sleeps, using no CPU): 1 in
-    // the first process only, 2 in every one; to prove the retry.
-    int block_importer_for_test = 0;
-    // Tests only: the importer process first allocates and fills this many
-    // bytes, to prove its memory ceiling (kImporterMemoryBytes) refuses.
-    std::size_t allocate_in_importer_for_test = 0;
 };
 
 // What the clean-up did, for messages and tests.
@@ -119,9 +90,9 @@ struct ModelStats {
 ObjectGeometry load_model(const std::string& path, const ModelOptions& options = {}, ModelStats* stats = nullptr);
 
 // The same checks, import and clean-up from the file's bytes, in this
-// process (no importer child: no crash isolation, no watchdog, no memory
+// process (no importer process: no crash isolation, no watchdog, no memory
 // ceiling): for the fuzzer, which must run thousands of inputs a second,
-// and for hosts without fork. `name` names the file in messages; its
+// and for the browser. `name` names the file in messages; its
 // extension tells the format. Files the model refers to (an OBJ's MTL,
 // textures) are looked up beside `name`.
 ObjectGeometry load_model_from_memory(const std::string& name, std::span<const std::uint8_t> bytes,

@@ -2,11 +2,12 @@
 // through tinyobjloader, glTF 2.0 (.gltf, .glb) through tinygltf, both
 // Debian packages, header-only. assimp is not compiled for the web: its
 // Debian source needs zlib and minizip built for WebAssembly first, and its
-// import runs in a forked process on the desktop, which a browser cannot
-// do. A page is its own sandbox: a file that crashed the importer would
-// end the page, not the user's machine; the size and count limits of the
-// desktop apply before either library reads a byte, and the same clean-up
-// (scene/model_import.hpp) follows.
+// import runs in a process of its own on the desktop, which a browser
+// cannot start. A page is its own sandbox: a file that crashed the
+// importer would end the page, not the user's machine. This file supplies only the import
+// (model_import.hpp's backend); load_model (model_loader.cpp) applies the
+// desktop's size and count limits before either library reads a byte, and
+// the same totals, colour and shininess checks and clean-up follow.
 #include "scene/model_import.hpp"
 
 #include "scene/embedded_texture.hpp"
@@ -38,27 +39,13 @@ namespace {
 namespace fs = std::filesystem;
 
 glm::vec3 reflectance(const float* c, glm::vec3 fallback) {
-    glm::vec3 v(c[0], c[1], c[2]);
-    for (int i = 0; i < 3; ++i) v[i] = std::isfinite(v[i]) ? std::clamp(v[i], 0.0f, 1.0f) : fallback[i];
-    return v;
+    return lightlab::reflectance(glm::vec3(c[0], c[1], c[2]), fallback);  // model_import.hpp
 }
 
 std::string beside(const fs::path& folder, std::string name) {
     if (name.empty()) return "";
     std::replace(name.begin(), name.end(), '\\', '/');  // paths written on Windows
     return (folder / name).lexically_normal().string();
-}
-
-void check_totals(const std::string& path, std::size_t vertices, std::size_t triangles, std::size_t meshes) {
-    if (vertices > kMaxModelVertices)
-        throw GeometryError(path + ": " + std::to_string(vertices) + " vertices, more than the limit of " +
-                            std::to_string(kMaxModelVertices));
-    if (triangles > kMaxModelTriangles)
-        throw GeometryError(path + ": " + std::to_string(triangles) + " triangles, more than the limit of " +
-                            std::to_string(kMaxModelTriangles));
-    if (meshes > kMaxModelMeshes)
-        throw GeometryError(path + ": " + std::to_string(meshes) + " meshes, more than the limit of " +
-                            std::to_string(kMaxModelMeshes));
 }
 
 // --- OBJ + MTL ---------------------------------------------------------------
@@ -94,14 +81,14 @@ ImportedModel import_obj(const std::string& path, const std::string& text) {
         triangles += s.mesh.num_face_vertices.size();
         lines_or_points += s.lines.num_line_vertices.size() + s.points.indices.size();
     }
-    check_totals(path, attrib.vertices.size() / 3, triangles, shapes.size() * std::max<std::size_t>(materials.size(), 1));
+    check_model_totals(path, shapes.size() * std::max<std::size_t>(materials.size(), 1), attrib.vertices.size() / 3,
+                       triangles);
 
     ImportedModel imported;
     imported.points_or_lines = lines_or_points;
     for (const auto& s : shapes) {
         // One part per material used in the shape, as assimp splits them.
         std::map<int, std::size_t> part_of_material;
-        std::size_t first = imported.geometry.parts.size();
         for (std::size_t f = 0; f < s.mesh.num_face_vertices.size(); ++f) {
             if (s.mesh.num_face_vertices[f] != 3) continue;  // triangulated above; a degenerate face is skipped
             const int mat = f < s.mesh.material_ids.size() ? s.mesh.material_ids[f] : -1;
@@ -114,8 +101,7 @@ ImportedModel import_obj(const std::string& path, const std::string& text) {
                     part.material.diffuse = reflectance(m.diffuse, part.material.diffuse);
                     part.material.specular = reflectance(m.specular, part.material.specular);
                     part.material.emission = reflectance(m.emission, part.material.emission);
-                    if (m.shininess > 0.0f && std::isfinite(m.shininess))
-                        part.material.shininess = std::min(m.shininess, 10000.0f);  // the scene file's limit
+                    part.material.shininess = shininess_or(m.shininess, part.material.shininess);
                     part.texture = beside(folder, m.diffuse_texname);
                     part.maps.specular = beside(folder, m.specular_texname);
                     part.maps.emission = beside(folder, m.emissive_texname);
@@ -149,7 +135,6 @@ ImportedModel import_obj(const std::string& path, const std::string& text) {
                 part.mesh.vertices.push_back(v);
             }
         }
-        (void)first;
     }
     return imported;
 }
@@ -305,7 +290,7 @@ ImportedModel import_gltf(const std::string& path, const std::string& bytes) {
     std::size_t vertices = 0, meshes = 0;
     for (const auto& a : model.accessors) vertices += a.count;
     for (const auto& m : model.meshes) meshes += m.primitives.size();
-    check_totals(path, vertices / 2, 0, meshes);  // positions and normals at least: the count at most halved
+    check_model_totals(path, meshes, vertices / 2, 0);  // positions and normals at least: the count at most halved
     ImportedModel imported;
     // The default scene's nodes (or every root), their transforms applied.
     std::vector<std::pair<int, glm::mat4>> todo;
@@ -326,7 +311,7 @@ ImportedModel import_gltf(const std::string& path, const std::string& bytes) {
     }
     std::size_t triangles = 0;
     for (const Part& p : imported.geometry.parts) triangles += p.mesh.indices.size() / 3;
-    check_totals(path, 0, triangles, imported.geometry.parts.size());
+    check_model_totals(path, imported.geometry.parts.size(), 0, triangles);
     if (!warn.empty()) imported.geometry.warnings.push_back(path + ": " + one_line(warn));
     return imported;
 }
@@ -341,25 +326,17 @@ ImportedModel import_bytes(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-ObjectGeometry load_model(const std::string& path, const ModelOptions& options, ModelStats* stats) {
-    return guarded(path, stats, [&](ModelStats& s) {
-        throw_if_cancelled(path, options);
-        check_file(path);
-        std::ifstream in(path, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        if (options.progress) options.progress(path, 0.5f);
-        return clean_up(path, options, import_bytes(path, bytes), s);
-    });
+ImportedModel import_model_file(const std::string& path, const ModelOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    if (options.progress) options.progress(path, 0.5f);
+    return import_bytes(path, bytes);
 }
 
-ObjectGeometry load_model_from_memory(const std::string& name, std::span<const std::uint8_t> bytes,
-                                      const ModelOptions& options, ModelStats* stats) {
-    return guarded(name, stats, [&](ModelStats& s) {
-        throw_if_cancelled(name, options);
-        check_byte_count(name, bytes.size());
-        const std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-        return clean_up(name, options, import_bytes(name, text), s);
-    });
+ModelFormats model_formats() { return ModelFormats::ObjAndGltf; }
+
+ImportedModel import_model_bytes(const std::string& name, std::span<const std::uint8_t> bytes, const ModelOptions&) {
+    return import_bytes(name, std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace lightlab

@@ -1,24 +1,25 @@
 // Scene files (JSON, docs/scene-format.md): parsing with validation into the
-// structs of scene.hpp, serialization of every key, atomic save.
+// structs of scene.hpp, and the loading of a file. The writing is in
+// scene_file_write.cpp; the shapes' parameters in shape_params.cpp.
 // See also tests/cpu/test_scene_file.cpp, which pins every message below.
 #include "scene/scene_file.hpp"
 
-#include "scene/atomic_file.hpp"
+#include "scene/float_text.hpp"
 #include "scene/json_reader.hpp"
+#include "scene/scene_limits.hpp"  // the limits, documented in docs/scene-format.md
+#include "scene/shape_params.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cfloat>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <span>
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -29,34 +30,11 @@ namespace {
 
 using namespace json_reader;  // json, Problem, fail, got, child, index, read_float, ...
 
-// Limits, documented in docs/scene-format.md (the JSON text's own: json_reader.hpp).
-constexpr int max_slices_stacks = 2048;
-constexpr int max_subdivisions = 2048;
-constexpr int max_tessellation = 256;
-constexpr float max_shininess = 10000.0f;
-
 std::string errno_text(int err) { return std::generic_category().message(err); }
 
 // ---------------------------------------------------------------------------
 // Message pieces
 // ---------------------------------------------------------------------------
-
-// Shortest text that reads back as the same float.
-std::string float_text(float f) {
-    char buf[32];
-#ifdef __EMSCRIPTEN__
-    // emscripten's libc++ (LLVM 14) has no floating-point to_chars: the
-    // fewest %g digits that read back as the same float.
-    for (int digits = 1; digits <= 9; ++digits) {
-        std::snprintf(buf, sizeof buf, "%.*g", digits, double(f));
-        if (std::strtof(buf, nullptr) == f || std::isnan(f)) break;
-    }
-    return buf;
-#else
-    auto r = std::to_chars(buf, buf + sizeof buf, f);
-    return std::string(buf, r.ptr);
-#endif
-}
 
 std::string vec_text(const glm::vec3& v) {
     return "[" + float_text(v.x) + "," + float_text(v.y) + "," + float_text(v.z) + "]";
@@ -100,25 +78,6 @@ E read_choice(const json& v, const std::string& path, std::span<const Named<E>> 
     std::string list;
     for (const Named<E>& c : choices) list += (list.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
     fail(path, "expected one of " + list + ", got " + got(v));
-}
-
-// The parameters each shape reads; the others are unknown keys for it.
-std::span<const std::string_view> shape_param_keys(ShapeKind kind) {
-    static constexpr std::string_view plane[] = {"size", "subdivisions"};
-    static constexpr std::string_view sphere[] = {"radius", "slices", "stacks"};
-    static constexpr std::string_view torus[] = {"major_radius", "minor_radius", "slices", "stacks"};
-    static constexpr std::string_view cube[] = {"size"};
-    static constexpr std::string_view teapot[] = {"size", "tessellation"};
-    static constexpr std::string_view mesh[] = {"fit"};
-    switch (kind) {
-        case ShapeKind::Plane: return plane;
-        case ShapeKind::Sphere: return sphere;
-        case ShapeKind::Torus: return torus;
-        case ShapeKind::Cube: return cube;
-        case ShapeKind::Teapot: return teapot;
-        case ShapeKind::Mesh: return mesh;
-    }
-    return {};
 }
 
 Camera read_camera(const json& v, const std::string& path, Warnings& warnings) {
@@ -267,8 +226,8 @@ SceneMaterial read_material(const json& v, const std::string& path, Warnings& wa
     if (auto* x = find(o, "shininess")) {
         std::string p = child(path, "shininess");
         m.lighting.shininess = read_non_negative(*x, p);
-        if (m.lighting.shininess > max_shininess)
-            fail(p, "expected a number <= " + float_text(max_shininess) + ", got " + got(*x));
+        if (m.lighting.shininess > kMaxShininess)
+            fail(p, "expected a number <= " + float_text(kMaxShininess) + ", got " + got(*x));
     }
     if (auto* x = find(o, "texture")) m.texture = read_string(*x, child(path, "texture"));
     if (auto* x = find(o, "emission")) m.lighting.emission = read_colour(*x, child(path, "emission"));
@@ -303,28 +262,23 @@ Object read_object(const json& v, const std::string& path, Warnings& warnings) {
         obj.shape = read_choice(*shape, child(path, "shape"), shape_key_names());
     }
 
-    auto own_keys = shape_param_keys(obj.shape);
+    // A parameter of another shape is an unknown key for this one, and not read.
+    std::span<const ShapeParam> params = shape_params(obj.shape);
+    std::vector<std::string_view> own_keys;
+    for (const ShapeParam& param : params) own_keys.push_back(param.key);
     warn_unknown(o, path, warnings,
                  {"name", "shape", "mesh", "translate", "rotate", "scale", "material", "spin"}, own_keys);
-    // A parameter of another shape was warned about above and is not read.
-    auto param = [&](std::string_view key) -> const json* {
-        return std::find(own_keys.begin(), own_keys.end(), key) != own_keys.end() ? find(o, key)
-                                                                                  : nullptr;
-    };
 
     if (auto* x = find(o, "name")) obj.name = read_string(*x, child(path, "name"));
     ShapeParams& s = obj.params;
-    if (auto* x = param("size")) s.size = read_positive(*x, child(path, "size"));
-    if (auto* x = param("subdivisions"))
-        s.subdivisions = read_int(*x, child(path, "subdivisions"), 1, max_subdivisions);
-    if (auto* x = param("radius")) s.radius = read_positive(*x, child(path, "radius"));
-    if (auto* x = param("slices")) s.slices = read_int(*x, child(path, "slices"), 3, max_slices_stacks);
-    if (auto* x = param("stacks")) s.stacks = read_int(*x, child(path, "stacks"), 2, max_slices_stacks);
-    if (auto* x = param("major_radius")) s.major_radius = read_positive(*x, child(path, "major_radius"));
-    if (auto* x = param("minor_radius")) s.minor_radius = read_positive(*x, child(path, "minor_radius"));
-    if (auto* x = param("tessellation"))
-        s.tessellation = read_int(*x, child(path, "tessellation"), 1, max_tessellation);
-    if (auto* x = param("fit")) s.fit = read_bool(*x, child(path, "fit"));
+    for (const ShapeParam& param : params) {
+        const json* x = find(o, param.key);
+        if (!x) continue;
+        std::string p = child(path, param.key);
+        if (param.real) s.*param.real = read_positive(*x, p);
+        if (param.count) s.*param.count = read_int(*x, p, param.min, param.max);
+        if (param.flag) s.*param.flag = read_bool(*x, p);
+    }
     if (obj.shape == ShapeKind::Torus && !(s.minor_radius < s.major_radius)) {
         // Blame the one written; with both written, the tube.
         if (const json* minor = find(o, "minor_radius"))
@@ -407,118 +361,13 @@ std::string message(const std::string& name, const Problem& p) {
     return p.where.empty() ? name + ": " + p.what : name + ": " + p.where + ": " + p.what;
 }
 
-// ---------------------------------------------------------------------------
-// Serialization
-// ---------------------------------------------------------------------------
-
-using ordered_json = nlohmann::ordered_json;
-
-// nlohmann writes a double's shortest text; a float widened to double would
-// print as 0.10000000149011612. Write the float's shortest text instead,
-// when it reads back (double, then float) as the same float.
-ordered_json number(float f) {
-    std::string text = float_text(f);
-    double d = 0.0;
-#ifdef __EMSCRIPTEN__
-    char* end = nullptr;
-    d = std::strtod(text.c_str(), &end);  // no floating-point from_chars there either
-    const bool read = end == text.c_str() + text.size();
-#else
-    auto r = std::from_chars(text.data(), text.data() + text.size(), d);
-    const bool read = r.ec == std::errc();
-#endif
-    if (!read || static_cast<float>(d) != f) d = static_cast<double>(f);
-    return d;
-}
-
-ordered_json vec(const glm::vec3& v) { return ordered_json::array({number(v.x), number(v.y), number(v.z)}); }
-
-ordered_json light_json(const Light& l, const LightAnimation* animation) {
-    ordered_json j;
-    j["type"] = to_string(l.type);
-    j["position"] = vec(l.position);
-    j["direction"] = vec(l.direction);
-    j["diffuse"] = vec(l.diffuse);
-    j["specular"] = vec(l.specular);
-    j["attenuation"] = vec(l.attenuation);
-    j["inner_cone"] = number(l.inner_cone_degrees);
-    j["outer_cone"] = number(l.outer_cone_degrees);
-    if (l.range > 0.0f) j["range"] = number(l.range);  // absent: unlimited
-    j["enabled"] = l.enabled;
-    if (!l.follow.empty()) j["follow"] = l.follow;
-    if (l.cast_shadows) j["shadows"] = true;
-    // Written only when set, so scenes without animation keep their keys.
-    if (animation && *animation != LightAnimation{})
-        j["animation"] = {{"enabled", animation->enabled},
-                          {"centre", vec(animation->centre)},
-                          {"radius", number(animation->radius)},
-                          {"degrees_per_second", number(animation->degrees_per_second)}};
-    return j;
-}
-
-ordered_json object_json(const Object& o) {
-    ordered_json j;
-    j["name"] = o.name;
-    const ShapeParams& s = o.params;
-    // Only the shape's own parameters: the others would be unknown keys.
-    if (o.shape != ShapeKind::Mesh) j["shape"] = to_string(o.shape);
-    switch (o.shape) {
-        case ShapeKind::Plane:
-            j["size"] = number(s.size);
-            j["subdivisions"] = s.subdivisions;
-            break;
-        case ShapeKind::Sphere:
-            j["radius"] = number(s.radius);
-            j["slices"] = s.slices;
-            j["stacks"] = s.stacks;
-            break;
-        case ShapeKind::Torus:
-            j["major_radius"] = number(s.major_radius);
-            j["minor_radius"] = number(s.minor_radius);
-            j["slices"] = s.slices;
-            j["stacks"] = s.stacks;
-            break;
-        case ShapeKind::Cube:
-            j["size"] = number(s.size);
-            break;
-        case ShapeKind::Teapot:
-            j["size"] = number(s.size);
-            j["tessellation"] = s.tessellation;
-            break;
-        case ShapeKind::Mesh:
-            j["mesh"] = s.mesh;
-            if (s.fit) j["fit"] = true;  // written only when set, as files usually have it
-            break;
-    }
-    j["translate"] = vec(o.transform.translate);
-    j["rotate"] = {{"axis", vec(o.transform.rotate_axis)}, {"degrees", number(o.transform.rotate_degrees)}};
-    j["scale"] = vec(o.transform.scale);
-    if (o.spin.degrees_per_second != 0.0f)
-        j["spin"] = {{"axis", vec(o.spin.axis)}, {"degrees_per_second", number(o.spin.degrees_per_second)}};
-    // Absent material means "the mesh's own", so it is written only when set.
-    if (o.has_material) {
-        const Material& m = o.material.lighting;
-        j["material"] = {{"ambient", vec(m.ambient)},
-                         {"diffuse", vec(m.diffuse)},
-                         {"specular", vec(m.specular)},
-                         {"shininess", number(m.shininess)},
-                         {"texture", o.material.texture},
-                         {"emission", vec(m.emission)},
-                         {"unlit", m.unlit},
-                         {"opacity", number(m.opacity)}};
-        const MaterialMaps& maps = o.material.maps;
-        for (auto [key, value] : {std::pair{"diffuse_map", &maps.diffuse}, {"specular_map", &maps.specular},
-                                  {"emission_map", &maps.emission}, {"normal_map", &maps.normal}})
-            if (!value->empty()) j["material"][key] = *value;
-    }
-    return j;
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------
 // Public functions
 // ---------------------------------------------------------------------------
+
+Scene scene_from_json(const json& root, Warnings& warnings) { return read_scene(root, warnings); }
 
 SceneLoadResult parse_scene(const std::string& json_text, const std::string& name,
                             const std::string& base_dir) {
@@ -561,49 +410,6 @@ SceneLoadResult load_scene_file(const std::string& path) {
     ::close(fd);
     if (!problem.empty()) throw SceneError(path + ": " + problem);
     return parse_scene(text, path, std::filesystem::path(path).parent_path().string());
-}
-
-std::string scene_to_json(const Scene& scene) {
-    ordered_json j;
-    const Camera& c = scene.camera;
-    j["camera"] = {{"eye", vec(c.eye)},
-                   {"target", vec(c.target)},
-                   {"up", vec(c.up)},
-                   {"fov_y", number(c.fov_y_degrees)},
-                   {"near", number(c.near_plane)},
-                   {"far", number(c.far_plane)}};
-    j["background"] = vec(scene.background);
-    j["ambient"] = vec(scene.ambient);
-    j["lights"] = ordered_json::array();
-    for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        j["lights"].push_back(
-            light_json(scene.lights[i], i < scene.light_animations.size() ? &scene.light_animations[i] : nullptr));
-    j["objects"] = ordered_json::array();
-    for (const Object& o : scene.objects) j["objects"].push_back(object_json(o));
-    j["shading"] = to_string(scene.shading);
-    j["terms"] = to_string(scene.terms);
-    j["specular_model"] = to_string(scene.specular_model);
-    j["gamma"] = to_string(scene.gamma);
-    j["shadows"] = scene.shadows;
-    j["normal_maps"] = scene.normal_maps;
-    return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
-}
-
-void save_scene_file(const Scene& scene, const std::string& path) {
-    std::string text = scene_to_json(scene);
-    // Never write a file that would not load (a NaN is written as null, a
-    // zero radius is rejected...): check it as the loader will.
-    try {
-        parse_or_throw_problem(text, path, "");
-    } catch (const Problem& p) {
-        throw SceneError(message(path + ": cannot write: invalid scene", p));
-    }
-
-    try {
-        write_file_atomically(path, text);
-    } catch (const FileWriteError& e) {
-        throw SceneError(path + ": cannot write: " + e.what());
-    }
 }
 
 }  // namespace lightlab

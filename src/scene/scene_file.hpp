@@ -5,11 +5,17 @@
 
 #include "scene/scene.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace lightlab {
+
+namespace json_reader {
+class Warnings;
+}
 
 // Thrown for any bad scene file or value; what() is the one-line message.
 struct SceneError : std::runtime_error {
@@ -25,6 +31,11 @@ struct SceneLoadResult {
 // `base_dir` becomes Scene::base_dir. Throws SceneError.
 SceneLoadResult parse_scene(const std::string& json_text, const std::string& name,
                             const std::string& base_dir);
+
+// A scene from JSON parsed already by json_reader::parse_json (an exercise
+// file's scenes, exercise/exercise.cpp): key paths from `root`, warnings
+// added to `warnings`. Throws json_reader::Problem; base_dir is left empty.
+Scene scene_from_json(const nlohmann::json& root, json_reader::Warnings& warnings);
 
 // Read and parse a file; base_dir is the file's folder. Throws SceneError
 // (also for a missing file, a directory, unreadable or oversized file).

@@ -4,19 +4,23 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "scene/model_import.hpp"
+#include "scene/scene_limits.hpp"
+#include "scene/shape_params.hpp"
 #include "ui/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <string>
 
 namespace lightlab {
 
 namespace {
 
-constexpr const char* kShapeNames[] = {"plane", "sphere", "torus", "cube", "teapot"};
 constexpr ShapeKind kShapes[] = {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::Cube,
                                  ShapeKind::Teapot};
 
@@ -120,7 +124,8 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     static constexpr TermSet terms[] = {TermSet::A, TermSet::AD, TermSet::ADS};
     radio_row(term_labels, terms, scene.terms);
     ImGui::Text("%s", tr(StringId::SpecularModel));
-    const char* const model_labels[] = {"Phong (r)", "Blinn (h)", tr(StringId::SpecularBlinnNormalized)};
+    const char* const model_labels[] = {tr(StringId::SpecularPhongShort), tr(StringId::SpecularBlinnShort),
+                                        tr(StringId::SpecularBlinnNormalized)};
     static constexpr SpecularModel models[] = {SpecularModel::Phong, SpecularModel::Blinn,
                                                SpecularModel::BlinnNormalized};
     radio_row(model_labels, models, scene.specular_model);
@@ -135,8 +140,7 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     same_line_if_fits(toggle_width(srgb_label));
     bool srgb = scene.gamma == Gamma::Srgb;
     if (ImGui::Checkbox(srgb_label.c_str(), &srgb)) scene.gamma = srgb ? Gamma::Srgb : Gamma::Linear;
-    help_marker("Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, the "
-                "result encoded to sRGB (docs/beyond-the-sheet.md).");
+    help_marker(tr(StringId::HelpSrgbOutput));
 
     ImGui::Text("%s", tr(StringId::View));
     const char* const layout_labels[] = {tr(StringId::ViewSingle), tr(StringId::ViewGrid), tr(StringId::ViewRow),
@@ -153,20 +157,19 @@ void view_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     if (ImGui::Checkbox(L(StringId::Vsync, "vsync").c_str(), &st.vsync)) rq.vsync_changed = true;
     same_line_if_fits(ImGui::CalcTextSize("00.00 ms  000 fps").x);
     ImGui::Text("%.2f ms  %.0f fps", st.shown_frame_ms, st.shown_frame_ms > 0 ? 1000.0 / st.shown_frame_ms : 0.0);
-    ImGui::TextDisabled("%s, %zu triangles", st.gl_renderer.c_str(), st.triangles);
+    ImGui::TextDisabled(tr(StringId::RendererTriangles), st.gl_renderer.c_str(), st.triangles);
 }
 
 void pitfalls_section(PanelState& st) {
-    ImGui::TextWrapped("The classic mistakes, switched on. With \"Pitfall split\" they show on the right, the "
-                       "correct picture on the left.");
+    ImGui::TextWrapped(tr(StringId::PitfallsIntro), tr(StringId::ViewPitfallSplit));
     ImGui::Checkbox(L(StringId::PitfallNormalWithWorld, "p1").c_str(), &st.pitfalls.normal_with_world);
-    help_marker("Visible with a non-uniform scale: the normals lean the wrong way.");
+    help_marker(tr(StringId::HelpNormalWithWorld));
     ImGui::Checkbox(L(StringId::PitfallNormalW1, "p2").c_str(), &st.pitfalls.normal_w1);
-    help_marker("The translation is added to the normal.");
+    help_marker(tr(StringId::HelpNormalW1));
     ImGui::Checkbox(L(StringId::PitfallNoRenormalize, "p3").c_str(), &st.pitfalls.no_renormalize);
-    help_marker("Phong shading: the highlight dims between vertices of a coarse mesh.");
+    help_marker(tr(StringId::HelpNoRenormalize));
     ImGui::Checkbox(L(StringId::PitfallSpecularWithoutGate, "p4").c_str(), &st.pitfalls.specular_without_gate);
-    help_marker("A highlight appears on the side facing away from the light.");
+    help_marker(tr(StringId::HelpSpecularWithoutGate));
 }
 
 void camera_section(PanelState& st, PanelRequests& rq) {
@@ -179,45 +182,33 @@ void camera_section(PanelState& st, PanelRequests& rq) {
     ImGui::Checkbox(L(StringId::CameraAutoOrbit, "auto").c_str(), &st.auto_orbit);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
-    ImGui::SliderFloat("deg/s", &st.auto_orbit_degrees_per_second, -90.0f, 90.0f, "%.0f");
-    ImGui::SliderFloat("Fly speed", &st.fly_speed, 0.1f, 20.0f, "%.1f /s", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat(L(StringId::DegreesPerSecond, "orbit_speed").c_str(), &st.auto_orbit_degrees_per_second, -90.0f,
+                       90.0f, "%.0f");
+    ImGui::SliderFloat(L(StringId::FlySpeed, "fly_speed").c_str(), &st.fly_speed, 0.1f, 20.0f, "%.1f /s",
+                       ImGuiSliderFlags_Logarithmic);
 }
 
+// The shape's parameters (scene/shape_params.hpp): a drag for a size, a
+// slider for a count.
 void shape_section(Object& o) {
     ShapeParams& p = o.params;
-    switch (o.shape) {
-        case ShapeKind::Plane:
-            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
-            ImGui::SliderInt(L(StringId::Subdivisions, "subdiv").c_str(), &p.subdivisions, 1, 128);
-            break;
-        case ShapeKind::Sphere:
-            ImGui::DragFloat(L(StringId::Radius, "radius").c_str(), &p.radius, 0.01f, 0.01f, 1000.0f);
-            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
-            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 2, 256);
-            break;
-        case ShapeKind::Torus:
-            ImGui::DragFloat(L(StringId::MajorRadius, "major").c_str(), &p.major_radius, 0.01f, 0.02f, 1000.0f);
-            ImGui::DragFloat(L(StringId::MinorRadius, "minor").c_str(), &p.minor_radius, 0.01f, 0.01f, 1000.0f);
-            p.minor_radius = std::min(p.minor_radius, p.major_radius * 0.99f);  // the tube inside the ring
-            ImGui::SliderInt(L(StringId::Slices, "slices").c_str(), &p.slices, 3, 256);
-            ImGui::SliderInt(L(StringId::Stacks, "stacks").c_str(), &p.stacks, 3, 256);
-            break;
-        case ShapeKind::Cube: ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f); break;
-        case ShapeKind::Teapot:
-            ImGui::DragFloat(L(StringId::Size, "size").c_str(), &p.size, 0.05f, 0.01f, 1000.0f);
-            ImGui::SliderInt(L(StringId::Tessellation, "tess").c_str(), &p.tessellation, 1, 64);
-            break;
-        case ShapeKind::Mesh: ImGui::TextWrapped("Model: %s", p.mesh.c_str()); break;
+    if (o.shape == ShapeKind::Mesh) ImGui::TextWrapped(tr(StringId::ModelFileShown), p.mesh.c_str());
+    const std::span<const ShapeParam> params = shape_params(o.shape);
+    for (const ShapeParam& param : params) {
+        if (!param.label) continue;
+        const std::optional<StringId> id = string_id_named(param.label);
+        const std::string label = (id ? tr(*id) : param.label) + std::string("###") + param.panel_id;
+        if (param.real) ImGui::DragFloat(label.c_str(), &(p.*param.real), param.speed, param.low, param.high);
+        if (param.count) ImGui::SliderInt(label.c_str(), &(p.*param.count), int(param.low), int(param.high));
     }
-    // Typed values (Ctrl+click) bypass the drag limits.
-    p.size = std::max(p.size, 0.01f);
-    p.radius = std::max(p.radius, 0.01f);
-    p.minor_radius = std::max(p.minor_radius, 0.001f);
-    p.major_radius = std::max(p.major_radius, 0.002f);
-    p.subdivisions = std::clamp(p.subdivisions, 1, 2048);
-    p.slices = std::clamp(p.slices, 3, 2048);
-    p.stacks = std::clamp(p.stacks, o.shape == ShapeKind::Torus ? 3 : 2, 2048);
-    p.tessellation = std::clamp(p.tessellation, 1, 256);
+    if (o.shape == ShapeKind::Torus)
+        p.minor_radius = std::min(p.minor_radius, p.major_radius * 0.99f);  // the tube inside the ring
+    // Typed values (Ctrl+click) bypass the widgets' limits.
+    for (const ShapeParam& param : params) {
+        if (!param.label) continue;
+        if (param.real) p.*param.real = std::max(p.*param.real, param.floor);
+        if (param.count) p.*param.count = std::clamp(p.*param.count, int(param.low), param.max);
+    }
 }
 
 void material_section(Object& o, int index, PanelState& st) {
@@ -236,7 +227,7 @@ void material_section(Object& o, int index, PanelState& st) {
     ImGui::SliderFloat(L(StringId::MaterialOpacity, "opacity").c_str(), &m.opacity, 0.0f, 1.0f, "%.2f");
     m.opacity = std::clamp(m.opacity, 0.0f, 1.0f);
     ImGui::SliderFloat(L(StringId::Shininess, "shininess").c_str(), &m.shininess, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-    m.shininess = std::clamp(m.shininess, 0.0f, 10000.0f);
+    m.shininess = std::clamp(m.shininess, 0.0f, kMaxShininess);
     o.has_material = true;
 
     bool textured = !o.material.texture.empty();
@@ -255,8 +246,7 @@ void material_section(Object& o, int index, PanelState& st) {
         o.material.texture = path;  // Enter applies (a half-typed path would be a missing file)
         st.hidden_textures.erase(index);
     }
-    help_marker("A path relative to the scene file's folder; Enter applies. A file that cannot be read shows as a "
-                "magenta checker.");
+    help_marker(tr(StringId::HelpTexturePath));
 
     // Lighting maps (Phong shading): Enter applies, an empty path removes the map.
     MaterialMaps& maps = o.material.maps;
@@ -267,23 +257,28 @@ void material_section(Object& o, int index, PanelState& st) {
         std::string v = *value;
         if (ImGui::InputText(L(id, key).c_str(), &v, ImGuiInputTextFlags_EnterReturnsTrue)) *value = v;
     }
-    help_marker("Images that vary Kd, Ks and the emission over the surface, and a tangent-space normal map; "
-                "per fragment, so in Phong shading (docs/beyond-the-sheet.md).");
+    help_marker(tr(StringId::HelpLightingMaps));
 }
 
 // Attenuation presets: LearnOpenGL's table of constant, linear and quadratic
 // terms for lights that reach about a given distance (from Ogre3D's wiki).
 struct AttenuationPreset {
-    const char* name;
+    int distance;  // 0: no attenuation
     glm::vec3 k;
 };
 constexpr AttenuationPreset kAttenuationPresets[] = {
-    {"none (1, 0, 0)", {1.0f, 0.0f, 0.0f}},      {"distance 7", {1.0f, 0.7f, 1.8f}},
-    {"distance 13", {1.0f, 0.35f, 0.44f}},       {"distance 20", {1.0f, 0.22f, 0.20f}},
-    {"distance 32", {1.0f, 0.14f, 0.07f}},       {"distance 50", {1.0f, 0.09f, 0.032f}},
-    {"distance 100", {1.0f, 0.045f, 0.0075f}},   {"distance 200", {1.0f, 0.022f, 0.0019f}},
-    {"distance 600", {1.0f, 0.007f, 0.0002f}},   {"distance 3250", {1.0f, 0.0014f, 0.000007f}},
+    {0, {1.0f, 0.0f, 0.0f}},        {7, {1.0f, 0.7f, 1.8f}},          {13, {1.0f, 0.35f, 0.44f}},
+    {20, {1.0f, 0.22f, 0.20f}},     {32, {1.0f, 0.14f, 0.07f}},       {50, {1.0f, 0.09f, 0.032f}},
+    {100, {1.0f, 0.045f, 0.0075f}}, {200, {1.0f, 0.022f, 0.0019f}},   {600, {1.0f, 0.007f, 0.0002f}},
+    {3250, {1.0f, 0.0014f, 0.000007f}},
 };
+
+std::string preset_name(const AttenuationPreset& p) {
+    if (p.distance == 0) return tr(StringId::AttenuationNone);
+    char name[64];
+    std::snprintf(name, sizeof name, tr(StringId::AttenuationDistance), p.distance);
+    return name;
+}
 
 void attenuation_plot(const Light& l) {
     // The factor over distance, as the shaders apply it (range window and all).
@@ -295,7 +290,7 @@ void attenuation_plot(const Light& l) {
         values[i] = range_window(d, l.range) / (k.x + k.y * d + k.z * d * d);
     }
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", far);
+    std::snprintf(overlay, sizeof overlay, tr(StringId::AttenuationPlot), far);
     ImGui::PlotLines("##attenuation_plot", values, 64, 0, overlay, 0.0f, 1.0f, ImVec2(-1, 60));
 }
 
@@ -311,7 +306,8 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
         ImGui::EndListBox();
     }
     ImGui::SetNextItemWidth(100);
-    ImGui::Combo("##kind", &st.add_shape_kind, kShapeNames, 5);
+    const char* const shape_labels[] = {tr(kShapes[0]), tr(kShapes[1]), tr(kShapes[2]), tr(kShapes[3]), tr(kShapes[4])};
+    ImGui::Combo("##kind", &st.add_shape_kind, shape_labels, 5);
     st.add_shape_kind = std::clamp(st.add_shape_kind, 0, 4);
     ImGui::SameLine();
     if (ImGui::Button(L(StringId::AddObject, "add").c_str())) {
@@ -332,7 +328,7 @@ void objects_section(Scene& scene, PanelState& st, PanelRequests& rq) {
     ImGui::InputText("##model", &st.new_model_path);
     ImGui::SameLine();
     if (ImGui::Button(L(StringId::ShapeMesh, " +", "add_model").c_str())) rq.add_model = true;
-    help_marker("A model file assimp reads (OBJ, glTF, PLY, ...), relative to the current folder or absolute.");
+    help_marker(tr(model_formats() == ModelFormats::ObjAndGltf ? StringId::HelpModelFileWeb : StringId::HelpModelFile));
 
     if (st.selected_object < 0 || st.selected_object >= int(scene.objects.size())) return;
     Object& o = scene.objects[st.selected_object];
@@ -420,7 +416,7 @@ void lights_section(Scene& scene, PanelState& st) {
     }
     if (l.type != LightType::Point) {
         ImGui::Checkbox(L(StringId::CastsShadows, "cast_shadows").c_str(), &l.cast_shadows);
-        help_marker("Shadow mapping, one light per view (docs/beyond-the-sheet.md); View > Shadows switches all off.");
+        help_marker(tr(StringId::HelpCastsShadows));
     }
     colour(L(StringId::LightDiffuse, "ld").c_str(), l.diffuse);
     colour(L(StringId::LightSpecular, "ls").c_str(), l.specular);
@@ -428,10 +424,10 @@ void lights_section(Scene& scene, PanelState& st) {
         ImGui::DragFloat3(L(StringId::Attenuation, "attenuation").c_str(), &l.attenuation.x, 0.002f, 0.0f, 10.0f, "%.3f");
         l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
         if (l.attenuation == glm::vec3(0.0f)) l.attenuation.x = 1.0f;  // 1/0 is no light
-        help_marker("1 / (c + l d + q d^2), d the distance to the light");
+        help_marker(tr(StringId::HelpAttenuation));
         if (ImGui::BeginCombo(L(StringId::AttenuationPreset, "att_preset").c_str(), tr(StringId::AttenuationChoose))) {
             for (const AttenuationPreset& p : kAttenuationPresets)
-                if (ImGui::Selectable(p.name)) l.attenuation = p.k;
+                if (ImGui::Selectable(preset_name(p).c_str())) l.attenuation = p.k;
             ImGui::EndCombo();
         }
         ImGui::DragFloat(L(StringId::LightRange, "range").c_str(), &l.range, 0.05f, 0.0f, 10000.0f, "%.2f");
@@ -441,24 +437,18 @@ void lights_section(Scene& scene, PanelState& st) {
     ImGui::Checkbox(L(StringId::LightAnimate, "animate").c_str(), &a.enabled);
     if (a.enabled) {
         if (l.type != LightType::Directional) {
-            ImGui::DragFloat3("Centre###centre", &a.centre.x, 0.05f);
+            ImGui::DragFloat3(L(StringId::LightAnimateCentre, "centre").c_str(), &a.centre.x, 0.05f);
             ImGui::DragFloat(L(StringId::LightAnimateRadius, "anim_radius").c_str(), &a.radius, 0.02f, 0.01f, 1000.0f);
             a.radius = std::max(a.radius, 0.01f);
         }
-        ImGui::DragFloat(L(StringId::LightAnimateSpeed, " (deg/s)", "anim_speed").c_str(), &a.degrees_per_second, 0.5f, -720.0f, 720.0f);
+        const std::string per_second = std::string(" (") + tr(StringId::DegreesPerSecond) + ")";
+        ImGui::DragFloat(L(StringId::LightAnimateSpeed, per_second.c_str(), "anim_speed").c_str(), &a.degrees_per_second,
+                         0.5f, -720.0f, 720.0f);
     }
     ImGui::PopID();
 }
 
 }  // namespace
-
-std::span<const Named<ViewLayout>> name_table(ViewLayout) {
-    static constexpr Named<ViewLayout> names[] = {{"single", ViewLayout::Single},
-                                                  {"grid", ViewLayout::Grid},
-                                                  {"row", ViewLayout::Row},
-                                                  {"pitfall-split", ViewLayout::PitfallSplit}};
-    return names;
-}
 
 Object make_object(ShapeKind kind, int serial) {
     Object o;
@@ -509,11 +499,11 @@ void draw_messages(PanelState& st, double now, float left, float bottom, float w
     ImGui::SetNextWindowPos(ImVec2(left + 8, bottom - 8), ImGuiCond_Always, ImVec2(0, 1));
     ImGui::SetNextWindowSizeConstraints(ImVec2(std::max(100.0f, width - 16), 0), ImVec2(std::max(100.0f, width - 16), 400));
     ImGui::SetNextWindowBgAlpha(0.85f);
-    ImGui::Begin("Messages", nullptr,
+    ImGui::Begin(L(StringId::PanelMessages, "messages").c_str(), nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
     if (!st.shader_error.empty()) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "Shader error: keeping the last good shaders");
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", tr(StringId::MsgShaderErrorKept));
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextUnformatted(st.shader_error.c_str());
         ImGui::PopTextWrapPos();

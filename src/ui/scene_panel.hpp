@@ -9,22 +9,10 @@
 #include "scene/scene.hpp"
 
 #include <map>
-#include <span>
 #include <string>
 #include <vector>
 
 namespace lightlab {
-
-// How the scene area is split.
-enum class ViewLayout {
-    Single,        // one view
-    Grid,          // 3x3: rows flat/Gouraud/Phong, columns a/ad/ads (G)
-    Row,           // 1x3: flat/Gouraud/Phong with the scene's terms
-    PitfallSplit,  // the right picture beside the one with the pitfalls on
-};
-// "single", "grid", "row", "pitfall-split" (the --view option); to_string()
-// and from_name() of scene/enum_names.hpp read it.
-std::span<const Named<ViewLayout>> name_table(ViewLayout);
 
 // A line on screen: an error stays until dismissed, info fades with time.
 struct PanelMessage {

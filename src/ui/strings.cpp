@@ -41,6 +41,12 @@ const char* string_id_name(StringId id) {
     return i < kStringCount ? kTable[i].name : "?";
 }
 
+std::optional<StringId> string_id_named(std::string_view name) {
+    for (std::size_t i = 0; i < kStringCount; ++i)
+        if (name == kTable[i].name) return StringId(i);
+    return std::nullopt;
+}
+
 const std::uint16_t* ui_glyph_ranges() {
     static constexpr std::uint16_t kRanges[] = {0x0020, 0x00FF, 0x0100, 0x017F, 0x2010, 0x205E, 0};
     return kRanges;

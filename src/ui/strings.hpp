@@ -1,6 +1,6 @@
 // The UI's words in English and Hungarian (the course's language; the
-// Hungarian terms are the lab sheet's glossary, ../shared/mission/
-// lab-sheet-en.md). One list below gives each string's id and both texts, so
+// Hungarian terms are the lab sheet's, for the terms of docs/lab-maths.md).
+// One list below gives each string's id and both texts, so
 // no id can lack a translation; tr() picks the current language. Pure C++:
 // the font that can show the Hungarian letters is in ui/ui_font.hpp.
 #pragma once
@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 namespace lightlab {
 
@@ -253,6 +255,68 @@ namespace lightlab {
     X(LightRange, "Range (0 = unlimited)", "Hatótáv (0 = korlátlan)")                                          \
     X(ShadowMapView, "Shadow map", "Árnyéktérkép")                                                              \
     X(ShadowMapNone, "No light casts shadows in this view.", "Ebben a nézetben egy fény sem vet árnyékot.")   \
+    /* --- the scene panel's help texts and small labels (ui/scene_panel.cpp; printf formats) --- */             \
+    X(SpecularPhongShort, "Phong (r)", "Phong (r)")                                                              \
+    X(SpecularBlinnShort, "Blinn (h)", "Blinn (h)")                                                              \
+    X(HelpSrgbOutput,                                                                                            \
+      "Off: the sheet's linear output. On: textures decoded from sRGB, lighting in linear space, "               \
+      "the result encoded to sRGB (docs/beyond-the-sheet.md).",                                                  \
+      "Ki: a feladatlap lineáris kimenete. Be: a textúrák sRGB-ből dekódolva, a megvilágítás "                   \
+      "lineáris térben, az eredmény sRGB-be kódolva (docs/beyond-the-sheet.md).")                                \
+    X(RendererTriangles, "%s, %zu triangles", "%s, %zu háromszög")                                               \
+    X(PitfallsIntro,                                                                                             \
+      "The classic mistakes, switched on. With \"%s\" they show on the right, the correct picture "              \
+      "on the left.",                                                                                            \
+      "A bekapcsolt klasszikus hibák. A „%s” nézetben jobb oldalt látszanak, a helyes kép bal "                  \
+      "oldalt.")                                                                                                 \
+    X(HelpNormalWithWorld,                                                                                       \
+      "Visible with a non-uniform scale: the normals lean the wrong way.",                                       \
+      "Nem egyenletes skálázásnál látszik: a normálvektorok rossz irányba dőlnek.")                              \
+    X(HelpNormalW1, "The translation is added to the normal.", "Az eltolás hozzáadódik a normálvektorhoz.")      \
+    X(HelpNoRenormalize,                                                                                         \
+      "Phong shading: the highlight dims between vertices of a coarse mesh.",                                    \
+      "Phong-árnyalás: durva hálón a csúcspontok között elhalványul a csillanás.")                               \
+    X(HelpSpecularWithoutGate,                                                                                   \
+      "A highlight appears on the side facing away from the light.",                                             \
+      "A fénytől elforduló oldalon is megjelenik csillanás.")                                                    \
+    X(DegreesPerSecond, "deg/s", "fok/s")                                                                        \
+    X(FlySpeed, "Fly speed", "Repülési sebesség")                                                                \
+    X(ModelFileShown, "Model: %s", "Modell: %s")                                                                 \
+    X(HelpTexturePath,                                                                                           \
+      "A path relative to the scene file's folder; Enter applies. A file that cannot be read "                   \
+      "shows as a magenta checker.",                                                                             \
+      "A színtérfájl mappájához viszonyított útvonal; az Enter alkalmazza. A nem olvasható fájl "                \
+      "helyén bíbor sakktábla látszik.")                                                                         \
+    X(HelpLightingMaps,                                                                                          \
+      "Images that vary Kd, Ks and the emission over the surface, and a tangent-space normal map; "              \
+      "per fragment, so in Phong shading (docs/beyond-the-sheet.md).",                                           \
+      "Képek, amelyek a felületen változtatják a Kd-t, a Ks-t és az emissziót, és egy "                          \
+      "érintőtérbeli normáltérkép; fragmensenként, így Phong-árnyalásban "                                       \
+      "(docs/beyond-the-sheet.md).")                                                                             \
+    X(HelpModelFile,                                                                                             \
+      "A model file assimp reads (OBJ, glTF, PLY, ...), relative to the current folder or "                      \
+      "absolute.",                                                                                               \
+      "Az assimp által olvasható modellfájl (OBJ, glTF, PLY, ...), a jelenlegi mappához "                        \
+      "viszonyított vagy abszolút útvonallal.")                                                                  \
+    X(HelpModelFileWeb,                                                                                          \
+      "An OBJ or glTF (.gltf, .glb) model file, relative to the current folder or absolute.",                    \
+      "OBJ vagy glTF (.gltf, .glb) modellfájl, a jelenlegi mappához viszonyított vagy abszolút "                 \
+      "útvonallal.")                                                                                             \
+    X(HelpCastsShadows,                                                                                          \
+      "Shadow mapping, one light per view (docs/beyond-the-sheet.md); View > Shadows switches all "              \
+      "off.",                                                                                                    \
+      "Árnyéktérképezés, nézetenként egy fényforrással (docs/beyond-the-sheet.md); a Nézet > "                   \
+      "Árnyékok mindet kikapcsolja.")                                                                            \
+    X(HelpAttenuation,                                                                                           \
+      "1 / (c + l d + q d^2), d the distance to the light",                                                      \
+      "1 / (c + l d + q d^2), d a fényforrás távolsága")                                                         \
+    X(AttenuationNone, "none (1, 0, 0)", "nincs (1, 0, 0)")                                                      \
+    X(AttenuationDistance, "distance %d", "távolság %d")                                                         \
+    X(AttenuationPlot, "attenuation, d = 0 to %.1f", "gyengülés, d = 0 – %.1f")                                  \
+    X(LightAnimateCentre, "Centre", "Középpont")                                                                 \
+    X(MsgShaderErrorKept,                                                                                        \
+      "Shader error: keeping the last good shaders",                                                             \
+      "Árnyalóhiba: a legutóbbi jó árnyalók maradnak")                                                           \
     /* --- background model loading (the window's progress bar; %d: counts) --- */                              \
     X(LoadingModel, "Loading", "Betöltés:")                                                                      \
     X(LoadingFiles, "file %d of %d done", "%d. fájl kész (összesen %d)")                                        \
@@ -281,6 +345,8 @@ const char* language_name(Language language);  // in that language: "English", "
 const char* tr(StringId id);
 const char* tr(StringId id, Language language);
 const char* string_id_name(StringId id);  // "ShadingFlat": for tests and messages
+// The id of that name (scene/shape_params.hpp names its labels so); none if no id has it.
+std::optional<StringId> string_id_named(std::string_view name);
 
 // The Unicode ranges every text above lies in, as pairs [first, last] ending
 // with 0: what the UI font must have (ImGui's glyph-range format; ImWchar is

@@ -52,6 +52,13 @@ bad_model "$D/broken/prints_to_stderr.ogex" "cannot read model"  # assimp's own 
 bad_model "$D/models/nosuch.obj" "No such file"
 bad_model "$D/models" "is a directory"
 
+# --- The importer process: LightLab's hidden subcommand, not in --help ---
+"$BIN" --help | grep -q import-model && fail "--help lists the hidden import-model"
+"$BIN" import-model --model="$D/models/cube.obj" 3>"$OUT/import.bin" >"$OUT/import.out" 2>&1 \
+  || fail "import-model exits 0 ($(cat "$OUT/import.out"))"
+[[ $(head -c 1 "$OUT/import.bin") == R ]] || fail "import-model sends a result ('R') on descriptor 3"
+[[ -s "$OUT/import.out" ]] && fail "import-model prints nothing: $(cat "$OUT/import.out")"
+
 # A model with some bad triangles still renders, with a warning.
 printf '{"objects": [{"mesh": "%s"}]}' "$D/broken/nan.obj" > "$OUT/nan.json"
 err=$("$BIN" "${R[@]}" --scene "$OUT/nan.json" --out "$OUT/nan.png" 2>&1 >/dev/null); rc=$?

@@ -37,6 +37,7 @@ TEST(EnumNames, EveryValueHasOneName) {
     expect_complete<DebugView>(4);
     expect_complete<Gamma>(2);
     expect_complete<ShapeKind>(6);
+    expect_complete<ViewLayout>(4);
 }
 
 TEST(EnumNames, SpelledAsTheSceneFileSpellsThem) {
@@ -49,6 +50,7 @@ TEST(EnumNames, SpelledAsTheSceneFileSpellsThem) {
     EXPECT_STREQ(to_string(ShapeKind::Teapot), "teapot");
     EXPECT_EQ(spoken_list<ShadingMode>(), "flat, gouraud or phong");
     EXPECT_EQ(spoken_list<Gamma>(), "linear or srgb");
+    EXPECT_EQ(names_in_order<ViewLayout>(), (std::vector<std::string>{"single", "grid", "row", "pitfall-split"}));
 }
 
 // "mesh" is the table's last name but not a value of the "shape" key.

@@ -109,6 +109,21 @@ TEST(ExerciseFile, ErrorsNameTheFileAndThePath) {
               "x.json: mistakes[3].id: \"no_texture\" is given twice");
 }
 
+// Read by the scene's JSON reader: a syntax error has its line and column,
+// and a key given twice is an error with its path, in the scenes as elsewhere.
+TEST(ExerciseFile, TheScenesJsonReaderReadsIt) {
+    EXPECT_EQ(error_of("{\n  \"exercise\": }").rfind("x.json: not valid JSON (line 2, column 15: ", 0), 0u)
+        << error_of("{\n  \"exercise\": }");
+    std::string twice = small_exercise();
+    twice.insert(twice.find("\"image_size\""), "\"image_size\": [8, 8], ");
+    EXPECT_EQ(error_of(twice), "x.json: image_size: duplicate key");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane", "size": 1, "size": 2}]})")),
+              "x.json: scenes.ball.scene.objects[0].size: duplicate key");
+    EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane", "size": -1}]})")),
+              "x.json: scenes.ball.scene.objects[0].size: expected a number > 0, got -1");
+    EXPECT_NO_THROW(parse_exercise("\xEF\xBB\xBF" + small_exercise(), "x.json", ""));  // a UTF-8 BOM
+}
+
 TEST(ExerciseFile, PitfallNamesSetTheirFields) {
     Pitfalls p;
     EXPECT_TRUE(set_pitfall(p, "eye_reversed"));
@@ -191,7 +206,7 @@ TEST(ExerciseJudge, DiffImagesOverTheMask) {
     b.at(1, 0)[0] = 3;   // inside the mask
     b.at(3, 1)[2] = 90;  // outside
     std::vector<std::uint8_t> mask{1, 1, 1, 1, 1, 1, 1, 0};
-    ImageDiff d = compare_images(a, b, mask);
+    ImageDifference d = compare_images(a, b, mask);
     EXPECT_EQ(d.compared, 7);
     EXPECT_EQ(d.max, 3);
     EXPECT_EQ(d.x, 1);

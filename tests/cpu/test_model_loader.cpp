@@ -26,6 +26,11 @@ namespace {
 
 using lightlab::test::data;
 
+// An importer that misbehaves on purpose (tests/importer/fake_importer.cpp).
+std::string fake_importer(const std::string& behaviour) {
+    return std::string(LIGHTLAB_FAKE_IMPORTER_DIR) + "/fake_importer_" + behaviour;
+}
+
 std::size_t triangles(const ObjectGeometry& g) {
     std::size_t n = 0;
     for (const Part& p : g.parts) n += p.mesh.triangle_count();
@@ -296,7 +301,8 @@ TEST(ModelLoaderBadInput, ImporterMemoryCeilingRefusesAtOnce) {
     GTEST_SKIP() << "no memory ceiling under the sanitizers (their shadow memory is terabytes of address space)";
 #else
     ModelOptions hog;
-    hog.allocate_in_importer_for_test = std::size_t(kImporterMemoryBytes) + (1ull << 30);
+    hog.importer_executable = fake_importer("hog");  // fills 5 GiB first
+    static_assert(kImporterMemoryBytes < (5ull << 30));
     try {
         load_model(data("models/cube.obj"), hog);
         ADD_FAILURE() << "no error";
@@ -306,7 +312,7 @@ TEST(ModelLoaderBadInput, ImporterMemoryCeilingRefusesAtOnce) {
             << e.what();
     }
     ModelOptions within;
-    within.allocate_in_importer_for_test = 256u << 20;
+    within.importer_executable = fake_importer("hog_within");  // fills 256 MiB first
     EXPECT_EQ(load_model(data("models/cube.obj"), within).parts.size(), 1u);
 #endif
 }
@@ -328,8 +334,8 @@ TEST(ModelLoader, InMemoryImportMatchesTheFile) {
     }
 }
 
-// Inputs found by fuzz_model_import that crashed (under ASan) or leaked
-// inside assimp 5.2: refused with a message.
+// Inputs that crash (under ASan) or leak inside assimp 5.2: refused with a
+// message.
 TEST(ModelLoaderBadInput, FilesThatBreakAssimpAreRefused) {
     // assimp either reports this file or crashes on it (it does under ASan):
     // refused with one line naming the file either way.
@@ -347,10 +353,10 @@ TEST(ModelLoaderBadInput, FilesThatBreakAssimpAreRefused) {
     expect_refused("broken/stl_assimp_leak.stl", "cannot read model");
 }
 
-// The importer runs in a child process: its crash is a message, not ours.
+// The importer runs in a process of its own: its crash is a message, not ours.
 TEST(ModelLoaderBadInput, ImporterCrashIsAMessage) {
     ModelOptions crash;
-    crash.crash_importer_for_test = true;
+    crash.importer_executable = fake_importer("crash");
     try {
         load_model(data("models/cube.obj"), crash);
         ADD_FAILURE() << "no error";
@@ -362,8 +368,8 @@ TEST(ModelLoaderBadInput, ImporterCrashIsAMessage) {
     EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
 }
 
-// Found by fuzz_model_import: assimp 5.2 reads a PLY header without
-// end_header forever. Our header check refuses it at once now.
+// assimp 5.2 reads a PLY header without end_header forever: our header
+// check refuses it first.
 TEST(ModelLoaderBadInput, PlyWithoutEndHeaderIsRefusedBeforeAssimpHangs) {
     expect_refused("broken/ply_assimp_hang.ply", "PLY header without end_header");
 }
@@ -373,7 +379,7 @@ TEST(ModelLoaderBadInput, PlyWithoutEndHeaderIsRefusedBeforeAssimpHangs) {
 TEST(ModelLoaderBadInput, ImporterThatLoopsIsRefusedAfterTheTimeout) {
     ModelOptions quick;
     quick.importer_timeout_seconds = 1;
-    quick.hang_importer_for_test = true;
+    quick.importer_executable = fake_importer("loop");
     try {
         load_model(data("models/cube.obj"), quick);
         ADD_FAILURE() << "no error";
@@ -385,22 +391,15 @@ TEST(ModelLoaderBadInput, ImporterThatLoopsIsRefusedAfterTheTimeout) {
     EXPECT_EQ(load_model(data("models/cube.obj")).parts.size(), 1u);  // and we carry on
 }
 
-// An importer process that blocks without working (a lock the fork copied
-// from another thread, seen under ASan) is started again; blocked every
-// time, the load is refused with one line.
-TEST(ModelLoaderBadInput, StuckImporterIsStartedOnceMore) {
-    ModelOptions once;
-    once.importer_stuck_seconds = 1;
-    once.block_importer_for_test = 1;
-    EXPECT_EQ(load_model(data("models/cube.obj"), once).parts.size(), 1u);
-    ModelOptions always = once;
-    always.block_importer_for_test = 2;
+// An importer that cannot be started is a message naming it.
+TEST(ModelLoaderBadInput, ImporterThatCannotStartIsAMessage) {
+    ModelOptions missing;
+    missing.importer_executable = "/nonexistent/lightlab";
     try {
-        load_model(data("models/cube.obj"), always);
+        load_model(data("models/cube.obj"), missing);
         ADD_FAILURE() << "no error";
     } catch (const GeometryError& e) {
-        EXPECT_NE(std::string(e.what()).find("cube.obj: the model importer stopped " +
-                                             std::to_string(kImporterStuckAttempts) + " times without working for 1 s"),
+        EXPECT_NE(std::string(e.what()).find("cube.obj: cannot start the importer /nonexistent/lightlab (No such file"),
                   std::string::npos)
             << e.what();
     }

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <numeric>
 #include <random>
 
 using lightlab::percentile;
+using lightlab::percentile_of_counts;
 
 namespace {
 
@@ -47,3 +49,13 @@ TEST(Percentile, RefusesNoValuesAndPercentsOutOfRange) {
 }
 
 }  // namespace
+
+// A histogram's percentile (scene/image_compare's p99) is the values' own,
+// at every percent, for counts with gaps and a single tall bin.
+TEST(Percentile, OfCountsIsThePercentileOfTheValuesCounted) {
+    const std::array<int, 8> counts{3, 0, 1, 0, 0, 40, 2, 1};
+    std::vector<double> values;
+    for (std::size_t v = 0; v < counts.size(); ++v) values.insert(values.end(), std::size_t(counts[v]), double(v));
+    for (int p = 0; p <= 100; ++p) EXPECT_EQ(percentile_of_counts(counts, p), int(percentile(values, p))) << p;
+    EXPECT_THROW(percentile_of_counts(std::array<int, 3>{}, 50), std::invalid_argument);
+}

@@ -3,6 +3,7 @@
 // every kind of error and warning, and file handling (missing, directory,
 // empty, BOM, atomic save). No GL needed.
 #include "scene/scene_file.hpp"
+#include "scene/shape_params.hpp"
 
 #include "cpu_test_support.hpp"
 
@@ -907,7 +908,7 @@ TEST_F(SceneFileOnDisk, LoadTooLargeFile) {
     EXPECT_EQ(load_error_of(path), path + ": too large (more than 64 MiB)");
 }
 
-// Permissions mean nothing to root, and CI runs as root: there `run`
+// Permissions mean nothing to root, as which a container's tests often run: there `run`
 // happens in a forked child that has dropped to the user nobody (65534),
 // and hands its answer back through a pipe. Elsewhere it runs here.
 std::string as_unprivileged(const std::function<std::string()>& run) {
@@ -1093,6 +1094,28 @@ TEST(SceneFileBeyond, LightingMaps) {
     expect_same(parse(scene_to_json(s)).scene, s);
     EXPECT_EQ(error_of(with_object(R"({"shape": "cube", "material": {"normal_map": 3}})")),
               "scene.json: objects[0].material.normal_map: expected a string, got 3");
+}
+
+// The one table the reader, the writer and the panel loop over (scene/shape_params.hpp).
+TEST(SceneFileShapeParams, EachParameterIsOneKindWithConsistentLimits) {
+    for (ShapeKind kind : {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::Cube,
+                           ShapeKind::Teapot, ShapeKind::Mesh})
+        for (const ShapeParam& p : shape_params(kind)) {
+            SCOPED_TRACE(std::string(to_string(kind)) + "." + p.key);
+            EXPECT_EQ((p.real != nullptr) + (p.count != nullptr) + (p.flag != nullptr), 1);
+            EXPECT_EQ(p.label == nullptr, p.panel_id == nullptr);
+            if (p.count) {  // the slider within what a file may ask
+                EXPECT_LE(p.min, p.low);
+                EXPECT_LT(p.low, p.high);
+                EXPECT_LE(p.high, p.max);
+            }
+            if (p.real) {  // what the panel keeps is a valid file value (> 0)
+                EXPECT_GT(p.floor, 0.0f);
+                EXPECT_LE(p.floor, p.low);
+                EXPECT_LT(p.low, p.high);
+                EXPECT_GT(p.speed, 0.0f);
+            }
+        }
 }
 
 }  // namespace lightlab

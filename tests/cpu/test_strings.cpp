@@ -2,6 +2,8 @@
 // terms, valid UTF-8 inside the font's glyph ranges.
 #include "ui/strings.hpp"
 
+#include "scene/shape_params.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -51,6 +53,25 @@ TEST(Strings, EveryIdHasTextInBothLanguages) {
     EXPECT_GT(kStringCount, 150u) << "the table covers the whole UI";
 }
 
+TEST(Strings, ByName) {
+    EXPECT_EQ(string_id_named("ShadingFlat"), StringId::ShadingFlat);
+    EXPECT_EQ(string_id_named("NoSuchString"), std::nullopt);
+    EXPECT_EQ(string_id_named(""), std::nullopt);
+}
+
+// The panel finds the shapes' labels by name (ui/scene_panel.cpp): each must be an id.
+TEST(Strings, EveryShapeParameterLabelIsAnId) {
+    for (ShapeKind kind : {ShapeKind::Plane, ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::Cube,
+                           ShapeKind::Teapot, ShapeKind::Mesh})
+        for (const ShapeParam& param : shape_params(kind)) {
+            SCOPED_TRACE(param.key);
+            if (!param.label) continue;
+            std::optional<StringId> id = string_id_named(param.label);
+            ASSERT_TRUE(id.has_value()) << param.label;
+            EXPECT_STREQ(string_id_name(*id), param.label);
+        }
+}
+
 TEST(Strings, HungarianUsesTheCourseGlossary) {
     auto hu = [](StringId id) { return std::string(tr(id, Language::Hungarian)); };
     EXPECT_EQ(hu(StringId::PointLight), "Pont fényforrás");
@@ -89,6 +110,34 @@ TEST(Strings, EveryTextIsUtf8InsideTheFontRanges) {
             }
         }
     EXPECT_TRUE(saw_o_double_acute && saw_u_double_acute) << "the Hungarian texts use ő and ű";
+}
+
+// The printf conversions of a text ("%s", "%zu", "%.1f"), in order: the
+// panel formats either language's text with the same arguments.
+std::vector<std::string> conversions(const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '%') continue;
+        const std::size_t end = text.find_first_of("sdzuf%", i + 1);
+        if (end == std::string::npos) break;
+        const std::size_t last = text[end] == 'z' ? end + 1 : end;  // %zu
+        if (text[end] != '%') out.push_back(text.substr(i, last - i + 1));
+        i = last;
+    }
+    return out;
+}
+
+TEST(Strings, BothLanguagesFormatTheSameArguments) {
+    int formats = 0;
+    for (std::size_t i = 0; i < kStringCount; ++i) {
+        SCOPED_TRACE(string_id_name(StringId(i)));
+        const std::vector<std::string> en = conversions(tr(StringId(i), Language::English));
+        EXPECT_EQ(en, conversions(tr(StringId(i), Language::Hungarian)));
+        formats += !en.empty();
+    }
+    EXPECT_GE(formats, 6);  // the panel's and the progress bar's
+    EXPECT_EQ(conversions(tr(StringId::RendererTriangles, Language::Hungarian)),
+              (std::vector<std::string>{"%s", "%zu"}));
 }
 
 TEST(Strings, TrFollowsTheCurrentLanguage) {

@@ -84,7 +84,7 @@ TEST(ViewLayout, PitfallSplitDrawsTheLeftHalfRightAndTheRightHalfWithThePitfalls
     EXPECT_NE(cells[1].label.find("not re-normalized"), std::string::npos) << cells[1].label;
 }
 
-// Every word of the label in the chosen language (it was half English).
+// Every word of the label in the chosen language.
 TEST(ViewLayout, PitfallSplitLabelsAreInTheChosenLanguage) {
     ViewSettings base = with_pitfall();
     base.pitfalls.normal_with_world = true;

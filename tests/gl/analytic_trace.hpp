@@ -15,7 +15,7 @@ namespace lightlab::test {
 
 struct AnalyticTrace {
     Image image;  // RGB, round(clamp(c, 0, 1) * 255), linear
-    // 1 where a pixel counts, by the rule of ../shared/reference/README.md:
+    // 1 where a pixel counts, by the rule of docs/testing.md (the reference scenes):
     // the ray hits an object, no pixel within 2 of it hits another object
     // or none (away from silhouettes), and the surface is not grazed
     // (cosine between normal and view direction above 0.2).

@@ -1,8 +1,6 @@
 // GL test support (see gl_test_support.hpp).
 #include "gl_test_support.hpp"
 
-#include "scene/percentile.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -48,36 +46,13 @@ std::string test_name() {
     return n;
 }
 
-int DiffStats::over(int levels) const {
-    return int(std::count_if(per_pixel.begin(), per_pixel.end(), [&](int d) { return d > levels; }));
-}
-
-double DiffStats::over_fraction(int levels) const { return compared ? double(over(levels)) / compared : 0.0; }
-
 DiffStats diff_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
-    DiffStats s;
     if (a.width != b.width || a.height != b.height) {
         ADD_FAILURE() << "image sizes differ: " << a.width << "x" << a.height << " vs " << b.width << "x"
                       << b.height;
-        return s;
+        return {};
     }
-    long long sum = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            std::size_t i = std::size_t(y) * a.width + x;
-            if (!mask.empty() && !mask[i]) continue;
-            int d = 0;
-            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])));
-            s.per_pixel.push_back(d);
-            sum += d;
-        }
-    s.compared = int(s.per_pixel.size());
-    if (s.compared == 0) return s;
-    s.mean = double(sum) / s.compared;
-    const std::vector<double> levels(s.per_pixel.begin(), s.per_pixel.end());
-    s.p99 = int(percentile(levels, 99));  // the nearest rank, as bench's timings
-    s.max = *std::max_element(s.per_pixel.begin(), s.per_pixel.end());
-    return s;
+    return compare_images(a, b, mask);
 }
 
 void write_failure_images(const std::string& name, const Image& actual, const Image& expected,

@@ -11,6 +11,7 @@
 #include "scene/asset_cache.hpp"
 #include "scene/geometry.hpp"
 #include "scene/image.hpp"
+#include "scene/image_compare.hpp"
 #include "scene/scene.hpp"
 
 #include "../cpu/cpu_test_support.hpp"  // TempDir, read_file, expect_near, enum_param_name, ...
@@ -38,18 +39,11 @@ protected:
 std::vector<std::string> sync_scene(Renderer& r, const Scene& scene);
 std::vector<std::string> sync_scene(const Scene& scene);
 
-struct DiffStats {
-    int compared = 0;   // pixels inside the mask
-    double mean = 0;    // mean over compared pixels of the largest |R|,|G|,|B| difference, in levels
-    int p99 = 0;        // 99th percentile of that difference
-    int max = 0;
-    double over_fraction(int levels) const;  // share of compared pixels differing by more than `levels`
-    std::vector<int> per_pixel;  // difference per compared pixel
-    int over(int levels) const;
-};
-
-// Per-pixel largest channel difference over pixels where `mask` is non-zero
-// (mask empty: all pixels).
+// The one image comparison (scene/image_compare.hpp): per pixel the largest
+// |R|,|G|,|B| difference in levels, its mean, p99, max and counts over a
+// threshold (over(), over_fraction()), over pixels where `mask` is non-zero
+// (mask empty: all pixels). Images of different sizes fail the test.
+using DiffStats = ImageDifference;
 DiffStats diff_images(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
 
 // Write actual/expected/diff images for the current test (the diff is the

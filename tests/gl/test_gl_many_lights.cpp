@@ -8,6 +8,11 @@
 
 #include "app/bench_command.hpp"
 #include "gpu/framebuffer.hpp"
+#include "gpu/gl_features.hpp"
+
+#include <array>
+#include <cstdlib>
+#include <vector>
 
 #include <cmath>
 
@@ -158,4 +163,39 @@ TEST_F(GlManyLights, ListsFollowALightOrTheViewThatMoves) {
     expect_matches_reference(render_both(scene, view, 160, 90), "camera moved");
     expect_matches_reference(render_both(scene, view, 200, 90), "viewport widened");
     EXPECT_TRUE(renderer().last_draw_culled());
+}
+
+// The browser's route for the light data and cluster lists (2D textures,
+// WebGL2 has no texture buffers; gpu/texture_buffer.hpp) taken on desktop GL
+// through LIGHTLAB_TEXTURE_ROWS: the same texels, so the same pixels as the
+// texture buffers, culled (every light found through its cluster) and not.
+TEST_F(GlManyLights, TextureRowsDrawWhatTextureBuffersDraw) {
+    if (!gl_has_texture_buffers()) GTEST_SKIP() << "LIGHTLAB_TEXTURE_ROWS is set: both renderers would take the 2D route";
+    Scene scene = many_lights_scene(256);
+    const ViewSettings v = ViewSettings::from_scene(scene);
+    const std::array<LightCulling, 2> cullings{LightCulling::On, LightCulling::Off};
+    // The route is the process's: every image of the texture buffers first,
+    // while the shared renderer's programs are built for them.
+    sync_scene(scene);
+    std::vector<Image> buffers;
+    for (LightCulling culling : cullings) {
+        renderer().set_light_culling(culling);
+        buffers.push_back(render_view(renderer(), scene, v, 160, 90, 0));
+    }
+    ::setenv("LIGHTLAB_TEXTURE_ROWS", "1", 1);
+    ASSERT_FALSE(gl_has_texture_buffers());
+    {
+        Renderer rows(shader_dir());
+        sync_scene(rows, scene);
+        for (std::size_t i = 0; i < cullings.size(); ++i) {
+            const std::string name = cullings[i] == LightCulling::On ? "culled" : "all";
+            rows.set_light_culling(cullings[i]);
+            const Image rows_image = render_view(rows, scene, v, 160, 90, 0);
+            EXPECT_EQ(rows.last_draw_culled(), cullings[i] == LightCulling::On);
+            const DiffStats d = diff_images(rows_image, buffers[i], {});
+            EXPECT_EQ(d.max, 0) << name;
+            if (d.max != 0) write_failure_images(test_name() + "_" + name, rows_image, buffers[i], {});
+        }
+    }
+    ::unsetenv("LIGHTLAB_TEXTURE_ROWS");
 }

@@ -39,8 +39,7 @@ TEST_P(ProbeAgainstGpu, FinalColourIsTheGpuPixel) {
             auto p = probe_pixel(scene, geometry, view, W, H, x, y);
             if (!p || p->near_edge) continue;
             ++probed;
-            int d = 0;
-            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p->color8[c]) - int(gpu.at(x, y)[c])));
+            const int d = pixel_difference(p->color8.data(), gpu.at(x, y));
             worst = std::max(worst, d);
             EXPECT_LE(d, 1) << "pixel " << x << "," << y;
         }
@@ -78,7 +77,7 @@ TEST_F(GlProbe, ReadPixelIsTheImagePixelInAGridCell) {
             auto p = probe_pixel(scene, geometry, view, W, H, x, y);
             if (p && !p->near_edge) {
                 ++compared;
-                for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(int((*px)[c]) - int(p->color8[c])), 1);
+                EXPECT_LE(pixel_difference(px->data(), p->color8.data()), 1) << x << "," << y;
             }
         }
     EXPECT_GT(compared, 20);

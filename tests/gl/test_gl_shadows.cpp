@@ -104,8 +104,8 @@ TEST_F(GlShadows, SpotLightCastsTheCubesShadow) { check_known_shadow(LightType::
 
 // As `lightlab render` draws: a fresh renderer whose programs are built on
 // demand, one draw. The shadow program is then built inside that draw, and
-// its uniform's location must be read after it (it once was read before,
-// and the first frame of every headless render had no shadow).
+// its uniform's location must be read after it (read before, the first
+// frame of every headless render would have no shadow).
 TEST_F(GlShadows, FirstDrawOfAFreshOnDemandRendererHasTheShadow) {
     Scene scene = occluder_scene(LightType::Directional);
     ViewSettings on = ViewSettings::from_scene(scene), off = on;

@@ -136,14 +136,11 @@ TEST_F(GlUiLayer, DrawOutsideCompositesOnlyWhatLiesOverTheViews) {
     Image kept = frame([&] { layer.draw_outside({0, 0, 120, kH}); });
     EXPECT_EQ(layer.stats().kept, 1);
     // The panel strip is left as it was (the background only)...
-    int panel_changed = 0, view_changed = 0;
+    std::vector<std::uint8_t> panel(std::size_t(kW) * kH), view(panel.size());
     for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
-            int d = 0;
-            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(direct.at(x, y)[c]) - int(kept.at(x, y)[c])));
-            const bool differs = d > 1;  // one level: premultiplied alpha's rounding
-            (x < 120 ? panel_changed : view_changed) += differs;
-        }
+        for (int x = 0; x < kW; ++x) (x < 120 ? panel : view)[std::size_t(y) * kW + x] = 1;
+    const int panel_changed = diff_images(direct, kept, panel).over(1);  // one level: premultiplied alpha's rounding
+    const int view_changed = diff_images(direct, kept, view).over(1);
     EXPECT_GT(panel_changed, 200) << "the panel's widgets are not drawn";
     EXPECT_EQ(view_changed, 0) << "the window over the view is";
 }

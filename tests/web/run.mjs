@@ -111,8 +111,8 @@ async function settle(page, frames = 3) {
   return waitStatus(page, (s) => s.frames >= start + frames);
 }
 // The next frame, as the program drew it (lightlab_web_capture: the back
-// buffer read before the swap, as the desktop's --screenshot). Chromium's
-// own screenshots stalled or crashed now and then with SwiftShader busy.
+// buffer read before the swap, as the desktop's --screenshot): Chromium's
+// own screenshots can stall while SwiftShader is busy.
 async function canvasImage(page, file) {
   const before = (await readStatus(page)).captures || 0;
   await page.evaluate(() => Module.ccall('lightlab_web_capture', null, [], []));

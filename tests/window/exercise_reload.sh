@@ -63,4 +63,20 @@ keys F12
 wait_for_line "$OUT/run.log" "screenshot lightlab-exercise-4.png" 5 || fail "the window froze after the endless loop"
 quit_window
 [[ $QUIT_RC -eq 0 ]] || fail "the window exited $QUIT_RC"
+
+# --- --screenshot: the last frame written; into a folder that does not
+# exist, one line naming the file and exit 2, as the main window's: the
+# window still finishes (its --timing line printed), nothing thrown ---
+G="$OUT/student-good"
+rm -rf "$G"; mkdir -p "$G"; cp "$SOL/lights.vert" "$SOL/lights.frag" "$G/"
+timeout 120 "$BIN" exercise "$G" --window-size 640x360 --frames 1 --screenshot "$OUT/exercise-last.png" 2>"$OUT/last.log" \
+  || fail "exercise --screenshot: exit $? ($(cat "$OUT/last.log"))"
+[[ $(png_size "$OUT/exercise-last.png") == 640x360 ]] || fail "exercise --screenshot wrote $(png_size "$OUT/exercise-last.png")"
+timeout 120 "$BIN" exercise "$G" --window-size 640x360 --frames 1 --timing --screenshot "$OUT/nosuch-dir/x.png" \
+  2>"$OUT/bad-shot.log" >"$OUT/bad-shot.json"
+rc=$?
+[[ $rc -eq 2 ]] || fail "exercise --screenshot into a missing folder exited $rc: $(cat "$OUT/bad-shot.log")"
+[[ $(grep -c "nosuch-dir/x\.png: cannot write" "$OUT/bad-shot.log") -eq 1 ]] ||
+  fail "exercise --screenshot into a missing folder: no one line naming the file: $(cat "$OUT/bad-shot.log")"
+grep -q '^{"frames":' "$OUT/bad-shot.json" || fail "exercise --screenshot into a missing folder: the window did not finish (no --timing line)"
 finish

@@ -3,8 +3,7 @@
 # ui/scene_panel.cpp). A cut label leaves text, near-white pixels, in the
 # strip just inside the panel's right edge (x 370..385 of its 400 points,
 # left of the scrollbar); every other widget there is a dark or blue box.
-# Before the fix, "sRGB output" and "Correct / mistakes side by side" left
-# 39 such pixels in each language; now none may.
+# A cut label leaves dozens of such pixels; none may be there.
 source "$(dirname "$0")/window_lib.bash"
 for lang in en hu; do
   "$BIN" --no-vsync --window-size 1280x800 --frames 10 --language "$lang" --screenshot "$OUT/panel-$lang.png" \

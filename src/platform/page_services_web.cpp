@@ -1,0 +1,116 @@
+// The page's services in a browser (see page_services.hpp): the status is
+// one JSON object in <pre id="status">, written again at each change; the
+// rest goes to the page's JavaScript (EM_ASM) and web/shell.html.
+#include "platform/page_services.hpp"
+
+#include <SDL.h>
+#include <emscripten.h>
+
+#include <nlohmann/json.hpp>
+
+#include <utility>
+
+namespace lightlab {
+
+namespace {
+
+struct PageStatus {
+    bool ready = false;
+    long long frames = 0;
+    std::string renderer, error;
+    bool stopped = false;
+    int exit_code = 0;
+    nlohmann::json probe, report;  // parsed once when given, written every frame
+    bool capture_requested = false;
+    long long captures = 0;
+};
+
+PageStatus& status() {
+    static PageStatus s;
+    return s;
+}
+
+void write_status() {
+    const PageStatus& s = status();
+    nlohmann::json j = {{"ready", s.ready},       {"frames", s.frames}, {"renderer", s.renderer},
+                        {"error", s.error},       {"stopped", s.stopped}, {"exit_code", s.exit_code},
+                        {"captures", s.captures}, {"probe", s.probe},
+                        {"report", s.report}};
+    const std::string text = j.dump();
+    EM_ASM({ var e = document.getElementById('status'); if (e) e.textContent = UTF8ToString($0); }, text.c_str());
+}
+
+}  // namespace
+
+void page_status_frame(const std::string& renderer) {
+    PageStatus& s = status();
+    s.ready = true;
+    ++s.frames;
+    if (s.renderer.empty()) s.renderer = renderer;
+    write_status();
+}
+
+void page_status_error(const std::string& message) {
+    status().error = message;
+    write_status();
+}
+
+void page_status_stopped(int exit_code) {
+    status().exit_code = exit_code;
+    status().stopped = true;
+    write_status();
+}
+
+void page_status_probe(const std::string& json_object) {
+    status().probe = nlohmann::json::parse(json_object, nullptr, false);
+    write_status();
+}
+
+void page_status_report(const std::string& json_object) {
+    status().report = nlohmann::json::parse(json_object, nullptr, false);
+    write_status();
+}
+
+bool page_capture_requested() { return std::exchange(status().capture_requested, false); }
+void page_request_capture() { status().capture_requested = true; }
+void page_capture_written() {
+    ++status().captures;
+    write_status();
+}
+
+void page_persist_files() {
+    EM_ASM({
+        FS.syncfs(false, function(err) {
+            if (err) console.error('LightLab: the exercise folder was not stored in the browser: ' + err);
+        });
+    });
+}
+
+void page_offer_download(const std::string& path) {
+    EM_ASM(
+        {
+            var path = UTF8ToString($0);
+            var data = FS.readFile(path);
+            var a = document.createElement('a');
+            a.href = URL.createObjectURL(new Blob([data], {type: 'application/octet-stream'}));
+            a.download = path.split('/').pop();
+            document.body.appendChild(a);
+            a.click();
+            setTimeout(function() { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+        },
+        path.c_str());
+}
+
+void page_copy_text(const char* text) {
+    SDL_SetClipboardText(text);  // SDL's own copy, inside the page (ImGui's paste reads it)
+    EM_ASM(
+        {
+            // A secure page (https or localhost) only; elsewhere the copy
+            // stays inside the page, as it is without this.
+            if (navigator.clipboard && navigator.clipboard.writeText)
+                navigator.clipboard.writeText(UTF8ToString($0)).catch(function() {});
+        },
+        text);
+}
+
+}  // namespace lightlab
