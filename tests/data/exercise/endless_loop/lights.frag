@@ -1,5 +1,5 @@
 #version 330 core
-// Never finishes: the loop's condition depends on a uniform and never fails.
+// Never finishes: the loops' conditions depend on a uniform and never fail.
 in vec3 vs_out_pos;
 in vec3 vs_out_norm;
 in vec2 vs_out_tex;
@@ -20,8 +20,13 @@ uniform sampler2D texImage;
 void main()
 {
 	vec4 ambient = La * Ka;
+	// llvmpipe ends any loop after 65535 iterations in all (its gallivm
+	// loop limiter), which a fast machine ran through within the check's
+	// 5 s; a fixed inner loop (unrolled, not limited) makes each of them
+	// 32 times dearer, so no machine finishes it in time.
 	for (float k = 0.0; k < specular_power + 1.0; k *= 1.0)
-		ambient += vec4(0.000001);
+		for (int j = 0; j < 32; ++j)
+			ambient += vec4(0.000001) * sin(k + float(j) + vs_out_pos.x);
 
 	vec3 normal = normalize(vs_out_norm);
 	vec3 toLight;
