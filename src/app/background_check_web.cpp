@@ -35,7 +35,7 @@ private:
     // Made at the first check and kept: in a page the exercise's CPU
     // references and its solution drawn on this GPU stay the same.
     std::unique_ptr<ReferenceRenders> refs_;
-    std::vector<Image> solution_;
+    Pictures solution_;
 };
 
 bool PageCheck::start(const ExerciseConfig& cfg) {
@@ -49,14 +49,17 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
     // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
     StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true);
     if (!program.ok()) return compile_failure_report(exercise_, program.log());
-    std::vector<Image> images = render_exercise_scenes(program, exercise_);
-    if (std::any_of(images.begin(), images.end(), shows_capped_loop))
+    StagePictures pictures = render_exercise_pictures(program, exercise_, cfg.dir, /*guard_loops=*/true);
+    const auto& images = pictures.student.images;
+    if (std::any_of(images.begin(), images.end(), [](const auto& p) { return shows_capped_loop(p.second); }))
         return unfinished_report(exercise_, "the shaders did not finish: a loop ran over " +
                                                 std::to_string(kLoopGuardLimit) +
                                                 " times for one pixel (an endless loop?), and was stopped");
     if (!refs_) refs_ = std::make_unique<ReferenceRenders>(exercise_);  // each scene drawn once, at its first use
-    if (solution_.empty()) solution_ = render_exercise_solution(exercise_);  // the same every check
-    return judge_exercise(exercise_, images, *refs_, solution_);
+    if (solution_.images.empty()) solution_ = render_exercise_solution(exercise_);  // the same every check
+    CheckReport report = judge_exercise(exercise_, pictures.student, *refs_, solution_);
+    report.warnings = std::move(pictures.warnings);
+    return report;
 }
 
 std::optional<CheckOutcome> PageCheck::poll() {

@@ -47,30 +47,47 @@ bool write_all(int fd, const void* data, std::size_t size) {
     return true;
 }
 
-// Writes: 4 bytes of header length, the header (JSON: ok, the log and how
-// many solution images follow), then if ok width * height * 3 bytes per
-// scene, in the exercise's order: the student's, then the exercise's
-// solution drawn by the same GPU (exercise/judge.hpp says why).
+// Writes: 4 bytes of header length, the header (JSON: ok, the log, the
+// warnings, the pictures that follow as [kind, scene, "student" or
+// "solution"] and the kinds that could not be drawn with why), then if ok
+// width * height * 3 bytes per picture in the header's order: the student's
+// stages (exercise/stage_pictures.hpp), then the exercise's solution drawn
+// by the same GPU (exercise/judge.hpp says why).
 [[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, int fd) {
     int code = 0;
     try {
         HeadlessContext context;
         StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file);
-        nlohmann::json log = nlohmann::json::array();
-        for (const ShaderMessage& m : program.log()) log.push_back({m.file, m.line, m.message});
-        std::vector<Image> images;
+        auto messages = [](const std::vector<ShaderMessage>& list) {
+            nlohmann::json out = nlohmann::json::array();
+            for (const ShaderMessage& m : list) out.push_back({m.file, m.line, m.message});
+            return out;
+        };
+        nlohmann::json pictures = nlohmann::json::array(), missing = nlohmann::json::object();
+        std::vector<const Image*> images;
+        StagePictures student;
+        Pictures solution;
         if (program.ok()) {
-            images = render_exercise_scenes(program, exercise);
-            std::vector<Image> solution = render_exercise_solution(exercise);
-            images.insert(images.end(), std::make_move_iterator(solution.begin()), std::make_move_iterator(solution.end()));
+            student = render_exercise_pictures(program, exercise, dir);
+            solution = render_exercise_solution(exercise);
+            for (const auto& [owner, set] : {std::pair<const char*, const Pictures*>{"student", &student.student},
+                                             std::pair<const char*, const Pictures*>{"solution", &solution}})
+                for (const auto& [key, image] : set->images) {
+                    pictures.push_back({picture_kind_name(key.first), key.second, owner});
+                    images.push_back(&image);
+                }
+            for (const auto& [kind, why] : student.student.missing) missing[picture_kind_name(kind)] = why;
         }
-        const bool with_solution = images.size() == 2 * exercise.scenes.size();
-        const std::string header =
-            nlohmann::json{{"ok", program.ok()}, {"log", log}, {"solution", with_solution}}.dump();
+        const std::string header = nlohmann::json{{"ok", program.ok()},
+                                                  {"log", messages(program.log())},
+                                                  {"warnings", messages(student.warnings)},
+                                                  {"pictures", pictures},
+                                                  {"missing", missing}}
+                                       .dump();
         const std::uint32_t size = std::uint32_t(header.size());
         if (!write_all(fd, &size, sizeof size) || !write_all(fd, header.data(), header.size())) _exit(3);
-        for (const Image& image : images)
-            if (!write_all(fd, image.pixels.data(), image.pixels.size())) _exit(3);
+        for (const Image* image : images)
+            if (!write_all(fd, image->pixels.data(), image->pixels.size())) _exit(3);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lightlab: %s\n", e.what());
         code = 4;
@@ -83,9 +100,9 @@ struct ChildResult {
     bool finished = false;
     std::string failure;  // when not finished: why
     bool ok = false;
-    std::vector<ShaderMessage> log;
-    std::vector<Image> images;
-    std::vector<Image> solution;  // the exercise's solution, same GPU; empty when it has none
+    std::vector<ShaderMessage> log, warnings;
+    Pictures student;
+    Pictures solution;  // the exercise's solution, same GPU; empty when it has none
 };
 
 // The parent's side: the references are made while the child draws.
@@ -104,7 +121,7 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
         run_child(exercise, dir, fds[1]);
     }
     ::close(fds[1]);
-    for (std::size_t s = 0; s < exercise.scenes.size(); ++s) refs.correct(s);
+    for (const PictureKey& key : pictures_needed(exercise)) refs.correct(key);
 
     // --- Read until the child closes the pipe, or the time is up ---
     std::string data;
@@ -150,35 +167,51 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
     if (data.size() < sizeof size + size) return crashed();
     nlohmann::json header = nlohmann::json::parse(data.substr(sizeof size, size), nullptr, false);
     if (header.is_discarded()) return crashed();
-    out.ok = header.value("ok", false);
-    for (const auto& m : header["log"]) out.log.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
-    std::size_t at = sizeof size + size;
-    if (out.ok) {
+    try {
+        out.ok = header.at("ok").get<bool>();
+        for (const auto& m : header.at("log")) out.log.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
+        for (const auto& m : header.at("warnings"))
+            out.warnings.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
+        for (const auto& [name, why] : header.at("missing").items()) {
+            PictureKind kind;
+            if (!picture_kind_from_name(name, kind)) return crashed();
+            out.student.missing[kind] = why.get<std::string>();
+        }
+        std::size_t at = sizeof size + size;
         const std::size_t bytes = std::size_t(exercise.width) * exercise.height * 3;
-        const std::size_t count = exercise.scenes.size() * (header.value("solution", false) ? 2 : 1);
-        for (std::size_t s = 0; s < count; ++s, at += bytes) {
-            if (data.size() < at + bytes) return crashed();
+        for (const auto& p : header.at("pictures")) {
+            PictureKind kind;
+            const std::size_t scene = p.at(1).get<std::size_t>();
+            if (!picture_kind_from_name(p.at(0).get<std::string>(), kind) || scene >= exercise.scenes.size() ||
+                data.size() < at + bytes)
+                return crashed();
             Image image(exercise.width, exercise.height, 3);
             std::memcpy(image.pixels.data(), data.data() + at, bytes);
-            (s < exercise.scenes.size() ? out.images : out.solution).push_back(std::move(image));
+            at += bytes;
+            (p.at(2).get<std::string>() == "solution" ? out.solution : out.student).images[{kind, scene}] = std::move(image);
         }
+    } catch (const nlohmann::json::exception&) {
+        return crashed();
     }
     out.finished = true;
     return out;
 }
 
-void write_step_images(const Exercise& exercise, const CheckReport& report, const std::vector<Image>& student,
+void write_step_images(const Exercise& exercise, const CheckReport& report, const Pictures& student,
                        ReferenceRenders& refs, const std::string& out_dir) {
     for (std::size_t i = 0; i < report.steps.size(); ++i) {
         const StepResult& r = report.steps[i];
-        if (r.passed || !r.failure.empty()) continue;
+        if (r.state() != StepResult::State::Failed || !r.failure.empty()) continue;
+        const PictureKind kind = picture_kind(exercise.steps[i]);
         for (std::size_t s : exercise.steps[i].scenes) {
-            const ReferenceImage& ref = refs.correct(s);
+            const Image* picture = student.find(kind, s);
+            if (!picture) continue;
+            const ReferenceImage& ref = refs.correct({kind, s});
             const Image expected = ref.to_image();
             const std::string base = (fs::path(out_dir) / (r.id + "-" + exercise.scenes[s].name)).string();
-            write_png(student[s], base + "-student.png");
+            write_png(*picture, base + "-student.png");
             write_png(expected, base + "-reference.png");
-            write_png(difference_heat_map(student[s], expected, judged_pixels(ref)), base + "-difference.png");
+            write_png(difference_heat_map(*picture, expected, judged_pixels(ref)), base + "-difference.png");
         }
     }
 }
@@ -260,9 +293,10 @@ int run_check(const ExerciseConfig& cfg) {
     ChildResult child = run_student_shaders(exercise, cfg.dir, cfg.timeout_seconds, refs);
     CheckReport report = !child.finished ? unfinished_report(exercise, child.failure)
                          : !child.ok     ? compile_failure_report(exercise, child.log)
-                                         : judge_exercise(exercise, child.images, refs, child.solution);
+                                         : judge_exercise(exercise, child.student, refs, child.solution);
+    report.warnings = child.warnings;
     if (!cfg.out_dir.empty() && child.finished && child.ok)
-        write_step_images(exercise, report, child.images, refs, cfg.out_dir);
+        write_step_images(exercise, report, child.student, refs, cfg.out_dir);
     const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);
     std::fputs(text.c_str(), stdout);
     return report.passed() ? 0 : kExitFailed;

@@ -223,12 +223,40 @@ Exercise read_exercise(const json& root, const std::string& name, const std::str
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const std::string p = "steps[" + std::to_string(i) + "]";
         const json& s = expect_object(steps[i], p);
-        known_keys(s, p, {"id", "title", "hint", "scenes", "mistakes"});
+        known_keys(s, p, {"id", "title", "hint", "stage", "output", "needs", "scenes", "mistakes"});
         ExerciseStep step;
         step.id = identifier(member(s, p, "id"), p + ".id");
         if (!step_ids.insert(step.id).second) fail(p + ".id", "\"" + step.id + "\" is given twice");
         step.title = text(member(s, p, "title"), p + ".title");
         step.hint = text(member(s, p, "hint"), p + ".hint");
+        if (auto it = s.find("stage"); it != s.end()) {
+            const std::string stage = non_empty_string(*it, p + ".stage");
+            if (stage == "vertex") step.stage = StepStage::Vertex;
+            else if (stage == "fragment") step.stage = StepStage::Fragment;
+            else if (stage == "together") step.stage = StepStage::Together;
+            else fail(p + ".stage", "\"" + stage + "\" is not a stage (vertex, fragment, together)");
+        }
+        if (auto it = s.find("output"); it != s.end()) {
+            const std::string output = non_empty_string(*it, p + ".output");
+            if (step.stage != StepStage::Vertex) fail(p + ".output", "only a vertex step has an output to judge");
+            if (output == "position") step.output = StageOutput::Position;
+            else if (output == "normal") step.output = StageOutput::Normal;
+            else fail(p + ".output", "\"" + output + "\" is not a vertex output (position, normal)");
+        } else if (step.stage == StepStage::Vertex) {
+            fail(p, "a vertex step needs \"output\": \"position\" or \"normal\"");
+        }
+        if (auto it = s.find("needs"); it != s.end()) {
+            expect_array(*it, p + ".needs");
+            for (std::size_t k = 0; k < it->size(); ++k) {
+                const std::string np = p + ".needs[" + std::to_string(k) + "]";
+                const std::string need = non_empty_string((*it)[k], np);
+                std::size_t j = 0;
+                while (j < ex.steps.size() && ex.steps[j].id != need) ++j;
+                if (j == ex.steps.size())
+                    fail(np, "\"" + need + "\" is not an earlier step (a step needs only steps before it)");
+                step.needs.push_back(j);
+            }
+        }
         const json& sc = expect_array(member(s, p, "scenes"), p + ".scenes");
         if (sc.empty()) fail(p + ".scenes", "expected at least one scene");
         for (std::size_t k = 0; k < sc.size(); ++k) {

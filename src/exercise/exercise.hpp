@@ -53,11 +53,30 @@ struct ExerciseMistake {
     BilingualText explanation;
 };
 
+// Which of the student's shaders a step judges (docs/exercise.md, "Stages").
+enum class StepStage {
+    // The student's vertex shader alone: the checker's own fragment shader
+    // writes the interpolated output (`output`) itself, compared with the
+    // CPU reference's world position or unit normal.
+    Vertex,
+    // The student's fragment shader, fed by the solution's vertex shader:
+    // a vertex mistake cannot fail it.
+    Fragment,
+    // Both of the student's shaders, as the course's program draws them.
+    Together,
+};
+enum class StageOutput { Colour, Position, Normal };
+
 struct ExerciseStep {
     std::string id;  // "world_position"
     BilingualText title, hint;
+    StepStage stage = StepStage::Fragment;
+    StageOutput output = StageOutput::Colour;  // Position or Normal for a vertex step, else Colour
     std::vector<std::size_t> scenes;    // into Exercise::scenes
     std::vector<std::size_t> mistakes;  // into Exercise::mistakes, tried in this order
+    // Earlier steps (into Exercise::steps) whose part this one needs: while
+    // one of them does not pass, this step waits (not judged, never a tick).
+    std::vector<std::size_t> needs;
 };
 
 struct Exercise {

@@ -68,72 +68,194 @@ ReferenceImage render_exercise_reference(const ExerciseScene& es, const std::vec
     return render_reference(es.scene, geometry, view, options);
 }
 
-ReferenceImage ReferenceRenders::render(std::size_t scene, const Pitfalls& pitfalls) {
+ReferenceImage render_exercise_outputs(const ExerciseScene& es, const std::vector<ObjectGeometry>& geometry,
+                                       PictureKind kind, const Pitfalls& pitfalls, int width, int height,
+                                       TextureCache& textures) {
+    ViewSettings view = ViewSettings::from_scene(es.scene);
+    view.pitfalls = pitfalls;
+    ReferenceOptions options;
+    options.width = width;
+    options.height = height;
+    options.normal_matrix_column3 = es.normal_matrix_column3;
+    options.textures = &textures;
+    const Box box = output_box(es.scene, geometry);
+    ReferenceImage out;
+    out.width = width;
+    out.height = height;
+    out.color.assign(std::size_t(width) * height, glm::vec3(0.0f));
+    out.covered.assign(out.color.size(), 0);
+    out.ambiguous.assign(out.color.size(), 0);
+    out.triangle.assign(out.color.size(), -1);
+    // The vertex stage's outputs as the rasterizer interpolates them for
+    // the fragment stage: the same values the student's fragment shader
+    // (here the checker's) receives. A later fragment passed the depth test.
+    rasterize(es.scene, geometry, view, options, {}, [&](const Fragment& f) {
+        const std::size_t idx = std::size_t(height - 1 - f.y) * width + f.x;  // top row first
+        out.covered[idx] = 1;
+        out.triangle[idx] = f.triangle_global;
+        const glm::vec3 value = kind == PictureKind::Normal ? f.interpolated.normal : f.interpolated.position_world;
+        // Quantized as output_picture() does the GPU's floats: to_image()
+        // then gives exactly that picture.
+        out.color[idx] = glm::round(encode_output(kind, value, box) * 255.0f) / 255.0f;
+    }, &out.ambiguous);
+    return out;
+}
+
+ReferenceImage ReferenceRenders::render(const PictureKey& picture, const Pitfalls& pitfalls) {
+    const std::size_t scene = picture.second;
     const ExerciseScene& es = exercise_.scenes[scene];
     if (geometry_[scene].empty())
         for (const Object& o : es.scene.objects) geometry_[scene].push_back(build_geometry(es.scene, o));
+    if (picture.first == PictureKind::Position || picture.first == PictureKind::Normal)
+        return render_exercise_outputs(es, geometry_[scene], picture.first, pitfalls, exercise_.width, exercise_.height,
+                                       textures_);
     return render_exercise_reference(es, geometry_[scene], pitfalls, exercise_.width, exercise_.height, textures_);
 }
 
-const ReferenceImage& ReferenceRenders::correct(std::size_t scene) {
-    auto key = std::make_pair(scene, std::ptrdiff_t(-1));
+namespace {
+// Fragment and Together pictures have one reference: the sheet's colour.
+PictureKey reference_key(const PictureKey& p) {
+    return {p.first == PictureKind::Together ? PictureKind::Fragment : p.first, p.second};
+}
+}  // namespace
+
+const ReferenceImage& ReferenceRenders::correct(const PictureKey& picture) {
+    auto key = std::make_pair(reference_key(picture), std::ptrdiff_t(-1));
     auto it = images_.find(key);
-    if (it == images_.end()) it = images_.emplace(key, render(scene, {})).first;
+    if (it == images_.end()) it = images_.emplace(key, render(key.first, {})).first;
     return it->second;
 }
 
-const ReferenceImage& ReferenceRenders::with(std::size_t scene, std::size_t mistake) {
-    auto key = std::make_pair(scene, std::ptrdiff_t(mistake));
+const ReferenceImage& ReferenceRenders::with(const PictureKey& picture, std::size_t mistake) {
+    auto key = std::make_pair(reference_key(picture), std::ptrdiff_t(mistake));
     auto it = images_.find(key);
-    if (it == images_.end()) it = images_.emplace(key, render(scene, exercise_.mistakes[mistake].pitfalls)).first;
+    if (it == images_.end()) it = images_.emplace(key, render(key.first, exercise_.mistakes[mistake].pitfalls)).first;
     return it->second;
 }
 
 // --- Judging ---
 
-CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs,
-                           const std::vector<Image>& solution) {
-    CheckReport report;
-    for (const ExerciseStep& step : exercise.steps) {
-        StepResult r;
-        r.id = step.id;
-        r.passed = true;
-        bool first = true;
-        for (std::size_t s : step.scenes) {
-            const ReferenceImage& ref = refs.correct(s);
-            const std::vector<std::uint8_t> mask = judged_pixels(ref);
-            ImageDifference d = compare_images(student.at(s), ref.to_image(), mask);
-            if (!within(d, exercise.tolerance) && s < solution.size()) {
-                const ImageDifference same_gpu = compare_images(student.at(s), solution[s], mask);
+Pictures colour_pictures(const Exercise& exercise, const std::vector<Image>& images) {
+    Pictures out;
+    for (const PictureKey& key : pictures_needed(exercise))
+        if (key.first == PictureKind::Fragment || key.first == PictureKind::Together)
+            if (key.second < images.size()) out.images[key] = images[key.second];
+    return out;
+}
+
+namespace {
+
+// One step on its pictures (every prerequisite passed).
+// `unshown`: the mistakes whose reference matches the student's pictures
+// in every scene of the step but shows nowhere there (a flat picture).
+StepResult judge_step(const Exercise& exercise, const ExerciseStep& step, const Pictures& student, ReferenceRenders& refs,
+                      const Pictures& solution, std::vector<std::size_t>& unshown) {
+    StepResult r;
+    r.id = step.id;
+    const PictureKind kind = picture_kind(step);
+    if (auto why = student.missing.find(kind); why != student.missing.end()) {
+        r.failure = why->second;
+        return r;
+    }
+    r.passed = true;
+    bool first = true;
+    for (std::size_t s : step.scenes) {
+        const Image* picture = student.find(kind, s);
+        if (!picture) {
+            r.passed = false;
+            r.failure = std::string("no ") + picture_kind_name(kind) + " picture of scene \"" + exercise.scenes[s].name + "\"";
+            return r;
+        }
+        const ReferenceImage& ref = refs.correct({kind, s});
+        const std::vector<std::uint8_t> mask = judged_pixels(ref);
+        ImageDifference d = compare_images(*picture, ref.to_image(), mask);
+        if (!within(d, exercise.tolerance))
+            if (const Image* same_gpu_picture = solution.find(kind, s)) {
+                const ImageDifference same_gpu = compare_images(*picture, *same_gpu_picture, mask);
                 if (within(same_gpu, exercise.tolerance)) d = same_gpu;
             }
-            r.passed = r.passed && within(d, exercise.tolerance);
-            if (first || d.max > r.diff.max || (d.max == r.diff.max && d.mean > r.diff.mean)) {
-                r.diff = d;
-                r.scene = s;
-            }
-            first = false;
+        r.passed = r.passed && within(d, exercise.tolerance);
+        if (first || d.max > r.diff.max || (d.max == r.diff.max && d.mean > r.diff.mean)) {
+            r.diff = d;
+            r.scene = s;
         }
-        if (!r.passed) {
-            // A mistake names the picture when its reference matches the
-            // student's in every scene of the step, and some scene shows it:
-            // differs from the right reference, and is not one flat colour
-            // (a flat picture, such as a texture added to a white surface,
-            // is what many unfinished shaders give: it tells nothing).
-            for (std::size_t m : step.mistakes) {
-                bool shown = false, matches = true;
-                for (std::size_t s : step.scenes) {
-                    const ReferenceImage& ref = refs.correct(s);
-                    const std::vector<std::uint8_t> mask = judged_pixels(ref);
-                    const Image wrong = refs.with(s, m).to_image();
-                    shown = shown || (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance) &&
-                                      !flat(wrong, mask, exercise.tolerance));
-                    matches = matches && within(compare_images(student.at(s), wrong, mask), exercise.tolerance);
-                    if (!matches) break;
-                }
-                if (shown && matches) r.mistakes.push_back(m);
+        first = false;
+    }
+    if (r.passed) return r;
+    // A mistake names the picture when its reference matches the student's
+    // in every scene of the step, and some scene shows it: differs from the
+    // right reference, and is not one flat colour (a flat picture, such as a
+    // texture added to a white surface, is what many unfinished shaders
+    // give: it tells nothing).
+    for (std::size_t m : step.mistakes) {
+        bool shown = false, matches = true;
+        for (std::size_t s : step.scenes) {
+            const ReferenceImage& ref = refs.correct({kind, s});
+            const std::vector<std::uint8_t> mask = judged_pixels(ref);
+            const Image wrong = refs.with({kind, s}, m).to_image();
+            shown = shown || (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance) &&
+                              !flat(wrong, mask, exercise.tolerance));
+            matches = matches && within(compare_images(*student.find(kind, s), wrong, mask), exercise.tolerance);
+            if (!matches) break;
+        }
+        if (matches) (shown ? r.mistakes : unshown).push_back(m);
+    }
+    std::sort(r.mistakes.begin(), r.mistakes.end());  // the file's order, whatever the step's
+    return r;
+}
+
+}  // namespace
+
+CheckReport judge_exercise(const Exercise& exercise, const Pictures& student, ReferenceRenders& refs,
+                           const Pictures& solution) {
+    const std::size_t n = exercise.steps.size();
+    // Every step on its pictures first, waiting or not: a later step's
+    // pictures may tell what an earlier one's cannot (below).
+    std::vector<StepResult> judged;
+    std::vector<std::vector<std::size_t>> unshown(n);
+    for (std::size_t i = 0; i < n; ++i)
+        judged.push_back(judge_step(exercise, exercise.steps[i], student, refs, solution, unshown[i]));
+    // needed_by[i][k]: step k needs step i, directly or through others.
+    std::vector<std::vector<bool>> needed_by(n, std::vector<bool>(n, false));
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t i : exercise.steps[k].needs) {
+            needed_by[i][k] = true;
+            for (std::size_t j = 0; j < i; ++j)
+                if (needed_by[j][i]) needed_by[j][k] = true;
+        }
+    CheckReport report;
+    for (std::size_t i = 0; i < n; ++i) {
+        const ExerciseStep& step = exercise.steps[i];
+        // A step whose prerequisite does not pass is not judged: its part may
+        // not be written yet, and a tick there would be false (the specular
+        // gate "passes" where there is no specular at all).
+        std::string waits;
+        for (std::size_t k : step.needs)
+            if (report.steps[k].state() != StepResult::State::Passed) {
+                waits = exercise.steps[k].id;
+                break;
             }
-            std::sort(r.mistakes.begin(), r.mistakes.end());  // the file's order, whatever the step's
+        if (!waits.empty()) {
+            StepResult r;
+            r.id = step.id;
+            r.waiting_for = waits;
+            report.steps.push_back(std::move(r));
+            continue;
+        }
+        StepResult r = std::move(judged[i]);
+        // A mistake that matches this step's pictures but cannot show in
+        // them (the texture added to a white surface saturates to white, as
+        // flat as many an unfinished shader) is named all the same when a
+        // step that needs this one, judged on its own pictures, shows it:
+        // the later steps wait for this one, so only here can it be said.
+        if (r.state() == StepResult::State::Failed && r.failure.empty() && r.mistakes.empty()) {
+            for (std::size_t m : unshown[i])
+                for (std::size_t k = i + 1; k < n; ++k)
+                    if (needed_by[i][k] &&
+                        std::find(judged[k].mistakes.begin(), judged[k].mistakes.end(), m) != judged[k].mistakes.end()) {
+                        r.mistakes.push_back(m);
+                        break;
+                    }
         }
         report.steps.push_back(std::move(r));
     }

@@ -7,6 +7,7 @@
 
 #include "exercise/exercise.hpp"
 #include "exercise/report.hpp"
+#include "exercise/stage_pictures.hpp"
 #include "exercise/student_files.hpp"
 #include "reference/rasterizer.hpp"
 #include "scene/geometry.hpp"
@@ -39,33 +40,53 @@ Image difference_heat_map(const Image& a, const Image& b, const std::vector<std:
 ReferenceImage render_exercise_reference(const ExerciseScene& scene, const std::vector<ObjectGeometry>& geometry,
                                          const Pitfalls& pitfalls, int width, int height, TextureCache& textures);
 
-// The CPU reference of an exercise's scenes, right or with a mistake's
-// pitfalls; geometry and textures made once.
+// The CPU reference of one exercise scene's vertex outputs: the world
+// position or the normal the sheet's vertex shader gives (with the vertex
+// pitfalls of `pitfalls`), interpolated at each pixel centre, as the
+// picture encode_output() makes of them (exercise/stage_pictures.hpp).
+ReferenceImage render_exercise_outputs(const ExerciseScene& scene, const std::vector<ObjectGeometry>& geometry,
+                                       PictureKind kind, const Pitfalls& pitfalls, int width, int height,
+                                       TextureCache& textures);
+
+// The CPU reference of an exercise's pictures, right or with a mistake's
+// pitfalls; geometry and textures made once. correct(scene) and
+// with(scene, mistake): the colour picture (Fragment and Together alike).
 class ReferenceRenders {
 public:
     explicit ReferenceRenders(const Exercise& exercise);
-    const ReferenceImage& correct(std::size_t scene);
-    const ReferenceImage& with(std::size_t scene, std::size_t mistake);
+    const ReferenceImage& correct(std::size_t scene) { return correct({PictureKind::Fragment, scene}); }
+    const ReferenceImage& with(std::size_t scene, std::size_t mistake) { return with({PictureKind::Fragment, scene}, mistake); }
+    const ReferenceImage& correct(const PictureKey& picture);
+    const ReferenceImage& with(const PictureKey& picture, std::size_t mistake);
 
 private:
-    ReferenceImage render(std::size_t scene, const Pitfalls& pitfalls);
+    ReferenceImage render(const PictureKey& picture, const Pitfalls& pitfalls);
     const Exercise& exercise_;
     std::vector<std::vector<ObjectGeometry>> geometry_;
     TextureCache textures_;
-    std::map<std::pair<std::size_t, std::ptrdiff_t>, ReferenceImage> images_;  // (scene, mistake or -1)
+    // (the picture, a mistake or -1); a Together picture is the Fragment one.
+    std::map<std::pair<PictureKey, std::ptrdiff_t>, ReferenceImage> images_;
 };
 
-// Judge every step: `student[i]` is the student's image of exercise.scenes[i].
-// A scene's picture passes when it is within the tolerance of the CPU
-// reference, or of `solution[i]`: the exercise's own solution drawn by the
+// Judge every step on its stage's picture of each of its scenes
+// (exercise/stage_pictures.hpp): `student` as the student's shaders drew
+// them. A picture passes when it is within the tolerance of the CPU
+// reference, or of `solution`'s: the exercise's own solution drawn by the
 // same GPU (gpu/student_program.hpp), where there is one. GPUs rasterize
 // and round differently (SwiftShader snaps vertices to 1/16 pixel, llvmpipe
 // to 1/256; pow and normalize differ by an ulp or more), so a correct
 // shader can miss the CPU reference by a few levels on a student's laptop;
 // it cannot then also miss the solution that the same GPU drew, while a
 // mistake still differs from both by far more (docs/exercise.md).
-CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& student, ReferenceRenders& refs,
-                           const std::vector<Image>& solution = {});
+// Steps are judged in the file's order; a step one of whose "needs" does not
+// pass waits (StepResult::waiting_for), judged no further. A picture that
+// `student` lacks fails its step with the reason in Pictures::missing (the
+// vertex shader has no such output, say).
+CheckReport judge_exercise(const Exercise& exercise, const Pictures& student, ReferenceRenders& refs,
+                           const Pictures& solution = {});
+// The same with one colour picture per scene, in the exercise's order, for
+// every stage (a program set drawn as one: tests and the page's old path).
+Pictures colour_pictures(const Exercise& exercise, const std::vector<Image>& images);
 // Every step failed for one reason: the shaders did not build / finish.
 CheckReport compile_failure_report(const Exercise& exercise, std::vector<ShaderMessage> log);
 CheckReport unfinished_report(const Exercise& exercise, const std::string& reason);

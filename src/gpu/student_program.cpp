@@ -8,9 +8,13 @@
 #include "scene/atomic_file.hpp"
 #include "scene/geometry.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <filesystem>
 #include <regex>
+
+#include <unistd.h>
 
 namespace lightlab {
 
@@ -36,14 +40,39 @@ const char* glsl_type_name(GLenum type) {
 StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
                                const std::string& fragment_file, bool guard)
     : vertex_file_(vertex_file), fragment_file_(fragment_file) {
-    ShaderFile vs = read_shader_file(dir, vertex_file), fs = read_shader_file(dir, fragment_file);
+    build(dir, read_shader_file(dir, vertex_file), read_shader_file(dir, fragment_file), guard);
+}
+
+StudentProgram::StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard)
+    : vertex_file_(vertex.file), fragment_file_(fragment.file) {
+    namespace fs = std::filesystem;
+    // ShaderProgram builds from files: the two texts go to a folder of this
+    // program's own, removed once built.
+    static int counter = 0;
+    const fs::path dir = fs::temp_directory_path() / ("lightlab-stage-" + std::to_string(::getpid()) + "-" +
+                                                      std::to_string(++counter));
+    std::error_code ec;
+    try {
+        fs::create_directories(dir);
+        if (!vertex.problem) write_file_atomically((dir / vertex.file).string(), vertex.text);
+        if (!fragment.problem) write_file_atomically((dir / fragment.file).string(), fragment.text);
+    } catch (const std::exception& e) {
+        log_.push_back({fragment.file, 0, std::string("the checker could not prepare the shaders (") + e.what() + ")"});
+        fs::remove_all(dir, ec);
+        return;
+    }
+    build(dir.string(), vertex, fragment, guard);
+    fs::remove_all(dir, ec);
+}
+
+void StudentProgram::build(const std::string& dir, const ShaderFile& vs, const ShaderFile& fs, bool guard) {
     for (const ShaderFile* f : {&vs, &fs})
         if (f->problem) log_.push_back(*f->problem);
     if (!log_.empty()) return;
     try {
-        program_ = ShaderProgram(dir, {{GL_VERTEX_SHADER, vertex_file}, {GL_FRAGMENT_SHADER, fragment_file}});
+        program_ = ShaderProgram(dir, {{GL_VERTEX_SHADER, vertex_file_}, {GL_FRAGMENT_SHADER, fragment_file_}});
     } catch (const ShaderError& e) {
-        log_ = parse_shader_log(e.what(), vertex_file, fragment_file);
+        log_ = parse_shader_log(e.what(), vertex_file_, fragment_file_);
         return;
     }
     check_interface(vs.text, fs.text);
@@ -175,9 +204,56 @@ StudentProgram::FloatTexture::~FloatTexture() {
 }
 
 Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
-    const Scene& scene = es.scene;
     Framebuffer target(width, height, 0);
     target.bind();
+    draw(es, width, height);
+    Image image = target.read_rgb();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
+}
+
+Image StudentProgram::render_output(const ExerciseScene& es, int width, int height, PictureKind kind) {
+    // A float target: the output as the fragment shader received it, not
+    // rounded to 8 bits by the GPU (whose rounding differs from ours); the
+    // picture is then made by the same function as the CPU reference's.
+    GLuint fbo = 0, color = 0, depth = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    std::vector<float> rgba(std::size_t(width) * height * 4, 0.0f);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (complete) {
+        glViewport(0, 0, width, height);
+        draw(es, width, height, /*clear_to_zero=*/true);
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteRenderbuffers(1, &depth);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteFramebuffers(1, &fbo);
+    if (!complete) throw std::runtime_error("this GPU cannot draw into a float target (RGBA32F)");
+    std::vector<glm::vec3> values(std::size_t(width) * height);
+    for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom row
+        for (int x = 0; x < width; ++x) {
+            const float* p = &rgba[(std::size_t(height - 1 - y) * width + x) * 4];
+            values[std::size_t(y) * width + x] = glm::vec3(p[0], p[1], p[2]);
+        }
+    std::vector<ObjectGeometry> geometry;
+    for (const Object& o : es.scene.objects) geometry.push_back(build_geometry(es.scene, o));
+    return output_picture(kind, values, width, height, output_box(es.scene, geometry));
+}
+
+void StudentProgram::draw(const ExerciseScene& es, int width, int height, bool clear_to_zero) {
+    const Scene& scene = es.scene;
 #ifdef GL_FRAMEBUFFER_SRGB  // desktop GL; ES (WebGL2) never converts on write
     glDisable(GL_FRAMEBUFFER_SRGB);
 #endif
@@ -186,7 +262,8 @@ Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    if (clear_to_zero) glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    else glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     program_.use();
@@ -220,9 +297,6 @@ Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
     }
     glUseProgram(0);
     glBindTexture(GL_TEXTURE_2D, 0);
-    Image image = target.read_rgb();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return image;
 }
 
 std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercise& exercise) {
@@ -231,7 +305,88 @@ std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercis
     return images;
 }
 
-std::vector<Image> render_exercise_solution(const Exercise& exercise) {
+std::string vertex_output_shader(PictureKind kind) {
+    const char* name = kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos";
+    return std::string("#version 330 core\n"
+                       "// LightLab's checker: the vertex shader's output as the fragment stage receives it,\n"
+                       "// written unchanged into a float target, so that the vertex shader is judged alone.\n"
+                       "in vec3 ") + name + ";\nout vec4 fs_out_col;\nvoid main()\n{\n\tfs_out_col = vec4(" + name +
+           ", 1.0);\n}\n";
+}
+
+namespace {
+
+bool needs_kind(const std::vector<PictureKey>& needed, PictureKind kind) {
+    return std::any_of(needed.begin(), needed.end(), [kind](const PictureKey& k) { return k.first == kind; });
+}
+
+ShaderFile output_shader_file(PictureKind kind) {
+    ShaderFile f;
+    f.file = kVertexOutputShader;
+    f.text = vertex_output_shader(kind);
+    return f;
+}
+
+// The vertex pictures of `vertex` (the student's or the solution's vertex
+// shader) into `out`; a shader that does not link with the checker's output
+// shader (it has no such output) leaves the reason instead.
+void render_outputs(const Exercise& exercise, const std::vector<PictureKey>& needed, const ShaderFile& vertex,
+                    bool guard, Pictures& out) {
+    for (PictureKind kind : {PictureKind::Position, PictureKind::Normal}) {
+        if (!needs_kind(needed, kind)) continue;
+        StudentProgram program(vertex, output_shader_file(kind), guard);
+        if (!program.ok()) {
+            const char* name = kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos";
+            std::string why = vertex.file + " gives no output " + name + " the checker can read (out vec3 " + name + ";)";
+            if (!program.log().empty() && program.log()[0].file == vertex.file)
+                why = vertex.file + (program.log()[0].line > 0 ? ":" + std::to_string(program.log()[0].line) : "") +
+                      ": " + program.log()[0].message;
+            out.missing[kind] = why;
+            continue;
+        }
+        for (const PictureKey& key : needed)
+            if (key.first == kind)
+                out.images[key] =
+                    program.render_output(exercise.scenes[key.second], exercise.width, exercise.height, kind);
+    }
+}
+
+}  // namespace
+
+StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& exercise, const std::string& dir,
+                                       bool guard) {
+    StagePictures out;
+    const std::vector<PictureKey> needed = pictures_needed(exercise);
+    const ShaderFile vertex = read_shader_file(dir, exercise.vertex_file);
+    const ShaderFile fragment = read_shader_file(dir, exercise.fragment_file);
+    // The fragment steps: the solution's vertex shader feeds the student's
+    // fragment shader, so that a vertex mistake fails only its own steps.
+    std::optional<StudentProgram> fragment_stage;
+    if (needs_kind(needed, PictureKind::Fragment) && !exercise.solution_dir.empty()) {
+        ShaderFile solution_vertex = read_shader_file(exercise.solution_dir, exercise.vertex_file);
+        if (!solution_vertex.problem) {
+            fragment_stage.emplace(solution_vertex, fragment, guard);
+            if (!fragment_stage->ok()) {
+                const std::string why = fragment_stage->log().empty() ? "it does not link" : fragment_stage->log()[0].message;
+                out.warnings.push_back({exercise.fragment_file, 0,
+                                        exercise.fragment_file + " does not build with the exercise's own vertex shader (" +
+                                            why + "): its steps are judged with your " + exercise.vertex_file});
+                fragment_stage.reset();
+            }
+        }
+    }
+    for (const PictureKey& key : needed) {
+        const ExerciseScene& scene = exercise.scenes[key.second];
+        if (key.first == PictureKind::Together)
+            out.student.images[key] = program.render(scene, exercise.width, exercise.height);
+        else if (key.first == PictureKind::Fragment)
+            out.student.images[key] = (fragment_stage ? *fragment_stage : program).render(scene, exercise.width, exercise.height);
+    }
+    render_outputs(exercise, needed, vertex, guard, out.student);
+    return out;
+}
+
+Pictures render_exercise_solution(const Exercise& exercise) {
     if (exercise.solution_dir.empty()) return {};
     StudentProgram solution(exercise.solution_dir, exercise.vertex_file, exercise.fragment_file);
     if (!solution.ok()) {
@@ -240,7 +395,14 @@ std::vector<Image> render_exercise_solution(const Exercise& exercise) {
                      exercise.path.c_str(), exercise.solution_dir.c_str(), why.c_str());
         return {};
     }
-    return render_exercise_scenes(solution, exercise);
+    Pictures out;
+    const std::vector<PictureKey> needed = pictures_needed(exercise);
+    for (const PictureKey& key : needed)
+        if (key.first == PictureKind::Fragment || key.first == PictureKind::Together)
+            out.images[key] = solution.render(exercise.scenes[key.second], exercise.width, exercise.height);
+    render_outputs(exercise, needed, read_shader_file(exercise.solution_dir, exercise.vertex_file), false, out);
+    out.missing.clear();  // the solution's: never a reason to fail the student
+    return out;
 }
 
 }  // namespace lightlab

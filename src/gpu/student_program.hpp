@@ -6,6 +6,7 @@
 #pragma once
 
 #include "exercise/exercise.hpp"
+#include "exercise/stage_pictures.hpp"
 #include "exercise/student_files.hpp"
 #include "gpu/shader_program.hpp"
 #include "reference/rasterizer.hpp"
@@ -29,6 +30,10 @@ public:
     // compiled first and checked, so the log is the student's own.
     StudentProgram(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file,
                    bool guard_loops = false);
+    // The same from two texts already read (a stage of the student's with
+    // one of the solution's or the checker's: the stages of a check,
+    // exercise/stage_pictures.hpp). Their `problem`s are the log.
+    StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard_loops = false);
 
     bool ok() const { return program_.valid(); }
     const std::vector<ShaderMessage>& log() const { return log_; }
@@ -36,8 +41,14 @@ public:
     // Draw the scene (width x height, one sample per pixel, cleared to the
     // scene's background) and read it back, top row first. Needs ok().
     Image render(const ExerciseScene& scene, int width, int height);
+    // The interpolated vertex output the program's fragment shader writes
+    // (the checker's: vertex_output_shader) drawn into a float target and
+    // read back as its picture (exercise/stage_pictures.hpp). Needs ok().
+    Image render_output(const ExerciseScene& scene, int width, int height, PictureKind kind);
 
 private:
+    void build(const std::string& dir, const ShaderFile& vertex, const ShaderFile& fragment, bool guard);
+    void draw(const ExerciseScene& scene, int width, int height, bool clear_to_zero = false);
     void check_interface(const std::string& vertex_text, const std::string& fragment_text);
     // program_ becomes the guarded copy, if it builds (else it stays as written).
     void use_guarded_copy(const std::string& vertex_text, const std::string& fragment_text);
@@ -60,13 +71,34 @@ private:
 };
 
 // Every scene of `exercise` drawn by `program` at the exercise's image
-// size, in the exercise's order (the judge's `student` images). Needs ok().
+// size, in the exercise's order. Needs ok().
 std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercise& exercise);
 
+// The checker's fragment shader of a vertex step: it writes the
+// interpolated output `kind` names (vs_out_pos or vs_out_norm) as it came,
+// so that only the vertex shader is judged. File name: kVertexOutputShader.
+inline constexpr const char* kVertexOutputShader = "lightlab_vertex_output.frag";
+std::string vertex_output_shader(PictureKind kind);
+
+// What a check draws (exercise/stage_pictures.hpp), each stage on its own:
+// the student's vertex shader with the checker's output shader, the
+// solution's vertex shader with the student's fragment shader, and both of
+// the student's. `program` is the student's own pair (ok()); the others are
+// built here. A fragment shader that cannot pair with the solution's vertex
+// shader (it reads an output only the student's writes) is drawn with the
+// student's vertex shader, said in `warnings`.
+struct StagePictures {
+    Pictures student;
+    std::vector<ShaderMessage> warnings;
+};
+StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& exercise, const std::string& dir,
+                                       bool guard_loops = false);
+
 // The exercise's own solution (Exercise::solution_dir) drawn the same way
-// on this GPU: the judge's second reference (exercise/judge.hpp). Empty
-// when the exercise has none; a solution that does not build is the
-// exercise file's fault, said on stderr, and the judge has only the CPU's.
-std::vector<Image> render_exercise_solution(const Exercise& exercise);
+// on this GPU, every picture the check needs: the judge's second reference
+// (exercise/judge.hpp). Empty when the exercise has none; a solution that
+// does not build is the exercise file's fault, said on stderr, and the
+// judge has only the CPU's.
+Pictures render_exercise_solution(const Exercise& exercise);
 
 }  // namespace lightlab

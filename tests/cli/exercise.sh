@@ -13,21 +13,23 @@ json_get() { jq -c "$2" "$1"; }
 # --- A correct folder: exit 0, every step ticked, the JSON says so ---
 "$BIN" check "$SOL" >"$W/ok.txt" 2>"$W/ok.err"; rc=$?
 [[ $rc -eq 0 ]] || fail "the solution: exit $rc, expected 0 ($(cat "$W/ok.txt" "$W/ok.err"))"
-grep -q "9 of 9 steps pass" "$W/ok.txt" || fail "the solution: checklist $(cat "$W/ok.txt")"
-[[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 9 ]] || fail "the solution: nine ticks"
+grep -q "10 of 10 steps pass" "$W/ok.txt" || fail "the solution: checklist $(cat "$W/ok.txt")"
+[[ $(grep -c '^  \[ok\]' "$W/ok.txt") -eq 10 ]] || fail "the solution: ten ticks"
 "$BIN" check "$D/correct_max" --json >"$W/ok.json"; rc=$?
 [[ $rc -eq 0 ]] || fail "correct_max --json: exit $rc"
-[[ $(json_get "$W/ok.json" '[.passed, .compile.ok, (.steps | length), all(.steps[]; .passed and .mistake == null and .pixel == null)]') == '[true,true,9,true]' ]] \
+[[ $(json_get "$W/ok.json" '[.passed, .compile.ok, (.steps | length), all(.steps[]; .passed and .mistake == null and .pixel == null)]') == '[true,true,10,true]' ]] \
   || fail "correct_max --json: $(cat "$W/ok.json")"
 "$BIN" check "$D/correct_vec3" --language hu >"$W/hu.txt" || fail "correct_vec3: exit $?"
-grep -q "9 / 9 lépés kész" "$W/hu.txt" || fail "correct_vec3 --language hu: $(cat "$W/hu.txt")"
+grep -q "10 / 10 lépés kész" "$W/hu.txt" || fail "correct_vec3 --language hu: $(cat "$W/hu.txt")"
 
 # --- One mistake: exit 1, its step failed with its id, --out writes that step's images ---
 "$BIN" check "$D/mistake_normal_with_world" --json --out "$W/out" >"$W/nww.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "mistake_normal_with_world: exit $rc, expected 1"
-[[ $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | .id]') == '["world_normal"]' ]] \
-  || fail "mistake_normal_with_world: failed steps $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | .id]')"
-[[ $(json_get "$W/nww.json" '[.steps[] | select(.passed | not) | [.mistake, .mistakes, (.pixel | length)]][0]') \
+# A vertex mistake fails its vertex step only; the check of both shaders together waits for it.
+[[ $(json_get "$W/nww.json" '[[.steps[] | select(.state == "failed") | .id], [.steps[] | select(.state == "waiting") | [.id, .waiting_for]]]') \
+   == '[["world_normal"],[["together","world_normal"]]]' ]] \
+  || fail "mistake_normal_with_world: failed and waiting steps $(json_get "$W/nww.json" '[.steps[] | [.id, .state]]')"
+[[ $(json_get "$W/nww.json" '[.steps[] | select(.state == "failed") | [.mistake, .mistakes, (.pixel | length)]][0]') \
    == '["normal_with_world",["normal_with_world"],2]' ]] || fail "mistake_normal_with_world: $(cat "$W/nww.json")"
 for kind in student reference difference; do
   f="$W/out/world_normal-ellipsoid-$kind.png"
@@ -39,13 +41,15 @@ done
 grep -q "it looks like reflect_sign or eye_reversed (these give the same picture here)" "$W/rs.txt" \
   || fail "mistake_reflect_sign: $(cat "$W/rs.txt")"
 
-# --- The skeleton from exercise new: every step fails (none is done yet) ---
+# --- The skeleton from exercise new: no tick; the two vertex steps and
+# ambient fail (nothing of theirs is written), every later step waits ---
 "$BIN" exercise new "$W/student" >"$W/new.txt" || fail "exercise new: exit $?"
 [[ -f "$W/student/lights.vert" && -f "$W/student/lights.frag" ]] || fail "exercise new: files"
 expect_exit 2 'lights\.vert: exists already' "$BIN" exercise new "$W/student"
 "$BIN" check "$W/student" --json >"$W/skeleton.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "skeleton: exit $rc, expected 1"
-[[ $(json_get "$W/skeleton.json" '[.compile.ok, ([.steps[] | select(.passed | not)] | length)]') == '[true,9]' ]] \
+[[ $(json_get "$W/skeleton.json" '[.compile.ok, [.steps[] | select(.state == "failed") | .id], ([.steps[] | select(.state == "waiting")] | length), ([.steps[] | select(.passed)] | length)]') \
+   == '[true,["world_position","world_normal","ambient"],7,0]' ]] \
   || fail "skeleton: $(cat "$W/skeleton.json")"
 
 # --- Shaders that do not build: exit 1, the log with file and line ---

@@ -59,7 +59,28 @@ TEST(ExerciseFile, LightsHasTheSheetsStepsAndMistakes) {
     std::vector<std::string> steps;
     for (const ExerciseStep& s : ex.steps) steps.push_back(s.id);
     EXPECT_EQ(steps, (std::vector<std::string>{"world_position", "world_normal", "ambient", "diffuse", "specular",
-                                                "specular_gate", "texture", "point_light", "directional_light"}));
+                                                "specular_gate", "texture", "point_light", "directional_light",
+                                                "together"}));
+    // Each stage judged alone: the two vertex steps on the vertex shader's
+    // outputs, the light steps on the fragment shader, then both together.
+    EXPECT_EQ(ex.steps[0].stage, StepStage::Vertex);
+    EXPECT_EQ(ex.steps[0].output, StageOutput::Position);
+    EXPECT_EQ(ex.steps[1].output, StageOutput::Normal);
+    for (std::size_t i = 2; i + 1 < ex.steps.size(); ++i) EXPECT_EQ(ex.steps[i].stage, StepStage::Fragment) << ex.steps[i].id;
+    EXPECT_EQ(ex.steps.back().stage, StepStage::Together);
+    // A step waits for the steps whose part it needs.
+    auto needs = [&](const std::string& id) {
+        std::vector<std::string> out;
+        for (const ExerciseStep& s : ex.steps)
+            if (s.id == id)
+                for (std::size_t n : s.needs) out.push_back(ex.steps[n].id);
+        return out;
+    };
+    EXPECT_EQ(needs("specular_gate"), std::vector<std::string>{"specular"});
+    EXPECT_EQ(needs("texture"), (std::vector<std::string>{"ambient", "diffuse", "specular"}));
+    EXPECT_EQ(needs("point_light"), std::vector<std::string>{"texture"});
+    EXPECT_EQ(needs("directional_light"), std::vector<std::string>{"texture"});
+    EXPECT_TRUE(needs("ambient").empty());
     std::vector<std::string> mistakes;
     for (const ExerciseMistake& m : ex.mistakes) mistakes.push_back(m.id);
     EXPECT_EQ(mistakes, (std::vector<std::string>{"normal_with_world", "normal_w1", "no_renormalize",
@@ -107,6 +128,26 @@ TEST(ExerciseFile, ErrorsNameTheFileAndThePath) {
     EXPECT_EQ(error_of(small_exercise(R"({"lights": [{}], "objects": [{"shape": "plane"}]})",
                                       R"(, {"id": "no_texture", "pitfalls": ["no_texture"], "explain": {"en": "t", "hu": "t"}})")),
               "x.json: mistakes[3].id: \"no_texture\" is given twice");
+}
+
+TEST(ExerciseFile, StagesAndPrerequisitesAreChecked) {
+    const std::string step = "{\"id\": \"specular\", ";
+    auto with = [&](const std::string& fields) {
+        std::string text = small_exercise();
+        text.replace(text.find(step), step.size(), step + fields + ", ");
+        return error_of(text);
+    };
+    EXPECT_EQ(with(R"("stage": "geometry")"),
+              "x.json: steps[0].stage: \"geometry\" is not a stage (vertex, fragment, together)");
+    EXPECT_EQ(with(R"("stage": "vertex")"), "x.json: steps[0]: a vertex step needs \"output\": \"position\" or \"normal\"");
+    EXPECT_EQ(with(R"("stage": "vertex", "output": "colour")"),
+              "x.json: steps[0].output: \"colour\" is not a vertex output (position, normal)");
+    EXPECT_EQ(with(R"("output": "normal")"), "x.json: steps[0].output: only a vertex step has an output to judge");
+    // A step may need only steps before it: no cycle, no forward reference.
+    EXPECT_EQ(with(R"("needs": ["specular"])"),
+              "x.json: steps[0].needs[0]: \"specular\" is not an earlier step (a step needs only steps before it)");
+    EXPECT_EQ(with(R"("needs": "ambient")"), "x.json: steps[0].needs: expected an array, got \"ambient\"");
+    EXPECT_EQ(with(R"("stage": "together", "needs": [])"), "(no error)");
 }
 
 // Read by the scene's JSON reader: a syntax error has its line and column,
@@ -224,12 +265,12 @@ TEST(ExerciseJudge, EqualPicturesPassAMistakesPictureIsNamedAndTwinsTogether) {
     const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
     ReferenceRenders refs(ex);
     // The reference itself passes.
-    CheckReport right = judge_exercise(ex, {refs.correct(0).to_image()}, refs);
+    CheckReport right = judge_exercise(ex, colour_pictures(ex, {refs.correct(0).to_image()}), refs);
     ASSERT_EQ(right.steps.size(), 1u);
     EXPECT_TRUE(right.passed());
     EXPECT_TRUE(right.steps[0].mistakes.empty());
     // reflect(l, n) and a reversed eye negate the same dot product: both named.
-    CheckReport wrong = judge_exercise(ex, {refs.with(0, 0).to_image()}, refs);
+    CheckReport wrong = judge_exercise(ex, colour_pictures(ex, {refs.with(0, 0).to_image()}), refs);
     EXPECT_FALSE(wrong.passed());
     EXPECT_EQ(wrong.steps[0].mistakes, (std::vector<std::size_t>{0, 1}));
     const std::string message = step_message(ex, wrong.steps[0], Language::English);
@@ -239,7 +280,7 @@ TEST(ExerciseJudge, EqualPicturesPassAMistakesPictureIsNamedAndTwinsTogether) {
     // A picture no mistake gives: said so; no_texture (white surface) never shows here.
     Image other = refs.correct(0).to_image();
     for (auto& p : other.pixels) p = std::uint8_t(255 - p);
-    CheckReport unknown = judge_exercise(ex, {other}, refs);
+    CheckReport unknown = judge_exercise(ex, colour_pictures(ex, {other}), refs);
     EXPECT_TRUE(unknown.steps[0].mistakes.empty());
     EXPECT_NE(step_message(ex, unknown.steps[0], Language::English).find("no known mistake gives this picture"),
               std::string::npos);
@@ -255,12 +296,12 @@ TEST(ExerciseJudge, TheSolutionOnTheSameGpuIsTheSecondReference) {
     ReferenceRenders refs(ex);
     Image other_gpu = refs.correct(0).to_image();
     for (auto& p : other_gpu.pixels) p = std::uint8_t(std::min(255, p + 4));  // 4 levels: over the tolerance's max 2
-    EXPECT_FALSE(judge_exercise(ex, {other_gpu}, refs).passed());
-    CheckReport both = judge_exercise(ex, {other_gpu}, refs, {other_gpu});
+    EXPECT_FALSE(judge_exercise(ex, colour_pictures(ex, {other_gpu}), refs).passed());
+    CheckReport both = judge_exercise(ex, colour_pictures(ex, {other_gpu}), refs, colour_pictures(ex, {other_gpu}));
     EXPECT_TRUE(both.passed());
     EXPECT_EQ(both.steps[0].diff.max, 0);  // reported against the reference it matched
-    EXPECT_FALSE(judge_exercise(ex, {other_gpu}, refs, {refs.correct(0).to_image()}).passed());
-    CheckReport mistake = judge_exercise(ex, {refs.with(0, 0).to_image()}, refs, {other_gpu});
+    EXPECT_FALSE(judge_exercise(ex, colour_pictures(ex, {other_gpu}), refs, colour_pictures(ex, {refs.correct(0).to_image()})).passed());
+    CheckReport mistake = judge_exercise(ex, colour_pictures(ex, {refs.with(0, 0).to_image()}), refs, colour_pictures(ex, {other_gpu}));
     EXPECT_FALSE(mistake.passed());
     EXPECT_EQ(mistake.steps[0].mistakes, (std::vector<std::size_t>{0, 1}));
 }
@@ -281,7 +322,7 @@ TEST(ExerciseFile, TheSolutionFolderMustHoldBothFiles) {
 TEST(ExerciseJudge, JsonHasTheIssuesFormat) {
     const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
     ReferenceRenders refs(ex);
-    auto j = nlohmann::json::parse(report_json(ex, judge_exercise(ex, {refs.with(0, 1).to_image()}, refs)));
+    auto j = nlohmann::json::parse(report_json(ex, judge_exercise(ex, colour_pictures(ex, {refs.with(0, 1).to_image()}), refs)));
     EXPECT_EQ(j["passed"], false);
     EXPECT_EQ(j["compile"]["ok"], true);
     EXPECT_TRUE(j["compile"]["log"].empty());
@@ -310,8 +351,8 @@ TEST(ExerciseJudge, JsonHasTheIssuesFormat) {
 TEST(ExerciseJudge, ReportJsonReadsBackAsTheSameReport) {
     const Exercise ex = parse_exercise(small_exercise(), "small.json", "");
     ReferenceRenders refs(ex);
-    const CheckReport wrong = judge_exercise(ex, {refs.with(0, 1).to_image()}, refs);
-    const CheckReport right = judge_exercise(ex, {refs.correct(0).to_image()}, refs);
+    const CheckReport wrong = judge_exercise(ex, colour_pictures(ex, {refs.with(0, 1).to_image()}), refs);
+    const CheckReport right = judge_exercise(ex, colour_pictures(ex, {refs.correct(0).to_image()}), refs);
     for (const CheckReport& r : {wrong, right, compile_failure_report(ex, {{"lights.frag", 12, "error: x"}}),
                                  unfinished_report(ex, "the shaders did not finish in 5 s")}) {
         const std::string text = report_json(ex, r);

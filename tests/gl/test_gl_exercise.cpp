@@ -34,21 +34,27 @@ protected:
         static ReferenceRenders r(exercise());
         return r;
     }
-    // Build and draw every scene, then judge; the folder must build.
+    // Build and draw every stage's pictures, then judge; the folder must build.
     static CheckReport check(const std::string& dir) {
         StudentProgram program(dir, "lights.vert", "lights.frag");
         EXPECT_TRUE(program.ok()) << dir << ": " << (program.log().empty() ? "" : program.log()[0].message);
         if (!program.ok()) return {};
-        static const std::vector<Image> solution = render_exercise_solution(exercise());
-        EXPECT_EQ(solution.size(), exercise().scenes.size()) << "the exercise's solution did not draw";
-        return judge_exercise(exercise(), render_exercise_scenes(program, exercise()), refs(), solution);
+        static const Pictures solution = render_exercise_solution(exercise());
+        EXPECT_EQ(solution.images.size(), pictures_needed(exercise()).size()) << "the exercise's solution did not draw";
+        StagePictures pictures = render_exercise_pictures(program, exercise(), dir);
+        CheckReport report = judge_exercise(exercise(), pictures.student, refs(), solution);
+        report.warnings = pictures.warnings;
+        return report;
     }
-    static std::vector<std::string> failed(const CheckReport& r) {
+    static std::vector<std::string> in_state(const CheckReport& r, StepResult::State state) {
         std::vector<std::string> ids;
         for (const StepResult& s : r.steps)
-            if (!s.passed) ids.push_back(s.id);
+            if (s.state() == state) ids.push_back(s.id);
         return ids;
     }
+    static std::vector<std::string> failed(const CheckReport& r) { return in_state(r, StepResult::State::Failed); }
+    static std::vector<std::string> ticked(const CheckReport& r) { return in_state(r, StepResult::State::Passed); }
+    static std::vector<std::string> waiting(const CheckReport& r) { return in_state(r, StepResult::State::Waiting); }
     static std::vector<std::string> named(const StepResult& s) {
         std::vector<std::string> ids;
         for (std::size_t m : s.mistakes) ids.push_back(exercise().mistakes[m].id);
@@ -66,7 +72,7 @@ protected:
 TEST_F(GlExercise, ThreeCorrectSolutionsPassEveryStep) {
     for (const std::string& name : {solution_folder(), folder("correct_max"), folder("correct_vec3")}) {
         CheckReport r = check(name);
-        ASSERT_EQ(r.steps.size(), 9u);
+        ASSERT_EQ(r.steps.size(), 10u);
         EXPECT_TRUE(r.passed()) << name << ":\n" << report_text(exercise(), r, Language::English);
     }
 }
@@ -79,14 +85,16 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
     const std::map<std::string, std::pair<std::string, std::vector<std::string>>> expected{
         {"normal_with_world", {"world_normal", {"normal_with_world"}}},
         {"normal_w1", {"world_normal", {"normal_w1"}}},
-        {"no_renormalize", {"world_normal", {"no_renormalize"}}},
+        {"no_renormalize", {"diffuse", {"no_renormalize"}}},
         {"diffuse_without_clamp", {"diffuse", {"diffuse_without_clamp"}}},
         {"to_light_reversed", {"diffuse", {"to_light_reversed"}}},
         {"reflect_sign", {"specular", {"reflect_sign", "eye_reversed"}}},
         {"eye_reversed", {"specular", {"reflect_sign", "eye_reversed"}}},
         {"specular_without_gate", {"specular_gate", {"specular_without_gate"}}},
         {"no_texture", {"texture", {"no_texture"}}},
-        {"texture_added", {"texture", {"texture_added"}}},
+        // Added to a white surface the texture saturates it: the ambient
+        // step fails first, and names what the texture step's pictures show.
+        {"texture_added", {"ambient", {"texture_added"}}},
     };
     for (const auto& [mistake, want] : expected) {
         CheckReport r = check(folder("mistake_" + mistake));
@@ -102,16 +110,74 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
     }
 }
 
-// The normal's transformation and the gate touch only their own step (the
-// other scenes have no non-uniform scale, and no light behind a surface).
-// A normal not normalized again also fails the steps drawn on curved
-// meshes, whose interpolated normals are shorter than 1: rightly so.
-TEST_F(GlExercise, NormalAndGateMistakesFailOnlyTheirStep) {
-    EXPECT_EQ(failed(check(folder("mistake_normal_with_world"))), std::vector<std::string>{"world_normal"});
-    EXPECT_EQ(failed(check(folder("mistake_normal_w1"))), std::vector<std::string>{"world_normal"});
+// Each stage is judged alone: a vertex mistake fails only its vertex step
+// (the light steps draw the student's fragment shader with the solution's
+// vertex shader), and the final check of both together waits for it. A
+// fragment mistake never fails a vertex step. The gate touches only its
+// own step (no other scene has the light behind a surface); a normal not
+// normalized again fails diffuse, whose ellipsoid's normals are far from
+// unit length, and the steps that need diffuse wait.
+TEST_F(GlExercise, EachStageIsJudgedAlone) {
+    for (const char* vertex_mistake : {"mistake_normal_with_world", "mistake_normal_w1"}) {
+        const CheckReport r = check(folder(vertex_mistake));
+        EXPECT_EQ(failed(r), std::vector<std::string>{"world_normal"}) << vertex_mistake;
+        EXPECT_EQ(waiting(r), std::vector<std::string>{"together"}) << vertex_mistake;
+    }
+    for (const char* fragment_mistake :
+         {"mistake_diffuse_without_clamp", "mistake_to_light_reversed", "mistake_reflect_sign", "mistake_eye_reversed",
+          "mistake_specular_without_gate", "mistake_no_texture", "mistake_texture_added", "mistake_no_renormalize"}) {
+        const CheckReport r = check(folder(fragment_mistake));
+        EXPECT_EQ(step(r, "world_position").state(), StepResult::State::Passed) << fragment_mistake;
+        EXPECT_EQ(step(r, "world_normal").state(), StepResult::State::Passed) << fragment_mistake;
+        EXPECT_FALSE(failed(r).empty()) << fragment_mistake;
+    }
     EXPECT_EQ(failed(check(folder("mistake_specular_without_gate"))), std::vector<std::string>{"specular_gate"});
-    EXPECT_EQ(failed(check(folder("mistake_no_renormalize"))),
-              (std::vector<std::string>{"world_normal", "specular", "texture", "point_light", "directional_light"}));
+    const CheckReport unnormalized = check(folder("mistake_no_renormalize"));
+    EXPECT_EQ(failed(unnormalized), std::vector<std::string>{"diffuse"});
+    EXPECT_EQ(waiting(unnormalized), (std::vector<std::string>{"specular", "specular_gate", "texture", "point_light",
+                                                               "directional_light", "together"}));
+}
+
+// A student working in the sheet's order sees exactly the steps done as
+// ticks: after the vertex shader, after each term, after the gate and after
+// the texture. A step not done yet is a cross or waits for the step it
+// needs; never a tick for a part not written.
+TEST_F(GlExercise, PartialSolutionsInTheSheetsOrderTickTheirSteps) {
+    const auto vertex_only = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-partial-1";
+    std::filesystem::create_directories(vertex_only);
+    std::filesystem::copy_file(solution_folder() + "/lights.vert", vertex_only / "lights.vert",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(vertex_only / "lights.frag") << skeleton_fragment_shader();
+    struct Partial {
+        std::string dir;
+        std::vector<std::string> ticks, crosses;
+    };
+    const std::vector<Partial> partials{
+        {vertex_only.string(), {"world_position", "world_normal"}, {"ambient"}},
+        {folder("partial_2_ambient"), {"world_position", "world_normal", "ambient"}, {"diffuse"}},
+        {folder("partial_3_diffuse"), {"world_position", "world_normal", "ambient", "diffuse"}, {"specular"}},
+        {folder("partial_4_specular"), {"world_position", "world_normal", "ambient", "diffuse", "specular"},
+         {"specular_gate", "texture"}},
+        {folder("partial_5_gate"),
+         {"world_position", "world_normal", "ambient", "diffuse", "specular", "specular_gate"},
+         {"texture"}},
+        {solution_folder(),
+         {"world_position", "world_normal", "ambient", "diffuse", "specular", "specular_gate", "texture", "point_light",
+          "directional_light", "together"},
+         {}},
+    };
+    for (const Partial& p : partials) {
+        const CheckReport r = check(p.dir);
+        const std::string report = report_text(exercise(), r, Language::English);
+        EXPECT_EQ(ticked(r), p.ticks) << p.dir << ":\n" << report;
+        EXPECT_EQ(failed(r), p.crosses) << p.dir << ":\n" << report;
+        // Everything after: waiting, for a step that does not pass.
+        EXPECT_EQ(ticked(r).size() + failed(r).size() + waiting(r).size(), r.steps.size()) << p.dir << ":\n" << report;
+        for (const StepResult& s : r.steps)
+            if (s.state() == StepResult::State::Waiting) {
+                EXPECT_NE(step(r, s.waiting_for).state(), StepResult::State::Passed) << p.dir << ", " << s.id;
+            }
+    }
 }
 
 // With the true inverse transpose, w = 1 gives the same picture as w = 0:
@@ -151,17 +217,19 @@ TEST_F(GlExercise, GuardedLoopsFinishAndShowTheMarker) {
     EXPECT_EQ(a.pixels, b.pixels);
 }
 
-TEST_F(GlExercise, TheSkeletonFailsEveryStep) {
+TEST_F(GlExercise, TheSkeletonTicksNothing) {
     // `exercise new` writes only gl_Position, the texture coordinates and
-    // the texture lookup: every step's scenes need the lighting sum, which
-    // it does not have yet, so all nine fail and no mistake is named.
+    // the texture lookup: the two vertex steps and ambient fail (nothing of
+    // theirs is written), every later step waits for one of them.
     const auto dir = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-skeleton";
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "lights.vert") << skeleton_vertex_shader();
     std::ofstream(dir / "lights.frag") << skeleton_fragment_shader();
     CheckReport r = check(dir.string());
-    EXPECT_EQ(failed(r).size(), 9u) << report_text(exercise(), r, Language::English);
-    for (const StepResult& s : r.steps) EXPECT_TRUE(s.mistakes.empty()) << s.id;
+    const std::string report = report_text(exercise(), r, Language::English);
+    EXPECT_TRUE(ticked(r).empty()) << report;
+    EXPECT_EQ(failed(r), (std::vector<std::string>{"world_position", "world_normal", "ambient"})) << report;
+    EXPECT_EQ(waiting(r).size(), r.steps.size() - 3) << report;
 }
 
 TEST_F(GlExercise, BadShadersGiveAClearLog) {

@@ -13,7 +13,7 @@ cp "$D/mistake_normal_with_world/lights.vert" "$D/mistake_normal_with_world/ligh
 cd "$OUT"; rm -f lightlab-exercise-*.png
 
 start_window "$OUT/run.log" exercise "$S" --window-size 1280x720 || finish
-wait_for_line "$OUT/run.log" "exercise: 8 of 9 steps pass" 30 || fail "the first check: $(cat "$OUT/run.log")"
+wait_for_line "$OUT/run.log" "exercise: 8 of 10 steps pass" 30 || fail "the first check: $(cat "$OUT/run.log")"
 wait_for_line "$OUT/run.log" "exercise: shaders reloaded" 10 || fail "the student's program was not built: $(cat "$OUT/run.log")"
 keys F12
 wait_for_line "$OUT/run.log" "screenshot lightlab-exercise-1.png" 5 || fail "F12 wrote no screenshot"
@@ -36,7 +36,7 @@ wait_for_line "$OUT/run.log" "screenshot lightlab-exercise-2.png" 5 || fail "F12
 cp "$SOL/lights.vert" "$S/lights.vert"
 touch "$S/lights.vert"
 wait_for_line "$OUT/run.log" "exercise: world_normal now passes" 30 || fail "the fix did not tick world_normal: $(cat "$OUT/run.log")"
-wait_for_line "$OUT/run.log" "exercise: 9 of 9 steps pass" 5 || fail "not every step passes after the fix: $(cat "$OUT/run.log")"
+wait_for_line "$OUT/run.log" "exercise: 10 of 10 steps pass" 5 || fail "not every step passes after the fix: $(cat "$OUT/run.log")"
 wait_frames 3
 keys F12
 wait_for_line "$OUT/run.log" "screenshot lightlab-exercise-3.png" 5 || fail "F12 wrote no screenshot after the fix"
