@@ -118,6 +118,7 @@ add_library(lightlab_exercise STATIC
   src/exercise/judge.cpp
   src/exercise/report.cpp
   src/exercise/stage_pictures.cpp
+  src/exercise/interface_names.cpp
   src/exercise/loop_guard.cpp
 )
 target_link_libraries(lightlab_exercise PUBLIC lightlab_reference)

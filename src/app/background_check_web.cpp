@@ -47,7 +47,8 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
     if (std::optional<std::string> missing = missing_student_file(cfg, exercise_))
         return unfinished_report(exercise_, *missing);
     // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
-    StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true);
+    StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true,
+                           exercise_.interface);
     if (!program.ok()) return compile_failure_report(exercise_, program.log());
     StagePictures pictures = render_exercise_pictures(program, exercise_, cfg.dir, /*guard_loops=*/true);
     const auto& images = pictures.student.images;

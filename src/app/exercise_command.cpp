@@ -49,7 +49,8 @@ bool write_all(int fd, const void* data, std::size_t size) {
 
 // Writes: 4 bytes of header length, the header (JSON: ok, the log, the
 // warnings, the pictures that follow as [kind, scene, "student" or
-// "solution"] and the kinds that could not be drawn with why), then if ok
+// "solution"], the kinds that could not be drawn and the scenes whose
+// light the shaders cannot take, with why), then if ok
 // width * height * 3 bytes per picture in the header's order: the student's
 // stages (exercise/stage_pictures.hpp), then the exercise's solution drawn
 // by the same GPU (exercise/judge.hpp says why).
@@ -57,13 +58,14 @@ bool write_all(int fd, const void* data, std::size_t size) {
     int code = 0;
     try {
         HeadlessContext context;
-        StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file);
+        StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file, false, exercise.interface);
         auto messages = [](const std::vector<ShaderMessage>& list) {
             nlohmann::json out = nlohmann::json::array();
             for (const ShaderMessage& m : list) out.push_back({m.file, m.line, m.message});
             return out;
         };
-        nlohmann::json pictures = nlohmann::json::array(), missing = nlohmann::json::object();
+        nlohmann::json pictures = nlohmann::json::array(), missing = nlohmann::json::object(),
+                       inexpressible = nlohmann::json::object();
         std::vector<const Image*> images;
         StagePictures student;
         Pictures solution;
@@ -77,12 +79,14 @@ bool write_all(int fd, const void* data, std::size_t size) {
                     images.push_back(&image);
                 }
             for (const auto& [kind, why] : student.student.missing) missing[picture_kind_name(kind)] = why;
+            for (const auto& [scene, why] : student.student.inexpressible) inexpressible[std::to_string(scene)] = why;
         }
         const std::string header = nlohmann::json{{"ok", program.ok()},
                                                   {"log", messages(program.log())},
                                                   {"warnings", messages(student.warnings)},
                                                   {"pictures", pictures},
-                                                  {"missing", missing}}
+                                                  {"missing", missing},
+                                                  {"inexpressible", inexpressible}}
                                        .dump();
         const std::uint32_t size = std::uint32_t(header.size());
         if (!write_all(fd, &size, sizeof size) || !write_all(fd, header.data(), header.size())) _exit(3);
@@ -177,6 +181,11 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
             if (!picture_kind_from_name(name, kind)) return crashed();
             out.student.missing[kind] = why.get<std::string>();
         }
+        for (const auto& [scene, why] : header.at("inexpressible").items()) {
+            const std::size_t s = std::stoul(scene);
+            if (s >= exercise.scenes.size()) return crashed();
+            out.student.inexpressible[s] = why.get<std::string>();
+        }
         std::size_t at = sizeof size + size;
         const std::size_t bytes = std::size_t(exercise.width) * exercise.height * 3;
         for (const auto& p : header.at("pictures")) {
@@ -190,7 +199,7 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
             at += bytes;
             (p.at(2).get<std::string>() == "solution" ? out.solution : out.student).images[{kind, scene}] = std::move(image);
         }
-    } catch (const nlohmann::json::exception&) {
+    } catch (const std::exception&) {  // a header that is not ours: as a crash
         return crashed();
     }
     out.finished = true;

@@ -150,7 +150,7 @@ void ExerciseApp::take_report(CheckOutcome outcome) {
         return;
     }
     // The check drew every scene with these files and finished: safe to build here.
-    StudentProgram built(cfg_.dir, exercise_.vertex_file, exercise_.fragment_file);
+    StudentProgram built(cfg_.dir, exercise_.vertex_file, exercise_.fragment_file, false, exercise_.interface);
     if (built.ok()) {
         program_.emplace(std::move(built));
         panel_.status = "shaders reloaded";

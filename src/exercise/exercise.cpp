@@ -139,12 +139,75 @@ bool set_pitfall(Pitfalls& pitfalls, const std::string& name) {
     return false;
 }
 
+const InterfaceVariable* ExerciseInterface::find(const std::vector<InterfaceVariable>& list, const std::string& name) const {
+    for (const InterfaceVariable& v : list)
+        if (std::find(v.names.begin(), v.names.end(), name) != v.names.end()) return &v;
+    return nullptr;
+}
+
+namespace {
+
+std::vector<std::string> glsl_names(const json& v, const std::string& path) {
+    expect_array(v, path);
+    if (v.empty()) fail(path, "expected at least one name");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string p = index(path, i), s = non_empty_string(v[i], p);
+        for (char c : s)
+            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) fail(p, "\"" + s + "\" is not a GLSL name");
+        out.push_back(s);
+    }
+    return out;
+}
+
+// One list of the interface: [{"names": [...], "types": [...], "location": n}].
+std::vector<InterfaceVariable> read_variables(const json& v, const std::string& path, bool with_location) {
+    expect_array(v, path);
+    std::vector<InterfaceVariable> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string p = index(path, i);
+        expect_object(v[i], p);
+        known_keys(v[i], p, with_location ? std::initializer_list<std::string_view>{"names", "types", "location"}
+                                          : std::initializer_list<std::string_view>{"names", "types"});
+        InterfaceVariable var;
+        var.names = glsl_names(member(v[i], p, "names"), child(p, "names"));
+        var.types = glsl_names(member(v[i], p, "types"), child(p, "types"));
+        if (with_location) var.location = int(number(member(v[i], p, "location"), child(p, "location"), 0, 15));
+        for (const InterfaceVariable& before : out)
+            for (const std::string& n : var.names)
+                if (std::find(before.names.begin(), before.names.end(), n) != before.names.end())
+                    fail(child(p, "names"), "\"" + n + "\" is given twice");
+        out.push_back(std::move(var));
+    }
+    return out;
+}
+
+ExerciseInterface read_interface(const json& v, const std::string& path) {
+    expect_object(v, path);
+    known_keys(v, path, {"inputs", "varyings", "uniforms", "output", "light_dir"});
+    ExerciseInterface out;
+    if (auto it = v.find("inputs"); it != v.end()) out.inputs = read_variables(*it, child(path, "inputs"), true);
+    if (auto it = v.find("varyings"); it != v.end()) out.varyings = read_variables(*it, child(path, "varyings"), false);
+    if (auto it = v.find("uniforms"); it != v.end()) out.uniforms = read_variables(*it, child(path, "uniforms"), false);
+    if (auto it = v.find("output"); it != v.end()) out.output = glsl_names(json::array({*it}), child(path, "output"))[0];
+    if (auto it = v.find("light_dir"); it != v.end()) {
+        const std::string way = non_empty_string(*it, child(path, "light_dir"));
+        if (way != "towards_light" && way != "from_light")
+            fail(child(path, "light_dir"), "expected \"towards_light\" or \"from_light\", got \"" + way + "\"");
+        out.light_dir_towards_light = way == "towards_light";
+    }
+    return out;
+}
+
+}  // namespace
+
 namespace {
 
 // The exercise from its parsed JSON; throws Problem.
 Exercise read_exercise(const json& root, const std::string& name, const std::string& base_dir) {
     expect_object(root, "");
-    known_keys(root, "", {"exercise", "title", "files", "solution", "image_size", "tolerance", "scenes", "steps", "mistakes"});
+    known_keys(root, "", {"exercise", "title", "files", "interface", "solution", "image_size", "tolerance", "scenes", "steps",
+                          "mistakes"});
     Exercise ex;
     ex.path = name;
     ex.name = identifier(member(root, "", "exercise"), "exercise");
@@ -158,6 +221,7 @@ Exercise read_exercise(const json& root, const std::string& name, const std::str
             if (f->find('/') != std::string::npos || f->find('\\') != std::string::npos || *f == "." || *f == "..")
                 fail(f == &ex.vertex_file ? "files.vertex" : "files.fragment", "expected a file name without a folder");
     }
+    if (auto it = root.find("interface"); it != root.end()) ex.interface = read_interface(*it, "interface");
     if (auto it = root.find("solution"); it != root.end()) {
         namespace fs = std::filesystem;
         const std::string folder = non_empty_string(*it, "solution");

@@ -79,11 +79,43 @@ struct ExerciseStep {
     std::vector<std::size_t> needs;
 };
 
+// One variable of the interface between LightLab and the student's shaders.
+struct InterfaceVariable {
+    std::vector<std::string> names;  // the names accepted, the sheet's first
+    std::vector<std::string> types;  // the GLSL types accepted, the sheet's first
+    int location = -1;               // a vertex input: the mesh attribute it is bound to (by name, before linking)
+};
+
+// The interface the exercise file declares (its "interface"): the vertex
+// inputs LightLab feeds, the varyings the checker's own stages read or
+// write, the uniforms it sets. The defaults are the sheet's with the
+// course's own spellings (docs/exercise.md, "The interface").
+struct ExerciseInterface {
+    std::vector<InterfaceVariable> inputs{
+        {{"vs_in_pos"}, {"vec3"}, 0}, {{"vs_in_norm", "vs_in_normal"}, {"vec3"}, 1}, {{"vs_in_tex", "vs_in_tex0"}, {"vec2"}, 2}};
+    std::vector<InterfaceVariable> varyings{
+        {{"vs_out_pos"}, {"vec3"}, -1}, {{"vs_out_norm", "vs_out_normal"}, {"vec3"}, -1}, {{"vs_out_tex", "vs_out_tex0"}, {"vec2"}, -1}};
+    // light_pos: vec4, w = 1 a point light at xyz, w = 0 a directional
+    // light towards xyz; or vec3, a point light. light_dir: vec3, a
+    // directional light's direction (light_dir_towards_light says which way).
+    std::vector<InterfaceVariable> uniforms{
+        {{"MVP"}, {"mat4"}, -1},     {{"world"}, {"mat4"}, -1},          {{"worldIT"}, {"mat4"}, -1},
+        {{"eye_pos"}, {"vec3"}, -1}, {{"light_pos"}, {"vec4", "vec3"}, -1}, {{"light_dir"}, {"vec3"}, -1},
+        {{"La"}, {"vec4"}, -1},      {{"Ld"}, {"vec4"}, -1},             {{"Ls"}, {"vec4"}, -1},
+        {{"Ka"}, {"vec4"}, -1},      {{"Kd"}, {"vec4"}, -1},             {{"Ks"}, {"vec4"}, -1},
+        {{"specular_power"}, {"float"}, -1}, {{"texImage"}, {"sampler2D"}, -1}};
+    std::string output = "fs_out_col";
+    bool light_dir_towards_light = true;  // false: light_dir is the way the light travels
+    // The variable one of whose names is `name`; null when none.
+    const InterfaceVariable* find(const std::vector<InterfaceVariable>& list, const std::string& name) const;
+};
+
 struct Exercise {
     std::string path;  // the file, for messages
     std::string name;  // "lights"
     BilingualText title;
     std::string vertex_file = "lights.vert", fragment_file = "lights.frag";
+    ExerciseInterface interface;
     // The exercise's own solution: a folder (the file's "solution", beside
     // it) holding the same two files. The checker draws it on the student's
     // GPU as a second reference (exercise/judge.hpp); empty when none.

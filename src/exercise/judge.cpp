@@ -157,6 +157,12 @@ StepResult judge_step(const Exercise& exercise, const ExerciseStep& step, const 
         r.failure = why->second;
         return r;
     }
+    if (kind == PictureKind::Fragment || kind == PictureKind::Together)
+        for (std::size_t s : step.scenes)
+            if (auto why = student.inexpressible.find(s); why != student.inexpressible.end()) {
+                r.not_applicable = "scene \"" + exercise.scenes[s].name + "\" has " + why->second;
+                return r;
+            }
     r.passed = true;
     bool first = true;
     for (std::size_t s : step.scenes) {
@@ -230,8 +236,11 @@ CheckReport judge_exercise(const Exercise& exercise, const Pictures& student, Re
         // not be written yet, and a tick there would be false (the specular
         // gate "passes" where there is no specular at all).
         std::string waits;
+        // A prerequisite these shaders cannot express (its light) does not
+        // hold a step back: nothing is known against it.
         for (std::size_t k : step.needs)
-            if (report.steps[k].state() != StepResult::State::Passed) {
+            if (report.steps[k].state() != StepResult::State::Passed &&
+                report.steps[k].state() != StepResult::State::NotApplicable) {
                 waits = exercise.steps[k].id;
                 break;
             }

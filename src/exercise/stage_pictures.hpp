@@ -43,6 +43,9 @@ struct Pictures {
     // Why a kind could not be drawn ("lights.vert has no output vs_out_norm"):
     // its steps fail with this, not with a picture.
     std::map<PictureKind, std::string> missing;
+    // The scenes (into Exercise::scenes) whose light these shaders cannot
+    // take, with why: the steps drawn on them are not applicable.
+    std::map<std::size_t, std::string> inexpressible;
     const Image* find(PictureKind kind, std::size_t scene) const;
 };
 

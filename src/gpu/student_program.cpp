@@ -1,6 +1,7 @@
 // The student's program: build, interface check, draw (see student_program.hpp).
 #include "gpu/student_program.hpp"
 
+#include "exercise/interface_names.hpp"
 #include "exercise/loop_guard.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_features.hpp"
@@ -38,13 +39,14 @@ const char* glsl_type_name(GLenum type) {
 }  // namespace
 
 StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
-                               const std::string& fragment_file, bool guard)
-    : vertex_file_(vertex_file), fragment_file_(fragment_file) {
+                               const std::string& fragment_file, bool guard, const ExerciseInterface& interface)
+    : vertex_file_(vertex_file), fragment_file_(fragment_file), interface_(interface) {
     build(dir, read_shader_file(dir, vertex_file), read_shader_file(dir, fragment_file), guard);
 }
 
-StudentProgram::StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard)
-    : vertex_file_(vertex.file), fragment_file_(fragment.file) {
+StudentProgram::StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard,
+                               const ExerciseInterface& interface)
+    : vertex_file_(vertex.file), fragment_file_(fragment.file), interface_(interface) {
     namespace fs = std::filesystem;
     // ShaderProgram builds from files: the two texts go to a folder of this
     // program's own, removed once built.
@@ -128,38 +130,44 @@ void StudentProgram::check_interface(const std::string& vertex_text, const std::
         return out;
     };
     // --- Uniforms the student declared and uses: the interface's types ---
+    auto one_of = [](const std::vector<std::string>& types) {
+        std::string s = types[0];
+        for (std::size_t i = 1; i < types.size(); ++i) s += (i + 1 == types.size() ? " or " : ", ") + types[i];
+        return s;
+    };
     for (const auto& [name, type] : active(GL_ACTIVE_UNIFORMS, glGetActiveUniform))
-        for (const InterfaceName& u : exercise_uniforms())
-            if (name == u.name && std::string(glsl_type_name(type)) != u.glsl_type) {
-                ShaderMessage m = where(u.name, u.vertex);
-                m.message = std::string("uniform ") + u.name + " is declared " + glsl_type_name(type) +
-                            "; the exercise's interface has uniform " + u.glsl_type + " " + u.name;
+        if (const InterfaceVariable* u = interface_.find(interface_.uniforms, name))
+            if (std::find(u->types.begin(), u->types.end(), glsl_type_name(type)) == u->types.end()) {
+                ShaderMessage m = where(name, false);
+                m.message = "uniform " + name + " is declared " + glsl_type_name(type) +
+                            "; the exercise's interface has uniform " + one_of(u->types) + " " + name;
                 log_.push_back(m);
             }
-    // --- Vertex inputs: types and layout locations ---
-    for (const auto& [name, type] : active(GL_ACTIVE_ATTRIBUTES, glGetActiveAttrib))
-        for (const InterfaceName& a : exercise_vertex_inputs()) {
-            if (name != a.name) continue;
-            ShaderMessage m = where(a.name, true);
-            if (std::string(glsl_type_name(type)) != a.glsl_type) {
-                m.message = std::string("input ") + a.name + " is declared " + glsl_type_name(type) +
-                            "; the exercise's interface has layout(location = " + std::to_string(a.location) +
-                            ") in " + a.glsl_type + " " + a.name;
-                log_.push_back(m);
-            } else if (glGetAttribLocation(p, name.c_str()) != a.location) {
-                m.message = std::string("input ") + a.name + " must be at layout(location = " +
-                            std::to_string(a.location) + "), where the mesh's data is";
-                log_.push_back(m);
-            }
+    // --- Vertex inputs: types and locations (bound by name before linking,
+    // so only a layout(location) of the student's own can move one) ---
+    for (const auto& [name, type] : active(GL_ACTIVE_ATTRIBUTES, glGetActiveAttrib)) {
+        const InterfaceVariable* a = interface_.find(interface_.inputs, name);
+        if (!a) continue;
+        ShaderMessage m = where(name, true);
+        if (std::find(a->types.begin(), a->types.end(), glsl_type_name(type)) == a->types.end()) {
+            m.message = "input " + name + " is declared " + glsl_type_name(type) + "; the exercise's interface has in " +
+                        one_of(a->types) + " " + name;
+            log_.push_back(m);
+        } else if (glGetAttribLocation(p, name.c_str()) != a->location) {
+            m.message = "input " + name + " must be at layout(location = " + std::to_string(a->location) +
+                        "), where the mesh's data is";
+            log_.push_back(m);
         }
+    }
     // --- The fragment output ---
-    static const std::regex out_re(R"(\bout\s+(\w+)\s+fs_out_col\b)");
+    const std::string& output = interface_.output;
+    const std::regex out_re("\\bout\\s+(\\w+)\\s+" + output + "\\b");
     std::smatch m;
-    if (glGetFragDataLocation(p, "fs_out_col") < 0) {
-        log_.push_back({fragment_file_, 0, "no output fs_out_col: the exercise's interface has out vec4 fs_out_col;"});
+    if (glGetFragDataLocation(p, output.c_str()) < 0) {
+        log_.push_back({fragment_file_, 0, "no output " + output + ": the exercise's interface has out vec4 " + output + ";"});
     } else if (std::regex_search(fragment_text, m, out_re) && m[1].str() != "vec4") {
-        log_.push_back({fragment_file_, find_name_line(fragment_text, "fs_out_col"),
-                        "output fs_out_col is declared " + m[1].str() + "; the exercise's interface has out vec4 fs_out_col"});
+        log_.push_back({fragment_file_, find_name_line(fragment_text, output),
+                        "output " + output + " is declared " + m[1].str() + "; the exercise's interface has out vec4 " + output});
     }
 }
 
@@ -201,6 +209,30 @@ GLuint StudentProgram::texture(const std::string& path) {
 
 StudentProgram::FloatTexture::~FloatTexture() {
     if (id) glDeleteTextures(1, &id);
+}
+
+GLenum StudentProgram::uniform_type(const char* name) const {
+    const GLuint p = program_.id();
+    GLint count = 0;
+    glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        char n[256];
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(p, GLuint(i), GLsizei(sizeof n), nullptr, &size, &type, n);
+        if (std::string(n) == name) return type;
+    }
+    return 0;
+}
+
+std::string StudentProgram::cannot_draw(const ExerciseScene& es) {
+    const GLenum pos = uniform_type("light_pos"), dir = uniform_type("light_dir");
+    const bool directional = es.scene.lights.at(0).type == LightType::Directional;
+    if (directional && pos == GL_FLOAT_VEC3 && dir != GL_FLOAT_VEC3)
+        return "a directional light, and these shaders have only a point light: uniform vec3 light_pos";
+    if (!directional && dir == GL_FLOAT_VEC3 && pos == 0)
+        return "a point light, and these shaders have only a directional light: uniform vec3 light_dir";
+    return {};
 }
 
 Image StudentProgram::render(const ExerciseScene& es, int width, int height) {
@@ -269,11 +301,17 @@ void StudentProgram::draw(const ExerciseScene& es, int width, int height, bool c
     program_.use();
     const glm::mat4 view_proj = scene.camera.projection(float(width) / float(height)) * scene.camera.view();
     const Light& light = scene.lights.at(0);
-    const glm::vec4 light_pos = light.type == LightType::Directional
-                                    ? glm::vec4(-glm::normalize(light.direction), 0.0f)  // towards the light
-                                    : glm::vec4(light.position, 1.0f);
+    const bool directional = light.type == LightType::Directional;
+    const glm::vec3 towards = -glm::normalize(light.direction);
     program_.set("eye_pos", scene.camera.eye);
-    program_.set("light_pos", light_pos);
+    // The light as the shaders declare it (cannot_draw() says when they cannot take it).
+    if (uniform_type("light_pos") == GL_FLOAT_VEC3) {
+        if (!directional) program_.set("light_pos", light.position);
+    } else {
+        program_.set("light_pos", directional ? glm::vec4(towards, 0.0f) : glm::vec4(light.position, 1.0f));
+    }
+    if (directional && uniform_type("light_dir") == GL_FLOAT_VEC3)
+        program_.set("light_dir", interface_.light_dir_towards_light ? towards : -towards);
     program_.set("La", glm::vec4(scene.ambient, 1.0f));
     program_.set("Ld", glm::vec4(light.diffuse, 1.0f));
     program_.set("Ls", glm::vec4(light.specular, 1.0f));
@@ -305,13 +343,11 @@ std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercis
     return images;
 }
 
-std::string vertex_output_shader(PictureKind kind) {
-    const char* name = kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos";
-    return std::string("#version 330 core\n"
-                       "// LightLab's checker: the vertex shader's output as the fragment stage receives it,\n"
-                       "// written unchanged into a float target, so that the vertex shader is judged alone.\n"
-                       "in vec3 ") + name + ";\nout vec4 fs_out_col;\nvoid main()\n{\n\tfs_out_col = vec4(" + name +
-           ", 1.0);\n}\n";
+std::string vertex_output_shader(const std::string& varying) {
+    return "#version 330 core\n"
+           "// LightLab's checker: the vertex shader's output as the fragment stage receives it,\n"
+           "// written unchanged into a float target, so that the vertex shader is judged alone.\n"
+           "in vec3 " + varying + ";\nout vec4 fs_out_col;\nvoid main()\n{\n\tfs_out_col = vec4(" + varying + ", 1.0);\n}\n";
 }
 
 namespace {
@@ -320,23 +356,23 @@ bool needs_kind(const std::vector<PictureKey>& needed, PictureKind kind) {
     return std::any_of(needed.begin(), needed.end(), [kind](const PictureKey& k) { return k.first == kind; });
 }
 
-ShaderFile output_shader_file(PictureKind kind) {
-    ShaderFile f;
-    f.file = kVertexOutputShader;
-    f.text = vertex_output_shader(kind);
-    return f;
-}
-
 // The vertex pictures of `vertex` (the student's or the solution's vertex
-// shader) into `out`; a shader that does not link with the checker's output
-// shader (it has no such output) leaves the reason instead.
+// shader) into `out`, read by the name `vertex` gives the output; a shader
+// that does not link with the checker's output shader (it has no such
+// output) leaves the reason instead.
 void render_outputs(const Exercise& exercise, const std::vector<PictureKey>& needed, const ShaderFile& vertex,
                     bool guard, Pictures& out) {
     for (PictureKind kind : {PictureKind::Position, PictureKind::Normal}) {
         if (!needs_kind(needed, kind)) continue;
-        StudentProgram program(vertex, output_shader_file(kind), guard);
+        const std::string name =
+            student_varying(vertex.text, kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos", exercise.interface);
+        ShaderFile output;
+        output.file = kVertexOutputShader;
+        output.text = vertex_output_shader(name);
+        // The checker's shader writes the interface's output whatever it is called.
+        output.text = rename_word(output.text, "fs_out_col", exercise.interface.output);
+        StudentProgram program(vertex, output, guard, exercise.interface);
         if (!program.ok()) {
-            const char* name = kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos";
             std::string why = vertex.file + " gives no output " + name + " the checker can read (out vec3 " + name + ";)";
             if (!program.log().empty() && program.log()[0].file == vertex.file)
                 why = vertex.file + (program.log()[0].line > 0 ? ":" + std::to_string(program.log()[0].line) : "") +
@@ -351,6 +387,21 @@ void render_outputs(const Exercise& exercise, const std::vector<PictureKey>& nee
     }
 }
 
+// The colour pictures `program` draws of `needed`'s scenes of `kind`; a
+// scene whose light it cannot take is said in `inexpressible` instead.
+void render_colour(const Exercise& exercise, const std::vector<PictureKey>& needed, PictureKind kind,
+                   StudentProgram& program, Pictures& out) {
+    for (const PictureKey& key : needed) {
+        if (key.first != kind) continue;
+        const ExerciseScene& scene = exercise.scenes[key.second];
+        if (std::string why = program.cannot_draw(scene); !why.empty()) {
+            out.inexpressible[key.second] = why;
+            continue;
+        }
+        out.images[key] = program.render(scene, exercise.width, exercise.height);
+    }
+}
+
 }  // namespace
 
 StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& exercise, const std::string& dir,
@@ -359,13 +410,19 @@ StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& 
     const std::vector<PictureKey> needed = pictures_needed(exercise);
     const ShaderFile vertex = read_shader_file(dir, exercise.vertex_file);
     const ShaderFile fragment = read_shader_file(dir, exercise.fragment_file);
-    // The fragment steps: the solution's vertex shader feeds the student's
-    // fragment shader, so that a vertex mistake fails only its own steps.
+    // Names LightLab never sets: silently zero in a shader, so said here.
+    for (const ShaderMessage& m : unknown_names(vertex.file, vertex.text, true, exercise.interface)) out.warnings.push_back(m);
+    for (const ShaderMessage& m : unknown_names(fragment.file, fragment.text, false, exercise.interface))
+        out.warnings.push_back(m);
+    // The fragment steps: the solution's vertex shader, speaking the
+    // student's names for the varyings, feeds the student's fragment
+    // shader, so that a vertex mistake fails only its own steps.
     std::optional<StudentProgram> fragment_stage;
     if (needs_kind(needed, PictureKind::Fragment) && !exercise.solution_dir.empty()) {
         ShaderFile solution_vertex = read_shader_file(exercise.solution_dir, exercise.vertex_file);
         if (!solution_vertex.problem) {
-            fragment_stage.emplace(solution_vertex, fragment, guard);
+            solution_vertex.text = with_student_varyings(solution_vertex.text, fragment.text, exercise.interface);
+            fragment_stage.emplace(solution_vertex, fragment, guard, exercise.interface);
             if (!fragment_stage->ok()) {
                 const std::string why = fragment_stage->log().empty() ? "it does not link" : fragment_stage->log()[0].message;
                 out.warnings.push_back({exercise.fragment_file, 0,
@@ -375,20 +432,15 @@ StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& 
             }
         }
     }
-    for (const PictureKey& key : needed) {
-        const ExerciseScene& scene = exercise.scenes[key.second];
-        if (key.first == PictureKind::Together)
-            out.student.images[key] = program.render(scene, exercise.width, exercise.height);
-        else if (key.first == PictureKind::Fragment)
-            out.student.images[key] = (fragment_stage ? *fragment_stage : program).render(scene, exercise.width, exercise.height);
-    }
+    render_colour(exercise, needed, PictureKind::Together, program, out.student);
+    render_colour(exercise, needed, PictureKind::Fragment, fragment_stage ? *fragment_stage : program, out.student);
     render_outputs(exercise, needed, vertex, guard, out.student);
     return out;
 }
 
 Pictures render_exercise_solution(const Exercise& exercise) {
     if (exercise.solution_dir.empty()) return {};
-    StudentProgram solution(exercise.solution_dir, exercise.vertex_file, exercise.fragment_file);
+    StudentProgram solution(exercise.solution_dir, exercise.vertex_file, exercise.fragment_file, false, exercise.interface);
     if (!solution.ok()) {
         const std::string why = solution.log().empty() ? "it does not build" : solution.log()[0].message;
         std::fprintf(stderr, "%s: the solution in %s does not build (%s); judged against the CPU reference only\n",
@@ -402,6 +454,7 @@ Pictures render_exercise_solution(const Exercise& exercise) {
             out.images[key] = solution.render(exercise.scenes[key.second], exercise.width, exercise.height);
     render_outputs(exercise, needed, read_shader_file(exercise.solution_dir, exercise.vertex_file), false, out);
     out.missing.clear();  // the solution's: never a reason to fail the student
+    out.inexpressible.clear();
     return out;
 }
 

@@ -29,11 +29,12 @@ public:
     // kLoopGuardLimit iterations; the shaders as written are still what is
     // compiled first and checked, so the log is the student's own.
     StudentProgram(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file,
-                   bool guard_loops = false);
+                   bool guard_loops = false, const ExerciseInterface& interface = {});
     // The same from two texts already read (a stage of the student's with
     // one of the solution's or the checker's: the stages of a check,
     // exercise/stage_pictures.hpp). Their `problem`s are the log.
-    StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard_loops = false);
+    StudentProgram(const ShaderFile& vertex, const ShaderFile& fragment, bool guard_loops = false,
+                   const ExerciseInterface& interface = {});
 
     bool ok() const { return program_.valid(); }
     const std::vector<ShaderMessage>& log() const { return log_; }
@@ -41,6 +42,10 @@ public:
     // Draw the scene (width x height, one sample per pixel, cleared to the
     // scene's background) and read it back, top row first. Needs ok().
     Image render(const ExerciseScene& scene, int width, int height);
+    // Why these shaders cannot be given `scene`'s light (a vec3 light_pos
+    // is a point light only, a light_dir a directional one); empty when
+    // they can. Needs ok().
+    std::string cannot_draw(const ExerciseScene& scene);
     // The interpolated vertex output the program's fragment shader writes
     // (the checker's: vertex_output_shader) drawn into a float target and
     // read back as its picture (exercise/stage_pictures.hpp). Needs ok().
@@ -63,7 +68,11 @@ private:
         ~FloatTexture();
     };
 
+    // The type of a uniform the program uses (GL_FLOAT_VEC4, ...); 0 when unused.
+    GLenum uniform_type(const char* name) const;
+
     std::string vertex_file_, fragment_file_;
+    ExerciseInterface interface_;
     ShaderProgram program_;
     std::vector<ShaderMessage> log_;
     TextureCache images_;
@@ -75,10 +84,11 @@ private:
 std::vector<Image> render_exercise_scenes(StudentProgram& program, const Exercise& exercise);
 
 // The checker's fragment shader of a vertex step: it writes the
-// interpolated output `kind` names (vs_out_pos or vs_out_norm) as it came,
-// so that only the vertex shader is judged. File name: kVertexOutputShader.
+// interpolated output `varying` (the student's name for vs_out_pos or
+// vs_out_norm) as it came, so that only the vertex shader is judged.
+// File name: kVertexOutputShader.
 inline constexpr const char* kVertexOutputShader = "lightlab_vertex_output.frag";
-std::string vertex_output_shader(PictureKind kind);
+std::string vertex_output_shader(const std::string& varying);
 
 // What a check draws (exercise/stage_pictures.hpp), each stage on its own:
 // the student's vertex shader with the checker's output shader, the

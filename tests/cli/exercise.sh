@@ -65,7 +65,7 @@ bad_file() {  # FOLDER PATTERN: exit 1, the checklist's log line names the file 
 bad_file "$D/empty" 'lights\.frag: the file is empty'
 bad_file "$D/binary" 'lights\.frag(:[0-9]+)?: not a text file'
 bad_file "$D/missing_main" 'lights\.frag: no main function'
-bad_file "$D/wrong_type" 'lights\.frag:10: uniform light_pos is declared vec3; the exercise.s interface has uniform vec4 light_pos'
+bad_file "$D/wrong_type" 'lights\.frag:15: uniform Kd is declared vec3; the exercise.s interface has uniform vec4 Kd'
 mkdir -p "$W/long"; cp "$SOL/lights.vert" "$W/long/"
 { cat "$SOL/lights.frag"; for i in $(seq 40000); do echo "// padding line $i"; done; } >"$W/long/lights.frag"
 bad_file "$W/long" 'lights\.frag: [0-9]+ bytes: longer than a shader may be here'

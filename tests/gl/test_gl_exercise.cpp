@@ -240,7 +240,7 @@ TEST_F(GlExercise, BadShadersGiveAClearLog) {
         const char* message_part;
     };
     for (const Case& c : {Case{"compile_error", "lights.frag", 0, "error"},
-                          Case{"wrong_type", "lights.frag", 10, "uniform light_pos is declared vec3"},
+                          Case{"wrong_type", "lights.frag", 15, "uniform Kd is declared vec3"},
                           Case{"missing_main", "lights.frag", 0, "no main function"},
                           Case{"empty", "lights.frag", 0, "the file is empty"},
                           Case{"binary", "lights.frag", 0, "not a text file"}}) {
@@ -271,4 +271,47 @@ TEST_F(GlExercise, MissingOutputAndLocationsAreNamed) {
     for (const ShaderMessage& m : p.log()) all += m.file + ":" + std::to_string(m.line) + ": " + m.message + "\n";
     EXPECT_NE(all.find("lights.frag:0: no output fs_out_col"), std::string::npos) << all;
     EXPECT_NE(all.find("input vs_in_tex must be at layout(location = 2)"), std::string::npos) << all;
+}
+
+// A correct solution in the course's own conventions (no layout, the
+// inputs bound by name, vs_in_normal, vs_out_tex0, uniforms with defaults,
+// 0.0f, no #version in the fragment shader): every step its light allows
+// passes, the steps it cannot express say so and are not failed.
+TEST_F(GlExercise, TheCoursesOwnConventionsPass) {
+    const CheckReport point = check(folder("course_conventions"));
+    const std::string point_text = report_text(exercise(), point, Language::English);
+    EXPECT_TRUE(point.passed()) << point_text;
+    EXPECT_TRUE(failed(point).empty()) << point_text;
+    EXPECT_EQ(step(point, "directional_light").state(), StepResult::State::NotApplicable) << point_text;
+    EXPECT_NE(step(point, "directional_light").not_applicable.find("uniform vec3 light_pos"), std::string::npos);
+    EXPECT_EQ(ticked(point).size(), point.steps.size() - 1) << point_text;
+
+    const CheckReport sun = check(folder("course_conventions_directional"));
+    const std::string sun_text = report_text(exercise(), sun, Language::English);
+    EXPECT_TRUE(sun.passed()) << sun_text;
+    EXPECT_TRUE(failed(sun).empty()) << sun_text;
+    EXPECT_EQ(ticked(sun), (std::vector<std::string>{"world_position", "world_normal", "directional_light"})) << sun_text;
+}
+
+// A name LightLab never sets is silently zero in a shader: the report says
+// so, with its file, line and the nearest known name, and still judges.
+TEST_F(GlExercise, NamesLightLabNeverSetsAreWarned) {
+    const auto dir = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-unknown-name";
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(solution_folder() + "/lights.vert", dir / "lights.vert",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ifstream in(solution_folder() + "/lights.frag");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string sp = "uniform float specular_power;";
+    ASSERT_NE(text.find(sp), std::string::npos);
+    text.replace(text.find(sp), sp.size(), "uniform float specular_pow;");
+    for (std::size_t at = text.find("specular_power"); at != std::string::npos; at = text.find("specular_power", at))
+        text.replace(at, 14, "specular_pow");
+    std::ofstream(dir / "lights.frag") << text;
+    const CheckReport r = check(dir.string());
+    ASSERT_EQ(r.warnings.size(), 1u) << report_text(exercise(), r, Language::English);
+    EXPECT_EQ(r.warnings[0].file, "lights.frag");
+    EXPECT_GT(r.warnings[0].line, 0);
+    EXPECT_EQ(r.warnings[0].message, "`specular_pow` is never set by LightLab: did you mean `specular_power`?");
+    EXPECT_FALSE(r.passed());  // pow(x, 0) = 1: every highlight is wrong
 }

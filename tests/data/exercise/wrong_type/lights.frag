@@ -1,5 +1,5 @@
 #version 330 core
-// A wrong type for a fixed name: light_pos is a vec3 here, not the interface's vec4.
+// A wrong type for a fixed name: Kd is a vec3 here, not the interface's vec4.
 in vec3 vs_out_pos;
 in vec3 vs_out_norm;
 in vec2 vs_out_tex;
@@ -7,12 +7,12 @@ in vec2 vs_out_tex;
 out vec4 fs_out_col;
 
 uniform vec3 eye_pos;
-uniform vec3 light_pos;
+uniform vec4 light_pos;
 uniform vec4 La;
 uniform vec4 Ld;
 uniform vec4 Ls;
 uniform vec4 Ka;
-uniform vec4 Kd;
+uniform vec3 Kd;
 uniform vec4 Ks;
 uniform float specular_power;
 uniform sampler2D texImage;
@@ -23,12 +23,12 @@ void main()
 
 	vec3 normal = normalize(vs_out_norm);
 	vec3 toLight;
-	if (false)
+	if (light_pos.w == 0.0)
 		toLight = normalize(light_pos.xyz);
 	else
 		toLight = normalize(light_pos.xyz - vs_out_pos);
 	float di = clamp(dot(toLight, normal), 0.0, 1.0);
-	vec4 diffuse = Ld * Kd * di;
+	vec4 diffuse = Ld * vec4(Kd, 1.0) * di;
 
 	vec4 specular = vec4(0);
 	if (di > 0.0)
