@@ -39,7 +39,8 @@ private:
     std::string output_;
 };
 
-// Starts this binary with --timeout 5, its stdout into a non-blocking pipe.
+// Starts this binary with --timeout 5 and the window's --language (the
+// report's "language"), its stdout into a non-blocking pipe.
 bool ChildProcessCheck::start(const ExerciseConfig& cfg) {
     stop();
     int fds[2];
@@ -49,7 +50,8 @@ bool ChildProcessCheck::start(const ExerciseConfig& cfg) {
     posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
-    std::vector<std::string> args{"lightlab", "check", cfg.dir, "--json", "--timeout", "5"};
+    std::vector<std::string> args{"lightlab", "check", cfg.dir, "--json", "--timeout", "5",
+                                  "--language", cfg.language == Language::Hungarian ? "hu" : "en"};
     if (!cfg.exercise_path.empty()) args.insert(args.end(), {"--exercise", cfg.exercise_path});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());

@@ -171,7 +171,7 @@ void write_step_images(const Exercise& exercise, const CheckReport& report, cons
                        ReferenceRenders& refs, const std::string& out_dir) {
     for (std::size_t i = 0; i < report.steps.size(); ++i) {
         const StepResult& r = report.steps[i];
-        if (r.passed || !r.failure.empty()) continue;
+        if (!has_pictures(r)) continue;  // passed, or not judged: nothing to compare
         for (std::size_t s : exercise.steps[i].scenes) {
             const ReferenceImage& ref = refs.correct(s);
             const Image expected = ref.to_image();
@@ -222,7 +222,7 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
     for (CLI::App* sub : {c.check, c.exercise})
         sub->add_option_function<std::string>(
                "--language", [&cfg](const std::string& v) { cfg.language = v == "hu" ? Language::Hungarian : Language::English; },
-               "The checklist's language: en or hu")
+               "en or hu: the checklist's and the window's texts, and the JSON's messages, titles and hints")
             ->check(CLI::IsMember({"en", "hu"}));
     return c;
 }
@@ -263,7 +263,11 @@ int run_check(const ExerciseConfig& cfg) {
                                          : judge_exercise(exercise, child.images, refs, child.solution);
     if (!cfg.out_dir.empty() && child.finished && child.ok)
         write_step_images(exercise, report, child.images, refs, cfg.out_dir);
-    const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);
+    report.language = cfg.language;
+    const std::string text =
+        cfg.json ? report_json(exercise, report) + "\n"
+                 : report_text(exercise, report, cfg.language) +
+                       report_pictures_line(report, cfg.out_dir, cfg.language);
     std::fputs(text.c_str(), stdout);
     return report.passed() ? 0 : kExitFailed;
 }

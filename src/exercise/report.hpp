@@ -44,25 +44,45 @@ struct CheckReport {
     std::vector<ShaderMessage> warnings;  // what built but may not be meant: a name LightLab never sets, no #version
     bool finished = true;                 // false: the shaders did not finish in time
     std::vector<StepResult> steps;
+    // The language of report_json's messages, titles and hints (the JSON's
+    // "language", read back): `lightlab check --language`, the window's own
+    // when the window starts the check.
+    Language language = Language::English;
     // Built, finished, and every step passed or not applicable (a waiting
     // step is not done).
     bool passed() const;
 };
 
-// One step's sentence for the report and the JSON.
+// One step's sentence for the report and the JSON: why it was not judged
+// (the checker's reasons in `language`), or how it differs and which
+// mistake that looks like.
 std::string step_message(const Exercise& exercise, const StepResult& step, Language language);
 
-// {"passed", "compile": {"ok", "log": [...]}, "steps": [...]}: issue 12's format.
+// {"passed", "language", "compile": {"ok", "log"}, "finished", "warnings",
+// "steps": [{"id", "title", "hint", "state", "message", ...}]}
+// (docs/exercise.md): ids as they are, texts in report.language.
 std::string report_json(const Exercise& exercise, const CheckReport& report);
 // report_json read back (the exercise window reads its child's check so):
-// the steps' scenes and mistakes found by name in `exercise`, so that
-// step_message() can say them in the window's language. Throws
+// the steps must be the exercise's, in its order; their scenes and
+// mistakes are found by name in `exercise`, the reason a step was not
+// judged from "failure" (the checker's own words, not the translated
+// message), so that step_message() can say them in any language. Throws
 // ExerciseError, one line, for text that is not such a report.
 CheckReport read_report_json(const Exercise& exercise, const nlohmann::json& report);
 // What a new report says against the one before: "world_normal now
 // passes", "ambient now fails", by step id, in the steps' order.
 std::vector<std::string> report_changes(const CheckReport& before, const CheckReport& after);
-// The checklist, one line per step and its message under a failed one.
+// The checklist: the compile log and the warnings, one line per step ([ok],
+// [XX], or [--] for a step not judged), the message and the hint under a
+// cross, the message under [--], and the count of passed, failed and
+// waiting steps.
 std::string report_text(const Exercise& exercise, const CheckReport& report, Language language);
+// The line after the checklist about the pictures of the failed steps
+// (`lightlab check --out`, written for judged failed steps only): where
+// they are when `out_dir` is set, else how to get them, and what the
+// three pictures show. Empty when no judged step failed.
+std::string report_pictures_line(const CheckReport& report, const std::string& out_dir, Language language);
+// The steps that --out draws: judged and failed.
+bool has_pictures(const StepResult& step);
 
 }  // namespace lightlab

@@ -34,6 +34,52 @@ for kind in student reference difference; do
   [[ $(png_size "$f") == 128x128 ]] || fail "--out: $f"
 done
 [[ $(ls "$W/out" | wc -l) -eq 3 ]] || fail "--out: only the failed step's images, got $(ls "$W/out")"
+# --- The checklist teaches: the hint under each cross, the line about the pictures ---
+hint_of() { jq -r --arg id "$1" --arg l "$2" '.steps[] | select(.id == $id) | .hint[$l]' "$ROOT/exercises/lights.json"; }
+title_of() { jq -r --arg id "$1" --arg l "$2" '.steps[] | select(.id == $id) | .title[$l]' "$ROOT/exercises/lights.json"; }
+# after_cross FILE STEP N: the Nth line after the step's "[XX]" line
+after_cross() { awk -v s="[XX] $2 " -v n="$3" 'index($0, s) && !at {at = NR} at && NR == at + n {print; exit}' "$1"; }
+NR_DIR="$D/mistake_no_renormalize"
+"$BIN" check "$NR_DIR" --json >"$W/nr.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "mistake_no_renormalize --json: exit $rc, expected 1"
+mapfile -t nr_failed < <(jq -r '.steps[] | select(.state == "failed") | .id' "$W/nr.json")
+[[ ${#nr_failed[@]} -ge 1 && " ${nr_failed[*]} " == *" world_normal "* ]] || fail "mistake_no_renormalize: failed ${nr_failed[*]}"
+"$BIN" check "$NR_DIR" >"$W/nr.txt"; rc=$?
+[[ $rc -eq 1 ]] || fail "mistake_no_renormalize: exit $rc, expected 1"
+for id in "${nr_failed[@]}"; do
+  [[ $(after_cross "$W/nr.txt" "$id" 1) == "         differs from the reference in scene "* ]] || fail "$id: no message under the cross: $(cat "$W/nr.txt")"
+  [[ $(after_cross "$W/nr.txt" "$id" 2) == "         Hint: $(hint_of "$id" en)" ]] || fail "$id: no hint under the message: $(cat "$W/nr.txt")"
+done
+[[ $(tail -n 2 "$W/nr.txt" | head -n 1) == "$((9 - ${#nr_failed[@]})) of 9 steps pass, ${#nr_failed[@]} fail"* ]] \
+  || fail "mistake_no_renormalize: summary $(tail -n 2 "$W/nr.txt")"
+tail -n 1 "$W/nr.txt" | grep -q '^To see the failed steps as pictures, add --out FOLDER (STEP-SCENE-student.png: what your shaders drew; -reference.png: what they should draw; -difference.png: where they differ (black: equal' \
+  || fail "mistake_no_renormalize: no line about --out: $(tail -n 1 "$W/nr.txt")"
+# With --out the line says where; the pictures are there, three per failed step and scene.
+"$BIN" check "$NR_DIR" --out "$W/nr-out" >"$W/nr-out.txt"
+tail -n 1 "$W/nr-out.txt" | grep -qF "The failed steps' pictures are in $W/nr-out (STEP-SCENE-student.png" \
+  || fail "--out: the line does not name the folder: $(tail -n 1 "$W/nr-out.txt")"
+want=$(jq --argjson ids "$(jq -c '[.steps[] | select(.state == "failed") | .id]' "$W/nr.json")" \
+  '[.steps[] | select(.id as $i | $ids | index($i)) | .scenes | length] | add * 3' "$ROOT/exercises/lights.json")
+[[ $(ls "$W/nr-out" | wc -l) -eq $want ]] || fail "--out: $want pictures expected, got $(ls "$W/nr-out")"
+# Hungarian: the checklist, the hint and the line, and the JSON's titles, hints and messages; ids stay.
+"$BIN" check "$NR_DIR" --language hu --out "$W/nr-out-hu" >"$W/nr-hu.txt"
+[[ $(after_cross "$W/nr-hu.txt" world_normal 1) == "         eltér a referenciától "* ]] || fail "hu: message $(cat "$W/nr-hu.txt")"
+[[ $(after_cross "$W/nr-hu.txt" world_normal 2) == "         Tipp: $(hint_of world_normal hu)" ]] || fail "hu: hint $(cat "$W/nr-hu.txt")"
+grep -q "^$((9 - ${#nr_failed[@]})) / 9 lépés kész, ${#nr_failed[@]} hibás" "$W/nr-hu.txt" || fail "hu: summary $(cat "$W/nr-hu.txt")"
+tail -n 1 "$W/nr-hu.txt" | grep -qF "A hibás lépések képei itt vannak: $W/nr-out-hu (" || fail "hu: --out line $(tail -n 1 "$W/nr-hu.txt")"
+"$BIN" check "$NR_DIR" --language hu --json >"$W/nr-hu.json"; rc=$?
+[[ $rc -eq 1 ]] || fail "mistake_no_renormalize --language hu --json: exit $rc"
+[[ $(json_get "$W/nr-hu.json" '.language') == '"hu"' ]] || fail "hu json: language $(json_get "$W/nr-hu.json" '.language')"
+[[ $(json_get "$W/nr-hu.json" '[.steps[].id]') == "$(jq -c '[.steps[].id]' "$ROOT/exercises/lights.json")" ]] || fail "hu json: step ids"
+[[ $(json_get "$W/nr-hu.json" '[.steps[] | [.title, .hint]]') == "$(jq -c '[.steps[] | [.title.hu, .hint.hu]]' "$ROOT/exercises/lights.json")" ]] \
+  || fail "hu json: titles and hints $(json_get "$W/nr-hu.json" '[.steps[] | [.title, .hint]]')"
+[[ $(json_get "$W/nr-hu.json" '[.steps[] | select(.state == "failed") | .message | startswith("eltér a referenciától")] | all') == true ]] \
+  || fail "hu json: messages $(json_get "$W/nr-hu.json" '[.steps[].message]')"
+[[ $(json_get "$W/nr-hu.json" '[.steps[] | [.id, .state, .scene, .mistakes, .pixel]]') == "$(json_get "$W/nr.json" '[.steps[] | [.id, .state, .scene, .mistakes, .pixel]]')" ]] \
+  || fail "hu json: ids, states, scenes and mistakes differ from the English report's"
+[[ $(json_get "$W/nr.json" '[.language, .steps[1].title]') == "[\"en\",\"$(title_of world_normal en)\"]" ]] || fail "en json: $(json_get "$W/nr.json" '[.language, .steps[1].title]')"
+# Passed: no line about pictures; shaders that did not build have none either.
+[[ $(tail -n 1 "$W/ok.txt") == "9 of 9 steps pass" ]] || fail "the solution: last line $(tail -n 1 "$W/ok.txt")"
 "$BIN" check "$D/mistake_reflect_sign" >"$W/rs.txt"; rc=$?
 [[ $rc -eq 1 ]] || fail "mistake_reflect_sign: exit $rc"
 grep -q "it looks like reflect_sign or eye_reversed (these give the same picture here)" "$W/rs.txt" \
@@ -53,6 +99,12 @@ expect_exit 2 'lights\.vert: exists already' "$BIN" exercise new "$W/student"
 [[ $rc -eq 1 ]] || fail "compile_error: exit $rc"
 [[ $(json_get "$W/ce.json" '[.compile.ok, .compile.log[0].file, (.compile.log[0].line >= 22 and .compile.log[0].line <= 24), all(.steps[]; (.passed | not) and .mistake == null)]') \
    == '[false,"lights.frag",true,true]' ]] || fail "compile_error: $(cat "$W/ce.json")"
+"$BIN" check "$D/compile_error" --language hu --json >"$W/ce-hu.json"
+[[ $(json_get "$W/ce-hu.json" '[.language, .steps[0].state, .steps[0].failure, .steps[0].message, .compile.log]') \
+   == "[\"hu\",\"failed\",\"the shaders did not build\",\"a shaderek nem fordultak le\",$(json_get "$W/ce.json" '.compile.log')]" ]] \
+  || fail "compile_error --language hu: $(cat "$W/ce-hu.json")"
+"$BIN" check "$D/compile_error" >"$W/ce.txt"
+grep -q -- '--out' "$W/ce.txt" && fail "compile_error: a line about pictures there are none of: $(cat "$W/ce.txt")"
 bad_file() {  # FOLDER PATTERN: exit 1, the checklist's log line names the file and the problem
   local out; out=$("$BIN" check "$1" 2>&1); local rc=$?
   [[ $rc -eq 1 ]] || fail "$1: exit $rc, expected 1 ($out)"

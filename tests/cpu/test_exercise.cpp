@@ -385,10 +385,10 @@ TEST(ExerciseJudge, UnfinishedAndFailedReportsInBothLanguages) {
     EXPECT_EQ(j["compile"]["ok"], true);
     EXPECT_EQ(j["steps"][0]["message"], "the shaders did not finish within 2 s (an endless loop?)");
     EXPECT_TRUE(j["steps"][0]["mean"].is_null());
-    EXPECT_EQ(step_message(ex, late.steps[0], Language::Hungarian), "a shaderek nem futottak le időben (végtelen ciklus?)");
+    EXPECT_EQ(step_message(ex, late.steps[0], Language::Hungarian), "a shaderek nem futottak le 2 s alatt (végtelen ciklus?)");
     CheckReport crashed = unfinished_report(ex, "the shader check stopped on signal 11");
     EXPECT_EQ(step_message(ex, crashed.steps[0], Language::Hungarian),
-              "a shaderek ellenőrzése hibával leállt (the shader check stopped on signal 11)");
+              "a shaderek ellenőrzése leállt (szignál: 11)");
     CheckReport broken = compile_failure_report(ex, {{"lights.frag", 3, "error: x"}});
     const std::string hu = report_text(ex, broken, Language::Hungarian);
     EXPECT_NE(hu.find("lights.frag:3: error: x"), std::string::npos) << hu;
