@@ -60,6 +60,7 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
     if (solution_.images.empty()) solution_ = render_exercise_solution(exercise_);  // the same every check
     CheckReport report = judge_exercise(exercise_, pictures.student, *refs_, solution_);
     report.warnings = std::move(pictures.warnings);
+    report.language = cfg.language;
     return report;
 }
 

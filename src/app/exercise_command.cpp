@@ -210,7 +210,7 @@ void write_step_images(const Exercise& exercise, const CheckReport& report, cons
                        ReferenceRenders& refs, const std::string& out_dir) {
     for (std::size_t i = 0; i < report.steps.size(); ++i) {
         const StepResult& r = report.steps[i];
-        if (r.state() != StepResult::State::Failed || !r.failure.empty()) continue;
+        if (!has_pictures(r)) continue;  // passed, or not judged: nothing to compare
         const PictureKind kind = picture_kind(exercise.steps[i]);
         for (std::size_t s : exercise.steps[i].scenes) {
             const Image* picture = student.find(kind, s);
@@ -264,7 +264,7 @@ ExerciseCommands add_exercise_commands(CLI::App& app, ExerciseConfig& cfg) {
     for (CLI::App* sub : {c.check, c.exercise})
         sub->add_option_function<std::string>(
                "--language", [&cfg](const std::string& v) { cfg.language = v == "hu" ? Language::Hungarian : Language::English; },
-               "The checklist's language: en or hu")
+               "en or hu: the checklist's and the window's texts, and the JSON's messages, titles and hints")
             ->check(CLI::IsMember({"en", "hu"}));
     return c;
 }
@@ -306,7 +306,11 @@ int run_check(const ExerciseConfig& cfg) {
     report.warnings = child.warnings;
     if (!cfg.out_dir.empty() && child.finished && child.ok)
         write_step_images(exercise, report, child.student, refs, cfg.out_dir);
-    const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);
+    report.language = cfg.language;
+    const std::string text =
+        cfg.json ? report_json(exercise, report) + "\n"
+                 : report_text(exercise, report, cfg.language) +
+                       report_pictures_line(report, cfg.out_dir, cfg.language);
     std::fputs(text.c_str(), stdout);
     return report.passed() ? 0 : kExitFailed;
 }
