@@ -115,6 +115,7 @@ target_link_libraries(lightlab_reference PUBLIC lightlab_scene)
 add_library(lightlab_exercise STATIC
   src/exercise/exercise.cpp
   src/exercise/student_files.cpp
+  src/exercise/shader_log.cpp
   src/exercise/judge.cpp
   src/exercise/report.cpp
   src/exercise/loop_guard.cpp
@@ -125,6 +126,7 @@ target_link_libraries(lightlab_exercise PUBLIC lightlab_reference)
 add_library(lightlab_gpu STATIC
   src/gpu/shader_program.cpp
   src/gpu/gl_features.cpp
+  src/gpu/glsl_header.cpp
   src/gpu/mesh_buffer.cpp
   src/gpu/texture.cpp
   src/gpu/texture_buffer.cpp
@@ -142,6 +144,7 @@ add_library(lightlab_gpu STATIC
   src/gpu/frame_target.cpp
   src/gpu/imgui_gl.cpp
   src/gpu/student_program.cpp
+  src/gpu/student_build.cpp
 )
 target_link_libraries(lightlab_gpu PUBLIC lightlab_scene lightlab_exercise PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
@@ -227,9 +230,10 @@ enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 # The window's load queue, the view layout and the pitfalls' demonstrations
-# are tested without a window or GL: they need scene and ui code only.
+# are tested without a window or GL: they need scene and ui code only; the
+# shaders' header text (gpu/glsl_header) calls no GL either.
 add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
-  src/app/pitfall_demos.cpp src/app/data_dir.cpp)
+  src/app/pitfall_demos.cpp src/app/data_dir.cpp src/gpu/glsl_header.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -30,6 +30,7 @@ public:
 
 private:
     CheckReport check(const ExerciseConfig& cfg);
+    CheckReport checked(StudentProgram& program);  // the built program's report, warnings aside
     const Exercise& exercise_;
     std::optional<CheckReport> report_;  // the finished check's, until polled
     // Made at the first check and kept: in a page the exercise's CPU
@@ -48,6 +49,12 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
         return unfinished_report(exercise_, *missing);
     // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
     StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true);
+    CheckReport report = checked(program);
+    report.warnings = program.warnings();  // as the desktop's check (app/exercise_command.cpp)
+    return report;
+}
+
+CheckReport PageCheck::checked(StudentProgram& program) {
     if (!program.ok()) return compile_failure_report(exercise_, program.log());
     std::vector<Image> images = render_exercise_scenes(program, exercise_);
     if (std::any_of(images.begin(), images.end(), shows_capped_loop))

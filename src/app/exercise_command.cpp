@@ -47,10 +47,10 @@ bool write_all(int fd, const void* data, std::size_t size) {
     return true;
 }
 
-// Writes: 4 bytes of header length, the header (JSON: ok, the log and how
-// many solution images follow), then if ok width * height * 3 bytes per
-// scene, in the exercise's order: the student's, then the exercise's
-// solution drawn by the same GPU (exercise/judge.hpp says why).
+// Writes: 4 bytes of header length, the header (JSON: ok, the log, the
+// warnings and how many solution images follow), then if ok width * height
+// * 3 bytes per scene, in the exercise's order: the student's, then the
+// exercise's solution drawn by the same GPU (exercise/judge.hpp says why).
 [[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, int fd) {
     int code = 0;
     try {
@@ -58,6 +58,8 @@ bool write_all(int fd, const void* data, std::size_t size) {
         StudentProgram program(dir, exercise.vertex_file, exercise.fragment_file);
         nlohmann::json log = nlohmann::json::array();
         for (const ShaderMessage& m : program.log()) log.push_back({m.file, m.line, m.message});
+        nlohmann::json warnings = nlohmann::json::array();
+        for (const ShaderMessage& m : program.warnings()) warnings.push_back({m.file, m.line, m.message});
         std::vector<Image> images;
         if (program.ok()) {
             images = render_exercise_scenes(program, exercise);
@@ -66,7 +68,7 @@ bool write_all(int fd, const void* data, std::size_t size) {
         }
         const bool with_solution = images.size() == 2 * exercise.scenes.size();
         const std::string header =
-            nlohmann::json{{"ok", program.ok()}, {"log", log}, {"solution", with_solution}}.dump();
+            nlohmann::json{{"ok", program.ok()}, {"log", log}, {"warnings", warnings}, {"solution", with_solution}}.dump();
         const std::uint32_t size = std::uint32_t(header.size());
         if (!write_all(fd, &size, sizeof size) || !write_all(fd, header.data(), header.size())) _exit(3);
         for (const Image& image : images)
@@ -84,6 +86,7 @@ struct ChildResult {
     std::string failure;  // when not finished: why
     bool ok = false;
     std::vector<ShaderMessage> log;
+    std::vector<ShaderMessage> warnings;  // built other than as written (no #version, ...)
     std::vector<Image> images;
     std::vector<Image> solution;  // the exercise's solution, same GPU; empty when it has none
 };
@@ -152,6 +155,8 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
     if (header.is_discarded()) return crashed();
     out.ok = header.value("ok", false);
     for (const auto& m : header["log"]) out.log.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
+    for (const auto& m : header.value("warnings", nlohmann::json::array()))
+        out.warnings.push_back({m[0].get<std::string>(), m[1].get<int>(), m[2].get<std::string>()});
     std::size_t at = sizeof size + size;
     if (out.ok) {
         const std::size_t bytes = std::size_t(exercise.width) * exercise.height * 3;
@@ -261,6 +266,7 @@ int run_check(const ExerciseConfig& cfg) {
     CheckReport report = !child.finished ? unfinished_report(exercise, child.failure)
                          : !child.ok     ? compile_failure_report(exercise, child.log)
                                          : judge_exercise(exercise, child.images, refs, child.solution);
+    report.warnings = child.warnings;
     if (!cfg.out_dir.empty() && child.finished && child.ok)
         write_step_images(exercise, report, child.images, refs, cfg.out_dir);
     const std::string text = cfg.json ? report_json(exercise, report) + "\n" : report_text(exercise, report, cfg.language);

@@ -1,6 +1,7 @@
 // The student's shader files as text (see student_files.hpp).
 #include "exercise/student_files.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -96,6 +97,95 @@ ShaderFile read_shader_file(const std::string& dir, const std::string& file) {
     return out;
 }
 
+bool accepted_glsl_version(int number, const std::string& profile) {
+    if (number == 130 || number == 140) return profile.empty();  // profiles came with 1.50
+    if (number == 150 || number == 330) return profile.empty() || profile == "core";
+    return false;
+}
+
+PreparedShader prepare_shader_text(const std::string& file, const std::string& text) {
+    PreparedShader out;
+    // --- The student's lines: no BOM, LF ends ---
+    const std::size_t bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    out.text.reserve(text.size());
+    for (std::size_t i = bom; i < text.size(); ++i)
+        if (!(text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n')) out.text += text[i];
+
+    // --- The directives, as the preprocessor reads them ---
+    // A backslash at a line's end joins the next line first (`#inc\` +
+    // `lude` is an #include to a compiler), then comments go; each joined
+    // line remembers the student's line it starts on.
+    std::string joined;
+    std::vector<int> first_line{1};
+    int line = 1;
+    for (std::size_t i = 0; i < out.text.size(); ++i) {
+        if (out.text[i] == '\\' && i + 1 < out.text.size() && out.text[i + 1] == '\n') {
+            ++i;
+            ++line;
+            continue;
+        }
+        joined += out.text[i];
+        if (out.text[i] == '\n') first_line.push_back(++line);
+    }
+    static const std::regex directive_re(R"(^\s*#\s*(\w+)\s*(.*?)\s*$)");
+    static const std::regex version_re(R"(^(\d+)(?:\s+(\w+))?$)");
+    std::istringstream in(without_comments(joined));
+    std::string code;
+    int version_line = 0;  // the student's line of #version; 0: none
+    std::smatch version;
+    std::string version_args;
+    for (std::size_t n = 0; std::getline(in, code); ++n) {
+        std::smatch m;
+        if (!std::regex_match(code, m, directive_re)) continue;
+        const std::string name = m[1].str(), args = m[2].str();
+        const int at = first_line[n];
+        auto refuse = [&](const std::string& why) { out.problem = ShaderMessage{file, at, why}; };
+        std::string lower_args = args;
+        for (char& c : lower_args) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (name == "include") {
+            refuse("#include is not allowed: each of the exercise's shaders is one file, compiled from its own "
+                   "text (write the code here)");
+        } else if (name == "extension" && lower_args.find("include") != std::string::npos) {
+            refuse("#extension " + args + " is not allowed: the exercise's shaders may not include other files");
+        } else if (name == "line") {
+            refuse("#line is not allowed: it would name another file or other lines than this file's own");
+        } else if (name == "version" && version_line == 0) {
+            version_line = at;
+            version_args = args;
+        }
+        if (out.problem) return out;
+    }
+
+    // --- The #version line first, then the student's lines from line 1 ---
+    std::string header = "#version 330 core";
+    if (version_line == 0) {
+        out.warnings.push_back({file, 0, "no #version line: compiled as #version 330 core"});
+    } else if (std::regex_match(version_args, version, version_re) &&
+               accepted_glsl_version(std::stoi(version[1].str()), version[2].str())) {
+        header = "#version " + version_args;
+    } else {
+        out.warnings.push_back({file, version_line,
+                                "#version " + version_args + " is compiled as #version 330 core, the exercise's version"});
+    }
+    // The #version directive taken out where it was (a continued one: on all
+    // its lines), its comments and the line ends left, so that every other
+    // line keeps its number under `#line 1` and a comment it opens stays one.
+    std::string body;
+    std::size_t begin = 0, end = 0;
+    if (version_line) {
+        for (int l = 1; l < version_line; ++l) begin = out.text.find('\n', begin) + 1;
+        for (end = begin; end < out.text.size() && out.text[end] != '\n'; ++end)
+            if (out.text[end] == '\\' && end + 1 < out.text.size() && out.text[end + 1] == '\n') ++end;
+    }
+    const std::string code_only = without_comments(out.text);  // same length, comments blank
+    for (std::size_t i = 0; i < out.text.size(); ++i) {
+        const bool directive = i >= begin && i < end && code_only[i] != ' ' && code_only[i] != '\t' && code_only[i] != '\n';
+        if (!directive) body += out.text[i];
+    }
+    out.compiled = header + "\n#line 1\n" + body;
+    return out;
+}
+
 std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::string& vertex_file,
                                             const std::string& fragment_file) {
     std::vector<ShaderMessage> out;
@@ -142,8 +232,19 @@ const std::vector<InterfaceName>& exercise_uniforms() {
 
 const std::vector<InterfaceName>& exercise_vertex_inputs() {
     static const std::vector<InterfaceName> names{
-        {"vs_in_pos", "vec3", true, 0}, {"vs_in_norm", "vec3", true, 1}, {"vs_in_tex", "vec2", true, 2}};
+        {"vs_in_pos", "vec3", true, 0},
+        {"vs_in_norm", "vec3", true, 1},
+        {"vs_in_tex", "vec2", true, 2},
+        {"vs_in_normal", "vec3", true, 1, "vs_in_norm"},  // other labs of the course name them so
+        {"vs_in_tex0", "vec2", true, 2, "vs_in_tex"},
+    };
     return names;
+}
+
+std::vector<std::pair<std::string, int>> exercise_attribute_locations() {
+    std::vector<std::pair<std::string, int>> out;
+    for (const InterfaceName& a : exercise_vertex_inputs()) out.emplace_back(a.name, a.location);
+    return out;
 }
 
 int find_name_line(const std::string& text, const std::string& name) {

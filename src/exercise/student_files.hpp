@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lightlab {
@@ -31,6 +32,34 @@ struct ShaderFile {
 };
 ShaderFile read_shader_file(const std::string& dir, const std::string& file);
 
+// One of the student's files made ready for a compiler (issue 20), from
+// its text as check_shader_text accepted it:
+//   - a UTF-8 byte-order mark at the start is removed, CRLF becomes LF: the
+//     lines stay the student's lines;
+//   - nothing may reach another file: `#include`, an `#extension` of an
+//     include extension (GL_ARB_shading_language_include,
+//     GL_GOOGLE_include_directive) and `#line` (which could name one, and
+//     would make the messages' lines another file's) are refused, one
+//     message at the directive's line, before any compiler sees the text;
+//   - the #version line goes first, with `#line 1` after it; a file without
+//     one is compiled as `#version 330 core`, and a version the exercise's
+//     OpenGL 3.3 core does not take as written (accepted_glsl_version) too,
+//     each with a warning.
+struct PreparedShader {
+    std::string text;      // the student's text: no BOM, LF line ends, every line where it was
+    std::string compiled;  // what the compiler is given (its #version replaced again in a browser)
+    std::vector<ShaderMessage> warnings;
+    std::optional<ShaderMessage> problem;  // refused: `compiled` is empty and nothing is compiled
+};
+PreparedShader prepare_shader_text(const std::string& file, const std::string& text);
+
+// Whether `#version NUMBER PROFILE` (PROFILE may be empty) is compiled as the
+// student wrote it in an OpenGL 3.3 core context: 140, 150 and 330, with no
+// profile or `core`. Older versions are not offered by a core profile
+// (Mesa: "GLSL 1.30 is not supported"), newer ones not by the exercise's
+// OpenGL 3.3, ES ones not by a desktop context.
+bool accepted_glsl_version(int number, const std::string& profile);
+
 // The log of a failed compile or link as ShaderProgram reports it
 // ("shaders/lights.frag:12: error: ...", or "A + B: link error: ...") split
 // into messages; a link message names the stage's file where it says which.
@@ -43,9 +72,17 @@ struct InterfaceName {
     const char* glsl_type;
     bool vertex;  // a vertex-stage name (else fragment)
     int location;  // vertex inputs' layout location; -1 otherwise
+    // Set: another name the course's labs use for the same input (the
+    // skeleton declares only the first); its location and type are the same.
+    const char* same_as = nullptr;
 };
 const std::vector<InterfaceName>& exercise_uniforms();
 const std::vector<InterfaceName>& exercise_vertex_inputs();
+
+// Every vertex input name of exercise_vertex_inputs() and its location, to
+// bind by name before linking: a file without layout(location = ...) gets
+// the mesh's data all the same.
+std::vector<std::pair<std::string, int>> exercise_attribute_locations();
 
 // The first line (1-based) of `text` where `name` appears as a whole word
 // outside comments; 0 when nowhere.

@@ -1,6 +1,8 @@
 // The context's kind and the shader header it takes.
 #include "gpu/gl_features.hpp"
 
+#include "gpu/glsl_header.hpp"
+
 #include <cstdlib>
 #include <cstring>
 
@@ -27,31 +29,10 @@ void gl_tex_buffer(GLenum internal_format, GLuint buffer) {
 #endif
 }
 
-const std::string& glsl_header() {
-    static const std::string desktop = "#version 330 core\n";
-    // ES 3.00 has no default precision for floats in fragment shaders, nor
-    // for the integer and shadow samplers; highp everywhere, as desktop GL.
-    static const std::string es =
-        "#version 300 es\n"
-        "precision highp float;\n"
-        "precision highp int;\n"
-        "precision highp sampler2D;\n"
-        "precision highp usampler2D;\n"
-        "precision highp sampler2DShadow;\n"
-        "precision highp samplerCube;\n";
-    return gl_is_es() ? es : desktop;
-}
+const std::string& glsl_header() { return glsl_header_text(gl_is_es()); }
 
-std::string with_glsl_header(const std::string& source) {
-    const std::size_t v = source.find("#version");
-    if (v == std::string::npos) return source;
-    const std::size_t eol = source.find('\n', v);
-    // GLSL ES wants #version on the very first line; the files' opening
-    // comments come first, so the line moves to the top (the #line after
-    // it keeps the messages' line numbers those of the file).
-    std::string out = source;
-    out.erase(v, eol == std::string::npos ? std::string::npos : eol + 1 - v);
-    return glsl_header() + out;
-}
+// Whatever version the file's line says (a student's 130, 150 or 330 too):
+// the context's header takes its place (gpu/glsl_header.hpp).
+std::string with_glsl_header(const std::string& source) { return replace_glsl_version(source, glsl_header()); }
 
 }  // namespace lightlab

@@ -49,10 +49,12 @@ bool gl_has_texture_buffers();
 
 // The first line(s) every shader starts with in this context: "#version
 // 330 core", or "#version 300 es" and the default precisions ES needs
-// (highp throughout: the lab's numbers must match the CPU reference).
+// (highp throughout: the lab's numbers must match the CPU reference);
+// the text is gpu/glsl_header.hpp's.
 const std::string& glsl_header();
 
-// `source` with its "#version ..." line replaced by glsl_header(), at the top.
+// `source` with its "#version ..." line, whatever version it says, replaced
+// by glsl_header(), at the top (gpu/glsl_header.hpp's replace_glsl_version).
 std::string with_glsl_header(const std::string& source);
 
 }  // namespace lightlab

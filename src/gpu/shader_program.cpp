@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 #include <sstream>
+#include <utility>
 
 namespace lightlab {
 
@@ -69,7 +70,8 @@ std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) 
     return log;
 }
 
-GLuint compile(GLenum stage, const std::string& source, const std::vector<std::string>& files) {
+// The compiled shader, or 0 and the driver's log in `log`.
+GLuint compile_source(GLenum stage, const std::string& source, std::string& log) {
     GLuint sh = glCreateShader(stage);
     const char* src = source.c_str();
     glShaderSource(sh, 1, &src, nullptr);
@@ -77,10 +79,17 @@ GLuint compile(GLenum stage, const std::string& source, const std::vector<std::s
     GLint ok = 0;
     glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        const std::string log = info_log(sh, glGetShaderiv, glGetShaderInfoLog);
+        log = info_log(sh, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(sh);
-        throw ShaderError(map_log_to_files(log, files));
+        return 0;
     }
+    return sh;
+}
+
+GLuint compile(GLenum stage, const std::string& source, const std::vector<std::string>& files) {
+    std::string log;
+    const GLuint sh = compile_source(stage, source, log);
+    if (!sh) throw ShaderError(map_log_to_files(log, files));
     return sh;
 }
 
@@ -156,6 +165,44 @@ ShaderProgram::ShaderProgram(const std::string& shader_dir, const std::vector<Sh
         for (const ShaderSource& s : sources) names += (names.empty() ? "shaders/" : " + shaders/") + s.path;
         throw ShaderError(names + ": link error: " + log);
     }
+}
+
+ShaderBuildError::ShaderBuildError(std::vector<std::string> compile, std::string link)
+    : ShaderError(link.empty() ? "a stage did not compile" : "link error: " + link),
+      compile_logs(std::move(compile)), link_log(std::move(link)) {}
+
+ShaderProgram ShaderProgram::from_texts(const std::vector<ShaderText>& stages,
+                                        const std::vector<AttributeLocation>& attributes) {
+    std::vector<GLuint> shaders;
+    std::vector<std::string> logs(stages.size());
+    bool compiled = true;
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+        const GLuint sh = compile_source(stages[i].stage, stages[i].text, logs[i]);
+        if (sh) shaders.push_back(sh);
+        if (!sh && logs[i].find_first_not_of(" \t\r\n") == std::string::npos) logs[i] = "the shader did not compile";
+        compiled = compiled && sh != 0;
+    }
+    auto cleanup = [&] {
+        for (GLuint s : shaders) glDeleteShader(s);
+    };
+    if (!compiled) {
+        cleanup();
+        throw ShaderBuildError(std::move(logs), "");
+    }
+    ShaderProgram out;
+    out.program_ = glCreateProgram();
+    for (GLuint s : shaders) glAttachShader(out.program_, s);
+    for (const AttributeLocation& a : attributes) glBindAttribLocation(out.program_, a.location, a.name.c_str());
+    glLinkProgram(out.program_);
+    cleanup();
+    GLint ok = 0;
+    glGetProgramiv(out.program_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        std::string log = info_log(out.program_, glGetProgramiv, glGetProgramInfoLog);
+        if (log.find_first_not_of(" \t\r\n") == std::string::npos) log = "the program did not link";
+        throw ShaderBuildError(std::move(logs), std::move(log));  // `out` deletes the program
+    }
+    return out;
 }
 
 ShaderProgram::~ShaderProgram() {

@@ -22,6 +22,28 @@ struct ShaderSource {
     std::string path;   // file under the shader folder
 };
 
+// One stage given as text, compiled exactly as it is: no file is read, no
+// #include expanded, no header put in (a student's shaders: StudentProgram).
+struct ShaderText {
+    GLenum stage;
+    std::string text;
+};
+
+// A vertex input's location, bound by name before linking
+// (glBindAttribLocation); a layout(location = ...) in the shader wins, and
+// a name the shader does not declare is ignored.
+struct AttributeLocation {
+    std::string name;
+    GLuint location;
+};
+
+// What failed in a build from texts: the driver's own logs, as they are.
+struct ShaderBuildError : ShaderError {
+    ShaderBuildError(std::vector<std::string> compile, std::string link);
+    std::vector<std::string> compile_logs;  // one per stage, in order: "" where it compiled
+    std::string link_log;                   // set when every stage compiled and the link failed
+};
+
 class ShaderProgram {
 public:
     ShaderProgram() = default;
@@ -31,6 +53,10 @@ public:
     // specialised variants of the same files.
     ShaderProgram(const std::string& shader_dir, const std::vector<ShaderSource>& sources,
                   const std::string& defines = "");
+    // Compiles every stage from its text (all of them, so that each log is
+    // there), binds the attribute locations, links. Throws ShaderBuildError.
+    static ShaderProgram from_texts(const std::vector<ShaderText>& stages,
+                                    const std::vector<AttributeLocation>& attributes);
     ~ShaderProgram();
     ShaderProgram(ShaderProgram&& o) noexcept;
     ShaderProgram& operator=(ShaderProgram&& o) noexcept;

@@ -5,12 +5,12 @@
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_features.hpp"
 #include "gpu/mesh_buffer.hpp"
-#include "scene/atomic_file.hpp"
+#include "gpu/student_build.hpp"
 #include "scene/geometry.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <regex>
+#include <utility>
 
 namespace lightlab {
 
@@ -36,26 +36,20 @@ const char* glsl_type_name(GLenum type) {
 StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
                                const std::string& fragment_file, bool guard)
     : vertex_file_(vertex_file), fragment_file_(fragment_file) {
-    ShaderFile vs = read_shader_file(dir, vertex_file), fs = read_shader_file(dir, fragment_file);
-    for (const ShaderFile* f : {&vs, &fs})
-        if (f->problem) log_.push_back(*f->problem);
+    StudentBuild build = build_student_program(dir, vertex_file, fragment_file);  // gpu/student_build.hpp
+    log_ = std::move(build.log);
+    warnings_ = std::move(build.warnings);
     if (!log_.empty()) return;
-    try {
-        program_ = ShaderProgram(dir, {{GL_VERTEX_SHADER, vertex_file}, {GL_FRAGMENT_SHADER, fragment_file}});
-    } catch (const ShaderError& e) {
-        log_ = parse_shader_log(e.what(), vertex_file, fragment_file);
-        return;
-    }
-    check_interface(vs.text, fs.text);
+    program_ = std::move(build.program);
+    check_interface(build.vertex_text, build.fragment_text);
     if (!log_.empty()) {
         program_ = ShaderProgram();
         return;
     }
-    if (guard) use_guarded_copy(vs.text, fs.text);
+    if (guard) use_guarded_copy(build.vertex_text, build.fragment_text);
 }
 
 void StudentProgram::use_guarded_copy(const std::string& vertex_text, const std::string& fragment_text) {
-    namespace fs = std::filesystem;
     const std::string output = fragment_output_name(fragment_text);
     // A stopped vertex goes outside the clip volume: nothing is drawn of it.
     const std::optional<std::string> v =
@@ -63,12 +57,8 @@ void StudentProgram::use_guarded_copy(const std::string& vertex_text, const std:
     const std::optional<std::string> f = guard_loops(
         fragment_text, kLoopGuardLimit, output.empty() ? std::string() : output + " = " + kLoopCappedColour + ";");
     if (!v || !f) return;
-    try {
-        const fs::path dir = fs::temp_directory_path() / "lightlab-guarded";
-        fs::create_directories(dir);
-        write_file_atomically((dir / vertex_file_).string(), *v);
-        write_file_atomically((dir / fragment_file_).string(), *f);
-        program_ = ShaderProgram(dir.string(), {{GL_VERTEX_SHADER, vertex_file_}, {GL_FRAGMENT_SHADER, fragment_file_}});
+    try {  // from the texts, as the shaders as written (gpu/student_build.hpp)
+        program_ = build_student_texts(vertex_file_, *v, fragment_file_, *f);
     } catch (const std::exception& e) {  // the shaders as written still draw, unguarded
         std::fprintf(stderr, "lightlab: the guarded copy of the shaders did not build (%s); drawn as written\n",
                      e.what());

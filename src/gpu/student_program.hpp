@@ -20,8 +20,9 @@ namespace lightlab {
 
 class StudentProgram {
 public:
-    // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles,
-    // links and checks the interface. Never throws for the student's mistakes:
+    // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles
+    // each from its text (gpu/student_build.hpp: never through the #include of
+    // ShaderProgram's files), links and checks the interface. Never throws for the student's mistakes:
     // ok() is false and log() says what and where. Needs a current GL context.
     // With `guard_loops` (in a browser: exercise/loop_guard.hpp) the program
     // that draws is a copy of the shaders whose loops stop after
@@ -32,6 +33,9 @@ public:
 
     bool ok() const { return program_.valid(); }
     const std::vector<ShaderMessage>& log() const { return log_; }
+    // What was compiled other than as written (no #version, an older one),
+    // whether or not it built: the report's warnings.
+    const std::vector<ShaderMessage>& warnings() const { return warnings_; }
 
     // Draw the scene (width x height, one sample per pixel, cleared to the
     // scene's background) and read it back, top row first. Needs ok().
@@ -55,6 +59,7 @@ private:
     std::string vertex_file_, fragment_file_;
     ShaderProgram program_;
     std::vector<ShaderMessage> log_;
+    std::vector<ShaderMessage> warnings_;
     TextureCache images_;
     std::map<std::string, FloatTexture> textures_;  // by resolved path; "" white
 };

@@ -188,9 +188,11 @@ TEST(StudentFiles, SkeletonDeclaresTheInterfaceAndOnlyTheStart) {
         const std::string decl = std::string("uniform ") + u.glsl_type + " " + u.name + ";";
         EXPECT_NE((u.vertex ? vs : fs).find(decl), std::string::npos) << decl;
     }
-    for (const InterfaceName& a : exercise_vertex_inputs())
+    for (const InterfaceName& a : exercise_vertex_inputs()) {
+        if (a.same_as) continue;  // the course's other names: bound as well, not declared
         EXPECT_NE(vs.find("layout(location = " + std::to_string(a.location) + ") in " + a.glsl_type + " " + a.name + ";"),
                   std::string::npos);
+    }
     EXPECT_NE(vs.find("gl_Position = MVP * vec4(vs_in_pos, 1);"), std::string::npos);
     EXPECT_NE(fs.find("fs_out_col = texture(texImage, vs_out_tex);"), std::string::npos);
     // Only the start: no world position or normal assigned, no lighting.

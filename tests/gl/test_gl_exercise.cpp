@@ -13,7 +13,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <sstream>
+#include <tuple>
 
 using namespace lightlab;
 using namespace lightlab::test;
@@ -194,8 +197,8 @@ TEST_F(GlExercise, BadShadersGiveAClearLog) {
 TEST_F(GlExercise, MissingOutputAndLocationsAreNamed) {
     const auto dir = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-interface";
     std::filesystem::create_directories(dir);
-    std::ofstream(dir / "lights.vert") << "#version 330 core\nin vec3 vs_in_pos;\nin vec2 vs_in_tex;\nout vec2 t;\n"
-                                          "void main() { t = vs_in_tex; gl_Position = vec4(vs_in_pos, 1); }\n";
+    std::ofstream(dir / "lights.vert") << "#version 330 core\nin vec3 vs_in_pos;\nlayout(location = 1) in vec2 vs_in_tex;\n"
+                                          "out vec2 t;\nvoid main() { t = vs_in_tex; gl_Position = vec4(vs_in_pos, 1); }\n";
     std::ofstream(dir / "lights.frag") << "#version 330 core\nin vec2 t;\nout vec4 colour;\nvoid main() { colour = vec4(t, 0, 1); }\n";
     StudentProgram p(dir.string(), "lights.vert", "lights.frag");
     EXPECT_FALSE(p.ok());
@@ -203,4 +206,123 @@ TEST_F(GlExercise, MissingOutputAndLocationsAreNamed) {
     for (const ShaderMessage& m : p.log()) all += m.file + ":" + std::to_string(m.line) + ": " + m.message + "\n";
     EXPECT_NE(all.find("lights.frag:0: no output fs_out_col"), std::string::npos) << all;
     EXPECT_NE(all.find("input vs_in_tex must be at layout(location = 2)"), std::string::npos) << all;
+}
+
+// --- The files as students save them (issue 20) ---
+
+namespace {
+
+std::string all_messages(const std::vector<ShaderMessage>& log) {
+    std::string all;
+    for (const ShaderMessage& m : log) all += m.file + ":" + std::to_string(m.line) + ": " + m.message + "\n";
+    return all;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A folder of the solution's two files, each changed by `edit` (file name, text).
+template <typename Edit>
+std::string solution_variant(const std::string& name, Edit edit) {
+    const auto dir = std::filesystem::path(LIGHTLAB_TEST_OUT) / ("exercise-" + name);
+    std::filesystem::create_directories(dir);
+    for (const char* file : {"lights.vert", "lights.frag"}) {
+        std::string text = read_text(std::filesystem::path(solution_folder()) / file);
+        edit(std::string(file), text);
+        std::ofstream(dir / file, std::ios::binary) << text;
+    }
+    return dir.string();
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_F(GlExercise, TheSolutionSavedWithAByteOrderMarkPasses) {
+    ASSERT_EQ(read_text(std::filesystem::path(folder("solution_bom")) / "lights.vert").rfind("\xEF\xBB\xBF#version", 0), 0u);
+    StudentProgram p(folder("solution_bom"), "lights.vert", "lights.frag");
+    EXPECT_TRUE(p.warnings().empty()) << all_messages(p.warnings());
+    CheckReport r = check(folder("solution_bom"));  // its vertex shader has CRLF line ends too
+    EXPECT_TRUE(r.passed()) << report_text(exercise(), r, Language::English);
+}
+
+TEST_F(GlExercise, AnIncludeIsRefusedAndNoFileIsRead) {
+    StudentProgram p(folder("include_passwd"), "lights.vert", "lights.frag");
+    EXPECT_FALSE(p.ok());
+    ASSERT_EQ(p.log().size(), 1u) << all_messages(p.log());
+    EXPECT_EQ(p.log()[0].file, "lights.frag");
+    EXPECT_EQ(p.log()[0].line, 3);
+    EXPECT_EQ(p.log()[0].message.rfind("#include is not allowed", 0), 0u) << p.log()[0].message;
+    // A file of our own with a word in it that nothing else says: the
+    // include of its absolute path (and through a joined line) shows it nowhere.
+    const auto secret = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-secret.glsl";
+    std::ofstream(secret) << "vec4 teachers_secret_word_q7x() { return vec4(1); }\n";
+    for (const std::string& directive : {"#include \"" + secret.string() + "\"", "#inc\\\nlude \"" + secret.string() + "\""}) {
+        const std::string dir = solution_variant("include-secret", [&](const std::string& file, std::string& text) {
+            if (file == "lights.frag") text.insert(text.find('\n') + 1, directive + "\n");
+        });
+        StudentProgram q(dir, "lights.vert", "lights.frag");
+        EXPECT_FALSE(q.ok());
+        const std::string all = all_messages(q.log());
+        EXPECT_NE(all.find("lights.frag:2: #include is not allowed"), std::string::npos) << all;
+        EXPECT_EQ(all.find("teachers_secret_word_q7x"), std::string::npos) << all;
+    }
+    const std::string passwd = read_text("/etc/passwd");
+    std::istringstream lines(passwd);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.size() > 4) {
+            EXPECT_EQ(all_messages(p.log()).find(line), std::string::npos) << line;
+        }
+    }
+}
+
+TEST_F(GlExercise, AFragmentShaderWithoutVersionBuildsWithAWarning) {
+    StudentProgram p(folder("no_version"), "lights.vert", "lights.frag");
+    ASSERT_TRUE(p.ok()) << all_messages(p.log());
+    ASSERT_EQ(p.warnings().size(), 1u) << all_messages(p.warnings());
+    EXPECT_EQ(p.warnings()[0].file, "lights.frag");
+    EXPECT_EQ(p.warnings()[0].message, "no #version line: compiled as #version 330 core");
+    EXPECT_TRUE(check(folder("no_version")).passed());
+}
+
+TEST_F(GlExercise, SyntaxErrorsAreAtTheirFileAndLine) {
+    for (const auto& [name, file, line] : {std::tuple<const char*, const char*, int>{"syntax_error_frag", "lights.frag", 30},
+                                           std::tuple<const char*, const char*, int>{"syntax_error_vert", "lights.vert", 18}}) {
+        StudentProgram p(folder(name), "lights.vert", "lights.frag");
+        EXPECT_FALSE(p.ok()) << name;
+        ASSERT_FALSE(p.log().empty()) << name;
+        EXPECT_EQ(p.log()[0].file, file) << all_messages(p.log());
+        EXPECT_EQ(p.log()[0].line, line) << all_messages(p.log());
+        EXPECT_NE(p.log()[0].message.find("error"), std::string::npos) << all_messages(p.log());
+    }
+}
+
+// The versions of OpenGL 3.3 core compile as written (Mesa's core profile
+// takes 1.30 too), without layout(location = ...): the inputs are bound by
+// name, the course's other names as well.
+TEST_F(GlExercise, OlderVersionsAndNoLayoutsBuildAndPass) {
+    for (const char* version : {"130", "140", "150", "150 core", "330"}) {
+        const std::string dir = solution_variant("version", [&](const std::string&, std::string& text) {
+            replace_all(text, "#version 330 core", std::string("#version ") + version);
+            for (const char* layout : {"layout(location = 0) ", "layout(location = 1) ", "layout(location = 2) "})
+                replace_all(text, layout, "");
+            if (std::string(version) == "130") {  // and the course's other names
+                replace_all(text, "vs_in_norm", "vs_in_normal");
+                replace_all(text, "vs_in_tex", "vs_in_tex0");
+            }
+        });
+        ASSERT_EQ(read_text(std::filesystem::path(dir) / "lights.vert").find("layout"), std::string::npos);
+        StudentProgram p(dir, "lights.vert", "lights.frag");
+        ASSERT_TRUE(p.ok()) << version << ": " << all_messages(p.log());
+        EXPECT_TRUE(p.warnings().empty()) << version << ": " << all_messages(p.warnings());
+        if (std::string(version) == "130" || std::string(version) == "150") {
+            CheckReport r = check(dir);
+            EXPECT_TRUE(r.passed()) << version << ":\n" << report_text(exercise(), r, Language::English);
+        }
+    }
 }
