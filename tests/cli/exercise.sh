@@ -62,6 +62,14 @@ bad_file "$D/empty" 'lights\.frag: the file is empty'
 bad_file "$D/binary" 'lights\.frag(:[0-9]+)?: not a text file'
 bad_file "$D/missing_main" 'lights\.frag: no main function'
 bad_file "$D/wrong_type" 'lights\.frag:10: uniform light_pos is declared vec3; the exercise.s interface has uniform vec4 light_pos'
+bad_file "$D/include_passwd" 'lights\.frag:3: #include is not allowed'
+bad_file "$D/syntax_error_vert" 'lights\.vert:18: .*error'
+
+# --- Files as students save them: a BOM passes; no #version passes, with the warning in the JSON ---
+"$BIN" check "$D/solution_bom" >"$W/bom.txt" || fail "solution_bom: exit $?: $(cat "$W/bom.txt")"
+"$BIN" check "$D/no_version" --json >"$W/nv.json" || fail "no_version: exit $?: $(cat "$W/nv.json")"
+[[ $(json_get "$W/nv.json" '[.passed, .warnings[0].file, .warnings[0].message]') \
+   == '[true,"lights.frag","no #version line: compiled as #version 330 core"]' ]] || fail "no_version: $(cat "$W/nv.json")"
 mkdir -p "$W/long"; cp "$SOL/lights.vert" "$W/long/"
 { cat "$SOL/lights.frag"; for i in $(seq 40000); do echo "// padding line $i"; done; } >"$W/long/lights.frag"
 bad_file "$W/long" 'lights\.frag: [0-9]+ bytes: longer than a shader may be here'
