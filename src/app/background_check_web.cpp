@@ -30,6 +30,7 @@ public:
 
 private:
     CheckReport check(const ExerciseConfig& cfg);
+    CheckReport checked(StudentProgram& program, const ExerciseConfig& cfg);  // the built program's report
     const Exercise& exercise_;
     std::optional<CheckReport> report_;  // the finished check's, until polled
     // Made at the first check and kept: in a page the exercise's CPU
@@ -49,6 +50,15 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
     // Loops guarded: a shader that never ends would hang the page (exercise/loop_guard.hpp).
     StudentProgram program(cfg.dir, exercise_.vertex_file, exercise_.fragment_file, /*guard_loops=*/true,
                            exercise_.interface);
+    CheckReport report = checked(program, cfg);
+    // Built other than written (no #version, ...), then names LightLab never
+    // sets: as the desktop's check (app/exercise_command.cpp).
+    report.warnings.insert(report.warnings.begin(), program.warnings().begin(), program.warnings().end());
+    report.language = cfg.language;
+    return report;
+}
+
+CheckReport PageCheck::checked(StudentProgram& program, const ExerciseConfig& cfg) {
     if (!program.ok()) return compile_failure_report(exercise_, program.log());
     StagePictures pictures = render_exercise_pictures(program, exercise_, cfg.dir, /*guard_loops=*/true);
     const auto& images = pictures.student.images;
@@ -60,7 +70,6 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
     if (solution_.images.empty()) solution_ = render_exercise_solution(exercise_);  // the same every check
     CheckReport report = judge_exercise(exercise_, pictures.student, *refs_, solution_);
     report.warnings = std::move(pictures.warnings);
-    report.language = cfg.language;
     return report;
 }
 

@@ -81,9 +81,12 @@ bool write_all(int fd, const void* data, std::size_t size) {
             for (const auto& [kind, why] : student.student.missing) missing[picture_kind_name(kind)] = why;
             for (const auto& [scene, why] : student.student.inexpressible) inexpressible[std::to_string(scene)] = why;
         }
+        // Built other than written (no #version, ...), then names LightLab never sets.
+        std::vector<ShaderMessage> warnings = program.warnings();
+        warnings.insert(warnings.end(), student.warnings.begin(), student.warnings.end());
         const std::string header = nlohmann::json{{"ok", program.ok()},
                                                   {"log", messages(program.log())},
-                                                  {"warnings", messages(student.warnings)},
+                                                  {"warnings", messages(warnings)},
                                                   {"pictures", pictures},
                                                   {"missing", missing},
                                                   {"inexpressible", inexpressible}}

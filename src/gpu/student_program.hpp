@@ -21,8 +21,9 @@ namespace lightlab {
 
 class StudentProgram {
 public:
-    // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles,
-    // links and checks the interface. Never throws for the student's mistakes:
+    // Reads DIR/vertex_file and DIR/fragment_file, checks their text, compiles
+    // each from its text (gpu/student_build.hpp: never through the #include of
+    // ShaderProgram's files), links and checks the interface. Never throws for the student's mistakes:
     // ok() is false and log() says what and where. Needs a current GL context.
     // With `guard_loops` (in a browser: exercise/loop_guard.hpp) the program
     // that draws is a copy of the shaders whose loops stop after
@@ -38,6 +39,9 @@ public:
 
     bool ok() const { return program_.valid(); }
     const std::vector<ShaderMessage>& log() const { return log_; }
+    // What was compiled other than as written (no #version, an older one),
+    // whether or not it built: the report's warnings.
+    const std::vector<ShaderMessage>& warnings() const { return warnings_; }
 
     // Draw the scene (width x height, one sample per pixel, cleared to the
     // scene's background) and read it back, top row first. Needs ok().
@@ -52,7 +56,7 @@ public:
     Image render_output(const ExerciseScene& scene, int width, int height, PictureKind kind);
 
 private:
-    void build(const std::string& dir, const ShaderFile& vertex, const ShaderFile& fragment, bool guard);
+    void build(const ShaderFile& vertex, const ShaderFile& fragment, bool guard);
     void draw(const ExerciseScene& scene, int width, int height, bool clear_to_zero = false);
     void check_interface(const std::string& vertex_text, const std::string& fragment_text);
     // program_ becomes the guarded copy, if it builds (else it stays as written).
@@ -75,6 +79,7 @@ private:
     ExerciseInterface interface_;
     ShaderProgram program_;
     std::vector<ShaderMessage> log_;
+    std::vector<ShaderMessage> warnings_;
     TextureCache images_;
     std::map<std::string, FloatTexture> textures_;  // by resolved path; "" white
 };

@@ -225,12 +225,16 @@ TEST(StudentFiles, SkeletonDeclaresTheInterfaceAndOnlyTheStart) {
     const std::string vs = skeleton_vertex_shader(), fs = skeleton_fragment_shader();
     EXPECT_FALSE(check_shader_text("lights.vert", vs));
     EXPECT_FALSE(check_shader_text("lights.frag", fs));
-    for (const InterfaceName& u : exercise_uniforms()) {
-        const std::string decl = std::string("uniform ") + u.glsl_type + " " + u.name + ";";
-        EXPECT_NE((u.vertex ? vs : fs).find(decl), std::string::npos) << decl;
+    // The interface's names as the sheet writes them (the first of each);
+    // light_dir is the course's other way to a directional light, not the sheet's.
+    const ExerciseInterface interface = load_exercise_file(lights_json()).interface;
+    for (const InterfaceVariable& u : interface.uniforms) {
+        if (u.names[0] == "light_dir") continue;
+        const std::string decl = "uniform " + u.types[0] + " " + u.names[0] + ";";
+        EXPECT_TRUE(vs.find(decl) != std::string::npos || fs.find(decl) != std::string::npos) << decl;
     }
-    for (const InterfaceName& a : exercise_vertex_inputs())
-        EXPECT_NE(vs.find("layout(location = " + std::to_string(a.location) + ") in " + a.glsl_type + " " + a.name + ";"),
+    for (const InterfaceVariable& a : interface.inputs)
+        EXPECT_NE(vs.find("layout(location = " + std::to_string(a.location) + ") in " + a.types[0] + " " + a.names[0] + ";"),
                   std::string::npos);
     EXPECT_NE(vs.find("gl_Position = MVP * vec4(vs_in_pos, 1);"), std::string::npos);
     EXPECT_NE(fs.find("fs_out_col = texture(texImage, vs_out_tex);"), std::string::npos);
