@@ -198,6 +198,7 @@ add_library(lightlab_app STATIC
   src/app/shader_editor.cpp
   src/app/background_check.cpp
   src/app/exercise_views.cpp
+  src/app/exercise_layout.cpp
   src/app/exercise_panel.cpp
   src/app/pitfall_visibility.cpp
   src/app/pitfall_demos.cpp
@@ -226,10 +227,10 @@ target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}
 enable_testing()
 include(GoogleTest)
 file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
-# The window's load queue, the view layout and the pitfalls' demonstrations
+# The window's load queue, the view layouts and the pitfalls' demonstrations
 # are tested without a window or GL: they need scene and ui code only.
 add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
-  src/app/pitfall_demos.cpp src/app/data_dir.cpp)
+  src/app/exercise_layout.cpp src/app/pitfall_demos.cpp src/app/data_dir.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -1,13 +1,16 @@
 // The exercise window's ImGui: the panel on the left (the exercise's title,
-// the check's state and compile log, the checklist with a tick or a cross
-// per step, the marked pixel's numbers, the scene and the light) and the
-// three views beside it (student | reference | difference), each with a
-// square around the marked pixel. The panel asks; the window carries out.
+// the check's state, compile log and warnings, the checklist with a tick, a
+// cross or [--] (waiting, not applicable) per step, the marked pixel's
+// numbers, the scene and the light; every text wrapped at its edge, in the
+// chosen language) and the three views beside it (student | reference |
+// difference, app/exercise_layout), each with a square around the marked
+// pixel. The panel asks; the window carries out.
 #pragma once
 
 #include "app/exercise_views.hpp"
 #include "exercise/judge.hpp"
 #include "scene/language.hpp"
+#include "ui/strings.hpp"
 
 #include <array>
 #include <optional>
@@ -15,18 +18,28 @@
 
 namespace lightlab {
 
+// What the panel says about the check, one line in the window's language:
+// a string of the table, its "%s" (if it has one) filled with `detail`.
+struct ExerciseStatus {
+    StringId text;
+    std::string detail;
+};
+
+// The line in `language`.
+std::string exercise_status_text(const ExerciseStatus& status, Language language);
+
 struct ExercisePanelState {
     const CheckReport* report = nullptr;  // the last check's (null: none yet)
     bool checking = false;
-    std::string status;                   // one line: "shaders reloaded", why the last good program stays, ...
+    std::optional<ExerciseStatus> status;  // "shaders reloaded", why the last good program stays, ...
     std::size_t scene = 0;                // shown: into Exercise::scenes
-    std::string selected_step;            // the step whose cross was clicked
-    std::optional<std::array<int, 2>> marker;  // its pixel
+    std::string selected_step;            // the step whose row was clicked (not a passed one)
+    std::optional<std::array<int, 2>> marker;  // its pixel (a failed step's)
 };
 
 struct ExercisePanelRequests {
     std::optional<std::size_t> scene;  // show this scene (a step's, or the combo's), from its start
-    bool step_selected = false;        // a cross clicked: selected_step and marker are set
+    bool step_selected = false;        // a step not passed clicked: selected_step (and for a cross, marker) set
     bool light_moved = false;
     bool reset = false;                // the scene's camera and light as the exercise has them
 };
@@ -37,9 +50,10 @@ ExercisePanelRequests draw_exercise_panel(const Exercise& exercise, Language lan
                                           ExerciseScene& shown, const ExerciseViews* views, float width,
                                           float height);
 
-// The three views in the window's area right of x = `left` (points), each
-// scaled by a whole number so pixels stay square.
-void draw_exercise_views(const ExerciseViews& views, const std::optional<std::array<int, 2>>& marker, float left,
-                         float width, float height);
+// The three views in the window's area right of x = `left` (points), laid
+// out by layout_exercise_views (app/exercise_layout.hpp), enlarged with
+// nearest filtering; returns the height they took (the editor goes below).
+float draw_exercise_views(const ExerciseViews& views, Language language, const std::optional<std::array<int, 2>>& marker,
+                          float left, float width, float height);
 
 }  // namespace lightlab

@@ -55,7 +55,10 @@ public:
 private:
     void select_scene(std::size_t i);
     void take_report(CheckOutcome outcome);
+    // The log on stderr, for scripts: English, whatever the panel's language.
     void log(const std::string& line) { std::fprintf(stderr, "exercise: %s\n", line.c_str()); }
+    // The panel's status line, and the same in English in the log.
+    void say(StringId text, const std::string& detail_shown = "", const std::string& detail_logged = "");
 
     const ExerciseConfig cfg_;  // a copy: in a browser the frames outlive the caller
     const Exercise exercise_;  // a copy: in a browser the frames outlive the caller
@@ -79,7 +82,8 @@ private:
 ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
     : cfg_(cfg),
       exercise_(exercise),
-      session_("LightLab exercise: " + cfg.dir, cfg.window_width, cfg.window_height, cfg.timing, cfg.frames),
+      session_(exercise_status_text({StringId::ExerciseWindowTitle, cfg.dir}, cfg.language), cfg.window_width,
+               cfg.window_height, cfg.timing, cfg.frames),
       shown_(exercise.scenes[0]),
       camera_(exercise.scenes[0].scene.camera),
       views_(exercise) {
@@ -93,7 +97,12 @@ ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
         if (exercise.scenes[i].name == "textured_plane") select_scene(i);  // the sheet's scene first
     stamp_ = student_files_stamp(cfg, exercise);
     editor_.load(cfg, exercise);
-    if (!check_->start(cfg)) panel_.status = "the check could not be started";
+    if (!check_->start(cfg)) panel_.status = ExerciseStatus{StringId::ExerciseCheckNotStarted, ""};
+}
+
+void ExerciseApp::say(StringId text, const std::string& detail_shown, const std::string& detail_logged) {
+    panel_.status = ExerciseStatus{text, detail_shown};
+    log(exercise_status_text({text, detail_logged}, Language::English));
 }
 
 void ExerciseApp::select_scene(std::size_t i) {
@@ -125,8 +134,8 @@ void ExerciseApp::handle_events() {
 void ExerciseApp::take_report(CheckOutcome outcome) {
     if (!outcome.report) {  // not the check's report: said, and nothing else changes
         report_.reset();
-        panel_.status = outcome.error;
-        log(panel_.status);
+        panel_.status = ExerciseStatus{StringId::ExerciseCheckError, outcome.error};
+        log(outcome.error);  // as before: the error alone
         return;
     }
     CheckReport& fresh = *outcome.report;
@@ -141,20 +150,19 @@ void ExerciseApp::take_report(CheckOutcome outcome) {
     if (!report_->compiled) {
         for (const ShaderMessage& m : report_->log)
             log("shader error: " + m.file + (m.line ? ":" + std::to_string(m.line) : "") + ": " + m.message);
-        panel_.status = "the shaders did not build: the last good program stays";
+        panel_.status = ExerciseStatus{StringId::ExerciseNotBuilt, ""};
         return;
     }
     if (!report_->finished) {
-        panel_.status = report_->steps.front().failure + ": the last good program stays";
-        log(panel_.status);
+        const StepResult& first = report_->steps.front();
+        say(StringId::ExerciseLastGoodStays, step_message(exercise_, first, cfg_.language), first.failure);
         return;
     }
     // The check drew every scene with these files and finished: safe to build here.
     StudentProgram built(cfg_.dir, exercise_.vertex_file, exercise_.fragment_file);
     if (built.ok()) {
         program_.emplace(std::move(built));
-        panel_.status = "shaders reloaded";
-        log(panel_.status);
+        say(StringId::ExerciseReloaded);
         views_dirty_ = true;
     }
 }
@@ -199,10 +207,12 @@ void ExerciseApp::build_ui() {
     panel_.report = report_ ? &*report_ : nullptr;
     const ExercisePanelRequests rq = draw_exercise_panel(exercise_, cfg_.language, panel_, shown_,
                                                          views_dirty_ ? nullptr : &views_, kPanelWidth, float(ws.height));
-    // With the editor, the views take the upper part and the editor the rest.
-    const float views_height = cfg_.editor ? std::floor(float(ws.height) * 0.42f) : float(ws.height);
-    draw_exercise_views(views_, panel_.marker, kPanelWidth, float(ws.width) - kPanelWidth, views_height);
-    if (cfg_.editor) editor_.draw(kPanelWidth, views_height, float(ws.width) - kPanelWidth, float(ws.height) - views_height);
+    // With the editor, the views take what they need of the upper half
+    // (app/exercise_layout) and the editor the rest.
+    const float right = float(ws.width) - kPanelWidth;
+    const float views_area = cfg_.editor ? std::floor(float(ws.height) * 0.5f) : float(ws.height);
+    const float views_height = draw_exercise_views(views_, cfg_.language, panel_.marker, kPanelWidth, right, views_area);
+    if (cfg_.editor) editor_.draw(kPanelWidth, views_height, right, float(ws.height) - views_height);
     if (rq.scene) select_scene(*rq.scene);
     if (rq.reset) select_scene(panel_.scene);
     if (rq.step_selected) announce_marker_ = true, views_dirty_ = true;

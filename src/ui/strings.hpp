@@ -324,7 +324,33 @@ namespace lightlab {
     /* --- the exercise window's shader editor (app/shader_editor) --- */                                        \
     X(ShaderEditor, "Your shaders", "A shadereid")                                                               \
     X(SaveAndCheck, "Save and check (Ctrl+S)", "Mentés és ellenőrzés (Ctrl+S)")                                \
-    X(EditorModified, "modified, not saved", "módosítva, nincs mentve")
+    X(EditorModified, "modified, not saved", "módosítva, nincs mentve")                                         \
+    /* --- the exercise window (app/exercise_*; its log on stderr stays English, for scripts) --- */            \
+    X(ExerciseWindowTitle, "LightLab exercise: %s", "LightLab feladat: %s")                                      \
+    X(ExercisePanel, "Exercise", "Feladat")                                                                      \
+    X(ExerciseChecking, "checking...", "ellenőrzés…")                                                            \
+    X(ExerciseCheckNotStarted, "the check could not be started", "az ellenőrzés nem indult el")                  \
+    X(ExerciseCheckError, "the check stopped: %s", "az ellenőrzés leállt: %s")                                   \
+    X(ExerciseNotBuilt,                                                                                          \
+      "the shaders did not build: the last good program stays",                                                  \
+      "a shaderek nem fordultak le: a legutóbbi jó program marad")                                               \
+    X(ExerciseLastGoodStays, "%s: the last good program stays", "%s: a legutóbbi jó program marad")              \
+    X(ExerciseReloaded, "shaders reloaded", "a shaderek újratöltve")                                             \
+    X(ExerciseWarnings, "Warnings", "Figyelmeztetések")                                                          \
+    X(ExercisePixel, "pixel", "pixel")                                                                           \
+    X(ExerciseStudent, "student", "hallgató")                                                                    \
+    X(ExerciseReference, "reference", "referencia")                                                              \
+    X(ExerciseDifference, "difference", "eltérés")                                                               \
+    X(ExerciseDiffuse, "diffuse", "diffúz")                                                                      \
+    X(ExerciseSpecular, "specular", "spekuláris")                                                                \
+    X(ExerciseSum, "sum", "összeg")                                                                              \
+    X(ExerciseScene, "scene", "jelenet")                                                                         \
+    X(ExerciseLightPosition, "light position", "fényforrás helye")                                               \
+    X(ExerciseLightDirection, "light direction", "fényforrás iránya")                                            \
+    X(ExerciseReset, "reset camera and light", "kamera és fényforrás visszaállítása")                            \
+    X(ExerciseDragHint,                                                                                          \
+      "drag the views to turn the camera, wheel to zoom, right-drag to pan",                                     \
+      "a nézetek húzása forgatja a kamerát, a görgő nagyít, a jobb gombos húzás eltolja a képet")
 
 enum class StringId {
 #define LIGHTLAB_STRING_ID(id, en, hu) id,

@@ -21,7 +21,8 @@ cleanup() {
 }
 trap cleanup EXIT
 exec {dispfd}> "$OUT/display.txt"
-Xvfb -displayfd "$dispfd" -screen 0 1280x800x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+# A test may ask for a larger screen (XVFB_SCREEN=WxHxD before sourcing) for a window larger than 1280x800.
+Xvfb -displayfd "$dispfd" -screen 0 "${XVFB_SCREEN:-1280x800x24}" -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
 XVFB_PID=$!
 for _ in $(seq 100); do [[ -s "$OUT/display.txt" ]] && break; sleep 0.05; done
 [[ -s "$OUT/display.txt" ]] || { echo "FAIL: Xvfb did not start: $(cat "$OUT/xvfb.log")" >&2; exit 1; }
