@@ -115,14 +115,24 @@ a0=$(median <"$OUT/start.ll0")
 say "render default 800x600 start to PNG: $a ms (--msaa 0: $a0 ms), baseline start to first frame: $b ms, ratio $(ratio "$a" "$b") (--msaa 0: $(ratio "$a0" "$b")) (target <= 2)"
 say "peak memory: LightLab render $ra KiB, baseline $rb KiB, ratio $(ratio "$ra" "$rb") (target <= 1.3)"
 
-# --- 5b. The exercise check of a correct folder (docs/exercise.md) ---
-: >"$OUT/check.ll"
-for ((r = 0; r < ROUNDS; ++r)); do
+# --- 5b. The exercise check (docs/exercise.md, "Cost"): a correct folder
+# and one with a mistake, cold (Mesa's shader cache emptied before each
+# run: a student's first check) and warm (the cache as the run before left it) ---
+: >"$OUT/check.cold"; : >"$OUT/check.warm"; : >"$OUT/check.mistake"
+check_ms() {  # check_ms CACHE_DIR FOLDER: one check's wall time
+  local t0 t1
   t0=$(now_ms)
-  "$LL" check "$ROOT/exercises/solutions/lights" >/dev/null || say "lightlab check of the exercise's solution failed"
-  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}" >>"$OUT/check.ll"
+  MESA_SHADER_CACHE_DIR="$1" "$LL" check "$2" >/dev/null
+  t1=$(now_ms); awk -v a="$t1" -v b="$t0" "BEGIN {print a - b}"
+}
+for ((r = 0; r < ROUNDS; ++r)); do
+  rm -rf "$OUT/check-cache"
+  check_ms "$OUT/check-cache" "$ROOT/exercises/solutions/lights" >>"$OUT/check.cold"
+  check_ms "$OUT/check-cache" "$ROOT/exercises/solutions/lights" >>"$OUT/check.warm"
+  check_ms "$OUT/check-cache" "$ROOT/tests/data/exercise/mistake_to_light_reversed" >>"$OUT/check.mistake"
 done
-say "lightlab check of a correct exercise folder: $(median <"$OUT/check.ll") ms (target < 3000)"
+"$LL" check "$ROOT/exercises/solutions/lights" >/dev/null || say "lightlab check of the exercise's solution failed"
+say "lightlab check of a correct exercise folder: cold $(median <"$OUT/check.cold") ms (target < 3000), warm $(median <"$OUT/check.warm") ms (target < 1000); a folder with a mistake, warm: $(median <"$OUT/check.mistake") ms"
 
 # --- 6. Loading a 1M-triangle OBJ: assimp, load_model, the cache ---
 "$BUILD/load_bench" --obj "$OUT/sphere-1m.obj" --write-sphere 1024 512 >"$OUT/load.json"
