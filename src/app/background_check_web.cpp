@@ -60,7 +60,7 @@ CheckReport PageCheck::check(const ExerciseConfig& cfg) {
 
 CheckReport PageCheck::checked(StudentProgram& program, const ExerciseConfig& cfg) {
     if (!program.ok()) return compile_failure_report(exercise_, program.log());
-    StagePictures pictures = render_exercise_pictures(program, exercise_, cfg.dir, /*guard_loops=*/true);
+    StagePictures pictures = render_exercise_pictures(program, exercise_, cfg.dir, /*guard_loops=*/true, cfg.language);
     const auto& images = pictures.student.images;
     if (std::any_of(images.begin(), images.end(), [](const auto& p) { return shows_capped_loop(p.second); }))
         return unfinished_report(exercise_, "the shaders did not finish: a loop ran over " +

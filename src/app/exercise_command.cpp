@@ -54,7 +54,7 @@ bool write_all(int fd, const void* data, std::size_t size) {
 // width * height * 3 bytes per picture in the header's order: the student's
 // stages (exercise/stage_pictures.hpp), then the exercise's solution drawn
 // by the same GPU (exercise/judge.hpp says why).
-[[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, int fd) {
+[[noreturn]] void run_child(const Exercise& exercise, const std::string& dir, Language language, int fd) {
     int code = 0;
     try {
         HeadlessContext context;
@@ -70,7 +70,7 @@ bool write_all(int fd, const void* data, std::size_t size) {
         StagePictures student;
         Pictures solution;
         if (program.ok()) {
-            student = render_exercise_pictures(program, exercise, dir);
+            student = render_exercise_pictures(program, exercise, dir, false, language);
             solution = render_exercise_solution(exercise);
             for (const auto& [owner, set] : {std::pair<const char*, const Pictures*>{"student", &student.student},
                                              std::pair<const char*, const Pictures*>{"solution", &solution}})
@@ -114,7 +114,7 @@ struct ChildResult {
 
 // The parent's side: the references are made while the child draws.
 ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir, double timeout_seconds,
-                                ReferenceRenders& refs) {
+                                Language language, ReferenceRenders& refs) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     std::fflush(stdout);
@@ -125,7 +125,7 @@ ChildResult run_student_shaders(const Exercise& exercise, const std::string& dir
     if (pid == 0) {
         ::close(fds[0]);
         ::signal(SIGPIPE, SIG_IGN);
-        run_child(exercise, dir, fds[1]);
+        run_child(exercise, dir, language, fds[1]);
     }
     ::close(fds[1]);
     for (const PictureKey& key : pictures_needed(exercise)) refs.correct(key);
@@ -302,7 +302,7 @@ int run_check(const ExerciseConfig& cfg) {
     }
 
     ReferenceRenders refs(exercise);
-    ChildResult child = run_student_shaders(exercise, cfg.dir, cfg.timeout_seconds, refs);
+    ChildResult child = run_student_shaders(exercise, cfg.dir, cfg.timeout_seconds, cfg.language, refs);
     CheckReport report = !child.finished ? unfinished_report(exercise, child.failure)
                          : !child.ok     ? compile_failure_report(exercise, child.log)
                                          : judge_exercise(exercise, child.student, refs, child.solution);

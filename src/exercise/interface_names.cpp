@@ -102,7 +102,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 std::vector<ShaderMessage> unknown_names(const std::string& file, const std::string& text, bool vertex,
-                                         const ExerciseInterface& interface) {
+                                         const ExerciseInterface& interface, Language language) {
+    const bool hu = language == Language::Hungarian;
     std::vector<ShaderMessage> out;
     for (const Declaration& d : declarations(text)) {
         if (d.name.rfind("gl_", 0) == 0) continue;
@@ -124,11 +125,13 @@ std::vector<ShaderMessage> unknown_names(const std::string& file, const std::str
         for (const InterfaceVariable& v : *list)
             for (const std::string& n : v.names)
                 if (std::size_t e = edit_distance(d.name, n); e < best) best = e, nearest = n;
-        const char* what = d.storage == "uniform" ? "is never set by LightLab"
-                           : d.storage == "in"    ? "is never fed by LightLab (the mesh has no such data)"
-                                                  : "is never read by LightLab";
+        const char* what = d.storage == "uniform" ? (hu ? "értékét a LightLab sosem állítja be" : "is never set by LightLab")
+                           : d.storage == "in"
+                               ? (hu ? "bemenetet a LightLab nem tölti fel (a mesh-nek nincs ilyen adata)"
+                                     : "is never fed by LightLab (the mesh has no such data)")
+                               : (hu ? "kimenetet a LightLab nem olvassa" : "is never read by LightLab");
         std::string message = "`" + d.name + "` " + what;
-        if (!nearest.empty()) message += ": did you mean `" + nearest + "`?";
+        if (!nearest.empty()) message += (hu ? ": talán `" : ": did you mean `") + nearest + "`?";
         out.push_back({file, d.line, message});
     }
     return out;

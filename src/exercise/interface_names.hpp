@@ -50,6 +50,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b);
 // never set by LightLab: did you mean `light_dir`?". gl_ names and the
 // fragment output are known.
 std::vector<ShaderMessage> unknown_names(const std::string& file, const std::string& text, bool vertex,
-                                         const ExerciseInterface& interface);
+                                         const ExerciseInterface& interface, Language language = Language::English);
 
 }  // namespace lightlab

@@ -160,7 +160,8 @@ StepResult judge_step(const Exercise& exercise, const ExerciseStep& step, const 
     if (kind == PictureKind::Fragment || kind == PictureKind::Together)
         for (std::size_t s : step.scenes)
             if (auto why = student.inexpressible.find(s); why != student.inexpressible.end()) {
-                r.not_applicable = "scene \"" + exercise.scenes[s].name + "\" has " + why->second;
+                r.not_applicable = why->second;  // a reason code: report.hpp
+                r.scene = s;
                 return r;
             }
     r.passed = true;

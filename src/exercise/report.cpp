@@ -79,6 +79,13 @@ std::string failure_text(const std::string& failure, Language language) {
         return "a shaderek nem futottak le: egy pixelnél egy ciklust " + failure.substr(looped.size(), n - looped.size()) +
                " ismétlés után leállítottunk (végtelen ciklus?)";
     }
+    // A vertex step's output the checker could not read (gpu/student_program.cpp).
+    const std::string no_output = "the vertex shader gives no output the checker can read: ";
+    if (failure.rfind(no_output, 0) == 0)
+        return "a vertex shadernek nincs olyan kimenete, amelyet az ellenőrző olvasni tud: " + failure.substr(no_output.size());
+    const std::string no_pair = "the vertex shader does not build with the checker's output shader (";
+    if (failure.rfind(no_pair, 0) == 0)
+        return "a vertex shader nem fordul le az ellenőrző kimeneti shaderével (" + failure.substr(no_pair.size());
     const std::string signal = "the shader check stopped on signal ", exited = "the shader check failed (exit ";
     if (failure.rfind(signal, 0) == 0) return "a shaderek ellenőrzése leállt (szignál: " + failure.substr(signal.size()) + ")";
     if (failure.rfind(exited, 0) == 0 && failure.back() == ')')
@@ -124,9 +131,18 @@ std::string step_message(const Exercise& exercise, const StepResult& step, Langu
         return hu ? "még nincs értékelve: előbb " + hu_article(title) + " " + title + " lépésnek kell teljesülnie"
                   : "not judged yet: step " + title + " must pass first";
     }
-    if (!step.not_applicable.empty())
-        return hu ? "nem értékelhető, ezekre a shaderekre nem vonatkozik (" + step.not_applicable + ")"
-                  : "not judged: it does not apply to these shaders (" + step.not_applicable + ")";
+    if (!step.not_applicable.empty()) {
+        const std::string scene = step.scene < exercise.scenes.size() ? exercise.scenes[step.scene].name : "";
+        std::string why = step.not_applicable;
+        if (why == kOnlyPointLight)
+            why = hu ? "a(z) \"" + scene + "\" jelenetben irány fényforrás van, ezeknek a shadereknek csak pont fényforrásuk: uniform vec3 light_pos"
+                     : "scene \"" + scene + "\" has a directional light, and these shaders only a point light: uniform vec3 light_pos";
+        else if (why == kOnlyDirectionalLight)
+            why = hu ? "a(z) \"" + scene + "\" jelenetben pont fényforrás van, ezeknek a shadereknek csak irány fényforrásuk: uniform vec3 light_dir"
+                     : "scene \"" + scene + "\" has a point light, and these shaders only a directional light: uniform vec3 light_dir";
+        return hu ? "nem értékelhető, ezekre a shaderekre nem vonatkozik (" + why + ")"
+                  : "not judged: it does not apply to these shaders (" + why + ")";
+    }
     const std::string mean = fixed(step.diff.mean, 2, language), max = std::to_string(step.diff.max);
     if (step.passed)
         return hu ? "egyezik a referenciával (átlagosan " + mean + ", legfeljebb " + max + " szint eltérés)"
@@ -190,7 +206,7 @@ std::string report_json(const Exercise& exercise, const CheckReport& report) {
                    {"mistakes", mistakes},
                    {"message", step_message(exercise, s, language)},
                    {"pixel", judged && !s.passed && s.diff.x >= 0 ? json::array({s.diff.x, s.diff.y}) : json(nullptr)},
-                   {"scene", judged ? json(exercise.scenes[s.scene].name) : json(nullptr)}};
+                   {"scene", judged || !s.not_applicable.empty() ? json(exercise.scenes[s.scene].name) : json(nullptr)}};
         steps.push_back(std::move(entry));
     }
     json out{{"passed", report.passed()},
@@ -245,7 +261,15 @@ CheckReport read_report_json(const Exercise& exercise, const nlohmann::json& r) 
             if (s.contains("state") && s["state"].get<std::string>() != state_name(step.state()))
                 throw ExerciseError("the check's report says step \"" + step.id + "\" is " + s["state"].get<std::string>() +
                                     " but it is " + state_name(step.state()));
+            auto read_scene = [&] {
+                const std::string scene = s.at("scene").get<std::string>();
+                bool found = false;
+                for (std::size_t i = 0; i < exercise.scenes.size() && !found; ++i)
+                    if (exercise.scenes[i].name == scene) step.scene = i, found = true;
+                if (!found) throw ExerciseError("the check's report names an unknown scene \"" + scene + "\"");
+            };
             if (!step.judged()) {
+                if (!step.not_applicable.empty() && s.contains("scene") && s["scene"].is_string()) read_scene();
                 out.steps.push_back(std::move(step));
                 continue;
             }
@@ -253,11 +277,7 @@ CheckReport read_report_json(const Exercise& exercise, const nlohmann::json& r) 
             step.diff.max = s.at("max").get<int>();
             if (s.contains("pixel") && s["pixel"].is_array() && s["pixel"].size() == 2)
                 step.diff.x = s["pixel"][0].get<int>(), step.diff.y = s["pixel"][1].get<int>();
-            const std::string scene = s.at("scene").get<std::string>();
-            bool found = false;
-            for (std::size_t i = 0; i < exercise.scenes.size() && !found; ++i)
-                if (exercise.scenes[i].name == scene) step.scene = i, found = true;
-            if (!found) throw ExerciseError("the check's report names an unknown scene \"" + scene + "\"");
+            read_scene();
             for (const json& m : s.value("mistakes", json::array())) {
                 const std::string id = m.get<std::string>();
                 std::size_t k = 0;

@@ -35,6 +35,12 @@ struct StepResult {
     bool judged() const { return failure.empty() && waiting_for.empty() && not_applicable.empty(); }
 };
 
+// StepResult::not_applicable's reasons, as the JSON has them: the step's
+// scene (StepResult::scene) has a directional light and the shaders only a
+// point light (a vec3 light_pos), or the other way round (a light_dir alone).
+inline constexpr const char* kOnlyPointLight = "only_point_light";
+inline constexpr const char* kOnlyDirectionalLight = "only_directional_light";
+
 // "passed", "failed", "waiting", "not_applicable": the JSON's "state".
 const char* state_name(StepResult::State state);
 

@@ -2,6 +2,7 @@
 #include "gpu/student_program.hpp"
 
 #include "exercise/interface_names.hpp"
+#include "exercise/report.hpp"
 #include "exercise/loop_guard.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_features.hpp"
@@ -202,10 +203,8 @@ GLenum StudentProgram::uniform_type(const char* name) const {
 std::string StudentProgram::cannot_draw(const ExerciseScene& es) {
     const GLenum pos = uniform_type("light_pos"), dir = uniform_type("light_dir");
     const bool directional = es.scene.lights.at(0).type == LightType::Directional;
-    if (directional && pos == GL_FLOAT_VEC3 && dir != GL_FLOAT_VEC3)
-        return "a directional light, and these shaders have only a point light: uniform vec3 light_pos";
-    if (!directional && dir == GL_FLOAT_VEC3 && pos == 0)
-        return "a point light, and these shaders have only a directional light: uniform vec3 light_dir";
+    if (directional && pos == GL_FLOAT_VEC3 && dir != GL_FLOAT_VEC3) return kOnlyPointLight;
+    if (!directional && dir == GL_FLOAT_VEC3 && pos == 0) return kOnlyDirectionalLight;
     return {};
 }
 
@@ -345,12 +344,22 @@ void render_outputs(const Exercise& exercise, const std::vector<PictureKey>& nee
         output.text = vertex_output_shader(name);
         // The checker's shader writes the interface's output whatever it is called.
         output.text = rename_word(output.text, "fs_out_col", exercise.interface.output);
+        // Declared at all? A fragment input no vertex output writes still
+        // links on some drivers (Mesa reads zero): the picture would be black.
+        const InterfaceVariable* v =
+            exercise.interface.find(exercise.interface.varyings, kind == PictureKind::Normal ? "vs_out_norm" : "vs_out_pos");
+        if (v && declared_name(vertex.text, "out", v->names).empty()) {
+            out.missing[kind] = "the vertex shader gives no output the checker can read: out vec3 " + name + ";";
+            continue;
+        }
         StudentProgram program(vertex, output, guard, exercise.interface);
         if (!program.ok()) {
-            std::string why = vertex.file + " gives no output " + name + " the checker can read (out vec3 " + name + ";)";
+            // Reasons in the checker's words (exercise/report.cpp says them in Hungarian).
+            std::string why = "the vertex shader gives no output the checker can read: out vec3 " + name + ";";
             if (!program.log().empty() && program.log()[0].file == vertex.file)
-                why = vertex.file + (program.log()[0].line > 0 ? ":" + std::to_string(program.log()[0].line) : "") +
-                      ": " + program.log()[0].message;
+                why = "the vertex shader does not build with the checker's output shader (" + vertex.file +
+                      (program.log()[0].line > 0 ? ":" + std::to_string(program.log()[0].line) : "") + ": " +
+                      program.log()[0].message + ")";
             out.missing[kind] = why;
             continue;
         }
@@ -379,14 +388,16 @@ void render_colour(const Exercise& exercise, const std::vector<PictureKey>& need
 }  // namespace
 
 StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& exercise, const std::string& dir,
-                                       bool guard) {
+                                       bool guard, Language language) {
+    const bool hu = language == Language::Hungarian;
     StagePictures out;
     const std::vector<PictureKey> needed = pictures_needed(exercise);
     const ShaderFile vertex = read_shader_file(dir, exercise.vertex_file);
     const ShaderFile fragment = read_shader_file(dir, exercise.fragment_file);
     // Names LightLab never sets: silently zero in a shader, so said here.
-    for (const ShaderMessage& m : unknown_names(vertex.file, vertex.text, true, exercise.interface)) out.warnings.push_back(m);
-    for (const ShaderMessage& m : unknown_names(fragment.file, fragment.text, false, exercise.interface))
+    for (const ShaderMessage& m : unknown_names(vertex.file, vertex.text, true, exercise.interface, language))
+        out.warnings.push_back(m);
+    for (const ShaderMessage& m : unknown_names(fragment.file, fragment.text, false, exercise.interface, language))
         out.warnings.push_back(m);
     // The fragment steps: the solution's vertex shader, speaking the
     // student's names for the varyings, feeds the student's fragment
@@ -399,9 +410,12 @@ StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& 
             fragment_stage.emplace(solution_vertex, fragment, guard, exercise.interface);
             if (!fragment_stage->ok()) {
                 const std::string why = fragment_stage->log().empty() ? "it does not link" : fragment_stage->log()[0].message;
-                out.warnings.push_back({exercise.fragment_file, 0,
-                                        exercise.fragment_file + " does not build with the exercise's own vertex shader (" +
-                                            why + "): its steps are judged with your " + exercise.vertex_file});
+                out.warnings.push_back(
+                    {exercise.fragment_file, 0,
+                     hu ? exercise.fragment_file + " nem fordul le a feladat saját vertex shaderével (" + why +
+                              "): a lépéseit a te " + exercise.vertex_file + " fájloddal értékeljük"
+                        : exercise.fragment_file + " does not build with the exercise's own vertex shader (" + why +
+                              "): its steps are judged with your " + exercise.vertex_file});
                 fragment_stage.reset();
             }
         }

@@ -46,9 +46,10 @@ public:
     // Draw the scene (width x height, one sample per pixel, cleared to the
     // scene's background) and read it back, top row first. Needs ok().
     Image render(const ExerciseScene& scene, int width, int height);
-    // Why these shaders cannot be given `scene`'s light (a vec3 light_pos
-    // is a point light only, a light_dir a directional one); empty when
-    // they can. Needs ok().
+    // Why these shaders cannot be given `scene`'s light, as a reason code
+    // (exercise/report.hpp: kOnlyPointLight for a vec3 light_pos,
+    // kOnlyDirectionalLight for a light_dir alone); empty when they can.
+    // Needs ok().
     std::string cannot_draw(const ExerciseScene& scene);
     // The interpolated vertex output the program's fragment shader writes
     // (the checker's: vertex_output_shader) drawn into a float target and
@@ -107,7 +108,7 @@ struct StagePictures {
     std::vector<ShaderMessage> warnings;
 };
 StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& exercise, const std::string& dir,
-                                       bool guard_loops = false);
+                                       bool guard_loops = false, Language language = Language::English);
 
 // The exercise's own solution (Exercise::solution_dir) drawn the same way
 // on this GPU, every picture the check needs: the judge's second reference

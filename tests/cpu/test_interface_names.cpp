@@ -64,6 +64,10 @@ TEST(InterfaceNames, UnknownNamesAreWarnedWithTheNearestKnownOne) {
     EXPECT_EQ(w[0].file, "lights.frag");
     EXPECT_EQ(w[0].line, 8);
     EXPECT_EQ(w[0].message, "`specular_pow` is never set by LightLab: did you mean `specular_power`?");
+    // In the chosen language.
+    const std::vector<ShaderMessage> hu = unknown_names("lights.frag", kFragment, false, interface, Language::Hungarian);
+    ASSERT_EQ(hu.size(), 1u);
+    EXPECT_EQ(hu[0].message, "`specular_pow` értékét a LightLab sosem állítja be: talán `specular_power`?");
     // A vertex input the mesh does not have; a name far from every known one has no guess.
     const std::vector<ShaderMessage> v =
         unknown_names("lights.vert", "in vec3 vs_in_position;\nuniform mat4 projectionMatrix;\nvoid main() {}\n", true, interface);

@@ -286,7 +286,9 @@ TEST_F(GlExercise, TheCoursesOwnConventionsPass) {
     EXPECT_TRUE(point.passed()) << point_text;
     EXPECT_TRUE(failed(point).empty()) << point_text;
     EXPECT_EQ(step(point, "directional_light").state(), StepResult::State::NotApplicable) << point_text;
-    EXPECT_NE(step(point, "directional_light").not_applicable.find("uniform vec3 light_pos"), std::string::npos);
+    EXPECT_EQ(step(point, "directional_light").not_applicable, kOnlyPointLight);
+    EXPECT_NE(step_message(exercise(), step(point, "directional_light"), Language::English).find("uniform vec3 light_pos"),
+              std::string::npos);
     EXPECT_EQ(ticked(point).size(), point.steps.size() - 1) << point_text;
 
     const CheckReport sun = check(folder("course_conventions_directional"));
@@ -436,4 +438,28 @@ TEST_F(GlExercise, OlderVersionsAndNoLayoutsBuildAndPass) {
             EXPECT_TRUE(r.passed()) << version << ":\n" << report_text(exercise(), r, Language::English);
         }
     }
+}
+
+// A vertex shader without the output a vertex step reads fails that step
+// with the reason (not a black picture), in both languages; the fragment
+// steps, drawn with the exercise's vertex shader, are not touched.
+TEST_F(GlExercise, AMissingVertexOutputIsNamed) {
+    const auto dir = std::filesystem::path(LIGHTLAB_TEST_OUT) / "exercise-no-normal-output";
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(solution_folder() + "/lights.frag", dir / "lights.frag",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ifstream in(solution_folder() + "/lights.vert");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string line : {"out vec3 vs_out_norm;", "vs_out_norm = (worldIT * vec4(vs_in_norm, 0)).xyz;"}) {
+        ASSERT_NE(text.find(line), std::string::npos) << line;
+        text.erase(text.find(line), line.size());
+    }
+    std::ofstream(dir / "lights.vert") << text;
+    const CheckReport r = check(dir.string());
+    const StepResult& normal = step(r, "world_normal");
+    EXPECT_EQ(normal.state(), StepResult::State::Failed);
+    EXPECT_EQ(step_message(exercise(), normal, Language::English),
+              "the vertex shader gives no output the checker can read: out vec3 vs_out_norm;");
+    EXPECT_EQ(step_message(exercise(), normal, Language::Hungarian).rfind("a vertex shadernek nincs olyan kimenete", 0), 0u);
+    EXPECT_EQ(failed(r), std::vector<std::string>{"world_normal"});
 }
