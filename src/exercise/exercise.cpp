@@ -128,6 +128,53 @@ ExerciseScene read_scene(const std::string& scene_name, const json& v, const std
     return out;
 }
 
+void set_pitfall_or_fail(Pitfalls& pitfalls, const json& v, const std::string& path);
+
+// "terms": the letters of the terms the sum keeps, in the sheet's order:
+// "DS" is the sum without the ambient term.
+TermMask term_mask(const json& v, const std::string& path) {
+    const std::string s = non_empty_string(v, path);
+    static const std::string order = "ADS";
+    TermMask t{false, false, false};
+    std::size_t next = 0;  // letters in order, each once
+    for (char c : s) {
+        const std::size_t at = order.find(c, next);
+        if (at == std::string::npos)
+            fail(path, "expected the terms the sum keeps, some of A, D and S in that order (\"DS\"), got \"" + s + "\"");
+        (at == 0 ? t.ambient : at == 1 ? t.diffuse : t.specular) = true;
+        next = at + 1;
+    }
+    return t;
+}
+
+template <class E>
+E enum_value(const json& v, const std::string& path) {
+    const std::string s = non_empty_string(v, path);
+    if (auto e = from_name<E>(s)) return *e;
+    fail(path, "expected " + spoken_list<E>() + ", got \"" + s + "\"");
+}
+
+// A mistake's "pitfalls", "terms", "specular_model" and "shading": what the
+// reference draws differently. At least one must change the picture.
+void read_reference_variant(const json& m, const std::string& p, ReferenceVariant& out) {
+    if (const json* pits = find(m, "pitfalls")) {
+        expect_array(*pits, p + ".pitfalls");
+        if (pits->empty()) fail(p + ".pitfalls", "expected at least one pitfall");
+        for (std::size_t k = 0; k < pits->size(); ++k)
+            set_pitfall_or_fail(out.pitfalls, (*pits)[k], p + ".pitfalls[" + std::to_string(k) + "]");
+    }
+    if (const json* t = find(m, "terms")) out.terms = term_mask(*t, p + ".terms");
+    if (const json* sm = find(m, "specular_model")) out.specular_model = enum_value<SpecularModel>(*sm, p + ".specular_model");
+    if (const json* sh = find(m, "shading")) out.shading = enum_value<ShadingMode>(*sh, p + ".shading");
+    // The exercise's scenes are Phong's equation, Phong-shaded (check_scene).
+    const bool changes = find(m, "pitfalls") || !(out.terms == TermMask{}) ||
+                         out.specular_model.value_or(SpecularModel::Phong) != SpecularModel::Phong ||
+                         out.shading.value_or(ShadingMode::Phong) != ShadingMode::Phong;
+    if (!changes)
+        fail(p, "expected \"pitfalls\", \"terms\" other than \"ADS\", or a \"specular_model\" or \"shading\" "
+                "other than the scene's: what the reference draws differently");
+}
+
 }  // namespace
 
 bool set_pitfall(Pitfalls& pitfalls, const std::string& name) {
@@ -140,6 +187,14 @@ bool set_pitfall(Pitfalls& pitfalls, const std::string& name) {
 }
 
 namespace {
+
+void set_pitfall_or_fail(Pitfalls& pitfalls, const json& v, const std::string& path) {
+    const std::string pit = non_empty_string(v, path);
+    if (set_pitfall(pitfalls, pit)) return;
+    std::string known;
+    for (const NamedPitfall& n : pitfall_names()) known += (known.empty() ? "" : ", ") + std::string(n.name);
+    fail(path, "unknown pitfall \"" + pit + "\" (known: " + known + ")");
+}
 
 // The exercise from its parsed JSON; throws Problem.
 Exercise read_exercise(const json& root, const std::string& name, const std::string& base_dir) {
@@ -187,21 +242,11 @@ Exercise read_exercise(const json& root, const std::string& name, const std::str
     for (std::size_t i = 0; i < mistakes.size(); ++i) {
         const std::string p = "mistakes[" + std::to_string(i) + "]";
         const json& m = expect_object(mistakes[i], p);
-        known_keys(m, p, {"id", "pitfalls", "explain"});
+        known_keys(m, p, {"id", "pitfalls", "terms", "specular_model", "shading", "explain"});
         ExerciseMistake mistake;
         mistake.id = identifier(member(m, p, "id"), p + ".id");
         if (mistake_index.count(mistake.id)) fail(p + ".id", "\"" + mistake.id + "\" is given twice");
-        const json& pits = expect_array(member(m, p, "pitfalls"), p + ".pitfalls");
-        if (pits.empty()) fail(p + ".pitfalls", "expected at least one pitfall");
-        for (std::size_t k = 0; k < pits.size(); ++k) {
-            const std::string pp = p + ".pitfalls[" + std::to_string(k) + "]";
-            std::string pit = non_empty_string(pits[k], pp);
-            if (!set_pitfall(mistake.pitfalls, pit)) {
-                std::string known;
-                for (const NamedPitfall& n : pitfall_names()) known += (known.empty() ? "" : ", ") + std::string(n.name);
-                fail(pp, "unknown pitfall \"" + pit + "\" (known: " + known + ")");
-            }
-        }
+        read_reference_variant(m, p, mistake.reference);
         mistake.explanation = text(member(m, p, "explain"), p + ".explain");
         mistake_index[mistake.id] = ex.mistakes.size();
         ex.mistakes.push_back(std::move(mistake));

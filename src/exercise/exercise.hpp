@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,9 +48,18 @@ struct ExerciseScene {
     glm::vec3 normal_matrix_column3{0.0f};
 };
 
+// What the CPU reference draws differently to show a mistake; all at their
+// defaults: the right picture.
+struct ReferenceVariant {
+    Pitfalls pitfalls;                            // "pitfalls": ["reflect_sign"]
+    TermMask terms;                               // "terms": "DS", the terms the sum keeps
+    std::optional<SpecularModel> specular_model;  // "specular_model": "blinn"; none: the scene's
+    std::optional<ShadingMode> shading;           // "shading": "gouraud"; none: the scene's
+};
+
 struct ExerciseMistake {
-    std::string id;           // "normal_with_world"
-    Pitfalls pitfalls;        // what the reference does wrong to show it
+    std::string id;              // "normal_with_world"
+    ReferenceVariant reference;  // what the reference does wrong to show it
     BilingualText explanation;
 };
 

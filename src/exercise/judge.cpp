@@ -57,9 +57,13 @@ Image difference_heat_map(const Image& a, const Image& b, const std::vector<std:
 ReferenceRenders::ReferenceRenders(const Exercise& exercise) : exercise_(exercise), geometry_(exercise.scenes.size()) {}
 
 ReferenceImage render_exercise_reference(const ExerciseScene& es, const std::vector<ObjectGeometry>& geometry,
-                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures) {
+                                         const ReferenceVariant& variant, int width, int height,
+                                         TextureCache& textures) {
     ViewSettings view = ViewSettings::from_scene(es.scene);
-    view.pitfalls = pitfalls;
+    view.pitfalls = variant.pitfalls;
+    view.kept_terms = variant.terms;
+    if (variant.specular_model) view.specular_model = *variant.specular_model;
+    if (variant.shading) view.shading = *variant.shading;
     ReferenceOptions options;
     options.width = width;
     options.height = height;
@@ -68,11 +72,11 @@ ReferenceImage render_exercise_reference(const ExerciseScene& es, const std::vec
     return render_reference(es.scene, geometry, view, options);
 }
 
-ReferenceImage ReferenceRenders::render(std::size_t scene, const Pitfalls& pitfalls) {
+ReferenceImage ReferenceRenders::render(std::size_t scene, const ReferenceVariant& variant) {
     const ExerciseScene& es = exercise_.scenes[scene];
     if (geometry_[scene].empty())
         for (const Object& o : es.scene.objects) geometry_[scene].push_back(build_geometry(es.scene, o));
-    return render_exercise_reference(es, geometry_[scene], pitfalls, exercise_.width, exercise_.height, textures_);
+    return render_exercise_reference(es, geometry_[scene], variant, exercise_.width, exercise_.height, textures_);
 }
 
 const ReferenceImage& ReferenceRenders::correct(std::size_t scene) {
@@ -85,7 +89,7 @@ const ReferenceImage& ReferenceRenders::correct(std::size_t scene) {
 const ReferenceImage& ReferenceRenders::with(std::size_t scene, std::size_t mistake) {
     auto key = std::make_pair(scene, std::ptrdiff_t(mistake));
     auto it = images_.find(key);
-    if (it == images_.end()) it = images_.emplace(key, render(scene, exercise_.mistakes[mistake].pitfalls)).first;
+    if (it == images_.end()) it = images_.emplace(key, render(scene, exercise_.mistakes[mistake].reference)).first;
     return it->second;
 }
 
@@ -119,20 +123,36 @@ CheckReport judge_exercise(const Exercise& exercise, const std::vector<Image>& s
             // student's in every scene of the step, and some scene shows it:
             // differs from the right reference, and is not one flat colour
             // (a flat picture, such as a texture added to a white surface,
-            // is what many unfinished shaders give: it tells nothing).
+            // is what many unfinished shaders give: it tells nothing). A
+            // term left out is the exception: the ambient colour alone on
+            // a surface drawn without specular is what a shader that has no
+            // diffuse term yet gives, and that is what it is named for; the
+            // other mistakes that give that flat picture too are named with
+            // it (a light used the wrong way leaves the ambient alone as well).
+            std::vector<std::size_t> flat_matches;
+            bool term_left_out = false;
             for (std::size_t m : step.mistakes) {
-                bool shown = false, matches = true;
+                bool differs = false, varied = false, matches = true;
                 for (std::size_t s : step.scenes) {
                     const ReferenceImage& ref = refs.correct(s);
                     const std::vector<std::uint8_t> mask = judged_pixels(ref);
                     const Image wrong = refs.with(s, m).to_image();
-                    shown = shown || (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance) &&
-                                      !flat(wrong, mask, exercise.tolerance));
+                    if (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance)) {
+                        differs = true;
+                        varied = varied || !flat(wrong, mask, exercise.tolerance);
+                    }
                     matches = matches && within(compare_images(student.at(s), wrong, mask), exercise.tolerance);
                     if (!matches) break;
                 }
-                if (shown && matches) r.mistakes.push_back(m);
+                if (!differs || !matches) continue;
+                if (varied) {
+                    r.mistakes.push_back(m);
+                } else {
+                    flat_matches.push_back(m);
+                    term_left_out = term_left_out || !(exercise.mistakes[m].reference.terms == TermMask{});
+                }
             }
+            if (term_left_out) r.mistakes.insert(r.mistakes.end(), flat_matches.begin(), flat_matches.end());
             std::sort(r.mistakes.begin(), r.mistakes.end());  // the file's order, whatever the step's
         }
         report.steps.push_back(std::move(r));

@@ -35,12 +35,14 @@ std::vector<std::uint8_t> judged_pixels(const ReferenceImage& ref);
 Image difference_heat_map(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
 
 // The CPU reference of one exercise scene (its camera and light as they
-// are in `scene`), with `pitfalls`; `geometry` built from scene.scene.
+// are in `scene`), drawn as `variant` says (`{}`: right); `geometry` built
+// from scene.scene.
 ReferenceImage render_exercise_reference(const ExerciseScene& scene, const std::vector<ObjectGeometry>& geometry,
-                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures);
+                                         const ReferenceVariant& variant, int width, int height,
+                                         TextureCache& textures);
 
-// The CPU reference of an exercise's scenes, right or with a mistake's
-// pitfalls; geometry and textures made once.
+// The CPU reference of an exercise's scenes, right or as a mistake draws
+// them; geometry and textures made once.
 class ReferenceRenders {
 public:
     explicit ReferenceRenders(const Exercise& exercise);
@@ -48,7 +50,7 @@ public:
     const ReferenceImage& with(std::size_t scene, std::size_t mistake);
 
 private:
-    ReferenceImage render(std::size_t scene, const Pitfalls& pitfalls);
+    ReferenceImage render(std::size_t scene, const ReferenceVariant& variant);
     const Exercise& exercise_;
     std::vector<std::vector<ObjectGeometry>> geometry_;
     TextureCache textures_;

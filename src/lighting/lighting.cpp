@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lightlab {
 
@@ -50,7 +51,13 @@ LightContribution light_contribution(const Light& light, const Material& materia
                                      const vec3& to_eye, TermSet terms,
                                      SpecularModel specular_model, Pitfalls pitfalls) {
     LightContribution c;
-    if (light.type == LightType::Directional) {
+    if (light.type == LightType::Directional && pitfalls.light_w_ignored) {
+        // The exercise's mistake: light_pos.xyz - vs_out_pos whatever w, so the
+        // direction towards the Sun (the student's light_pos.xyz) is a point.
+        c.to_light = normalize(-normalize(light.direction) - position_world);
+    } else if (light.type == LightType::Point && pitfalls.light_always_directional) {
+        c.to_light = normalize(light.position);  // the exercise's mistake: normalize(light_pos.xyz) whatever w
+    } else if (light.type == LightType::Directional) {
         c.to_light = -normalize(light.direction);  // direction is where the light travels
         c.distance = 0.0f;
         c.attenuation = 1.0f;  // the Sun is not attenuated
@@ -89,6 +96,16 @@ LightContribution light_contribution(const Light& light, const Material& materia
     // pow(0, 0) is undefined in GLSL; shininess 0 means "no falloff": si = 1.
     c.si = material.shininess > 0.0f ? std::pow(clamp(cos_mirror, 0.0f, 1.0f), material.shininess)
                                      : 1.0f;
+    // The exercise's mistake pow(dot(e, r), p) unclamped: GLSL leaves pow of
+    // a negative base undefined. GPUs compute it as exp2(p * log2(x)), and
+    // log2 of a negative number is NaN, so the specular term, and with it
+    // the whole sum and fs_out_col, is NaN there; llvmpipe stores a NaN as 0
+    // in the 8-bit framebuffer: the pixel is black (docs/exercise.md). The
+    // reference says so with a NaN that the rasterizer writes as black, not
+    // with std::pow's own answer for a negative base (a NaN too, but the
+    // C library's choice, as is what lround makes of it).
+    if (pitfalls.specular_without_clamp && cos_mirror < 0.0f && material.shininess > 0.0f)
+        c.si = std::numeric_limits<float>::quiet_NaN();
     if (specular_model == SpecularModel::BlinnNormalized)  // energy-conserving Blinn-Phong
         c.si *= (material.shininess + 8.0f) / (8.0f * glm::pi<float>()) * c.di;
     c.specular = light.specular * material.specular * c.si * c.attenuation;
@@ -99,11 +116,13 @@ vec3 shade(const LightingInputs& in, const Material& material, const vec3& posit
            const vec3& normal, const vec3& eye_world) {
     if (material.unlit) return material.emission;
     vec3 to_eye = normalize(eye_world - position_world);  // e: surface -> camera
-    vec3 color = ambient_term(in.ambient_light, material) + material.emission;
+    vec3 color = (in.kept.ambient ? ambient_term(in.ambient_light, material) : vec3(0.0f)) + material.emission;
     if (in.terms == TermSet::A) return color;
     for_each_in_shading_order(in.lights, in.shadow_light, [&](std::size_t i) {
         LightContribution c = light_contribution(in.lights[i], material, position_world, normal, to_eye,
                                                  in.terms, in.specular_model, in.pitfalls);
+        if (!in.kept.diffuse) c.diffuse = vec3(0.0f);  // the exercise's terms not written yet
+        if (!in.kept.specular) c.specular = vec3(0.0f);
         if (int(i) == in.shadow_light)
             color += (c.diffuse + c.specular) * in.shadow_visibility;
         else

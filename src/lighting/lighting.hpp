@@ -13,6 +13,14 @@ namespace lightlab {
 enum class LightType { Point, Directional, Spot };
 enum class ShadingMode { Flat, Gouraud, Phong };
 enum class TermSet { A, AD, ADS };  // the sheet's table columns
+// Which of the three terms the sum keeps, each on its own: TermSet's
+// columns add them in the sheet's order, this can also leave out one in the
+// middle. The exercise checker's "terms" (a student who has not written a
+// term yet, docs/exercise.md); the shaders have no twin: all three kept.
+struct TermMask {
+    bool ambient = true, diffuse = true, specular = true;
+    bool operator==(const TermMask&) const = default;
+};
 // BlinnNormalized: Blinn-Phong scaled to conserve energy, (s + 8) / (8 pi)
 // times the cosine at the light (docs/lab-maths.md has the mapping to
 // three.js's convention).
@@ -64,6 +72,13 @@ struct Pitfalls {
     bool diffuse_without_clamp = false;  // di = dot(l, n), not clamped to [0, 1]
     bool no_texture = false;             // the sum not multiplied by the texture (rasterizer)
     bool texture_added = false;          // the texture added to the sum instead of multiplying it (rasterizer)
+    bool position_w0 = false;            // the world position with w = 0: world's translation lost (rasterizer)
+    bool normal_in_model_space = false;  // the normal passed on as the mesh has it, not transformed (rasterizer)
+    bool light_w_ignored = false;        // a directional light's light_pos.xyz (towards it) used as a position
+    bool light_always_directional = false;  // a point light's light_pos.xyz used as the direction towards it
+    // si = pow(dot(e, r), p) without the clamp: where dot(e, r) < 0 the
+    // pixel is black (light_contribution() says why).
+    bool specular_without_clamp = false;
 };
 
 // Everything a fragment (or vertex, or face) needs besides its own geometry.
@@ -73,6 +88,7 @@ struct LightingInputs {
     TermSet terms = TermSet::ADS;
     SpecularModel specular_model = SpecularModel::Phong;
     Pitfalls pitfalls;
+    TermMask kept{};  // within `terms`: shade() sums only these
     // The light whose diffuse and specular are scaled by `shadow_visibility`
     // (1 lit, 0 in shadow) at the point being shaded; -1: none. The caller
     // sets the visibility per evaluation (shadow map on the GPU, shadow rays

@@ -66,6 +66,7 @@ Image ReferenceImage::to_image() const {
 
 glm::vec3 normal_to_world(const glm::mat4& world, const glm::mat4& world_it, const glm::vec3& n,
                           const Pitfalls& pitfalls) {
+    if (pitfalls.normal_in_model_space) return n;  // the exercise's mistake: vs_out_norm = vs_in_norm
     const glm::mat4& m = pitfalls.normal_with_world ? world : world_it;
     return glm::vec3(m * glm::vec4(n, pitfalls.normal_w1 ? 1.0f : 0.0f));
 }
@@ -77,6 +78,7 @@ LightingInputs lighting_inputs(const Scene& scene, const ViewSettings& view) {
     in.terms = view.terms;
     in.specular_model = view.specular_model;
     in.pitfalls = view.pitfalls;
+    in.kept = view.kept_terms;
     in.shadow_light = shadow_light_index(scene, view);
     return in;
 }
@@ -191,7 +193,8 @@ private:
             const Vertex& src = part.mesh.vertices[v];
             RasterVertex& cv = verts[v];
             cv.clip = mvp * glm::vec4(src.position, 1.0f);
-            cv.position_world = glm::vec3(world * glm::vec4(src.position, 1.0f));
+            // w = 0: the exercise's mistake, world's translation lost (gl_Position is still right).
+            cv.position_world = glm::vec3(world * glm::vec4(src.position, view_.pitfalls.position_w0 ? 0.0f : 1.0f));
             cv.normal = normal_to_world(world, world_it, src.normal, view_.pitfalls);
             cv.uv = src.uv;
             cv.tangent = glm::vec4(glm::mat3(world) * glm::vec3(src.tangent), src.tangent.w);  // phong.vert
@@ -319,8 +322,12 @@ private:
             f_.texel = glm::vec3(sample_bilinear_repeat(*d.tex, at.uv, srgb_));
         }
         if (view_.pitfalls.no_texture) f_.texel = glm::vec3(1.0f);  // the exercise's mistakes
-        f_.color = glm::clamp(view_.pitfalls.texture_added ? f_.lit + f_.texel : f_.lit * f_.texel, 0.0f,
-                              1.0f);  // shaders/output.glsl
+        f_.color = view_.pitfalls.texture_added ? f_.lit + f_.texel : f_.lit * f_.texel;
+        // A NaN (the specular_without_clamp mistake's pow) is stored as 0 by
+        // the GPU's 8-bit framebuffer; glm::clamp would keep it.
+        for (int c = 0; c < 3; ++c)
+            if (std::isnan(f_.color[c])) f_.color[c] = 0.0f;
+        f_.color = glm::clamp(f_.color, 0.0f, 1.0f);  // shaders/output.glsl
         if (srgb_) f_.color = linear_to_srgb(f_.color);
     }
 

@@ -36,7 +36,12 @@ constexpr NamedPitfall kPitfalls[] = {{"normal_with_world", &Pitfalls::normal_wi
                                       {"eye_reversed", &Pitfalls::eye_reversed, false},
                                       {"diffuse_without_clamp", &Pitfalls::diffuse_without_clamp, false},
                                       {"no_texture", &Pitfalls::no_texture, false},
-                                      {"texture_added", &Pitfalls::texture_added, false}};
+                                      {"texture_added", &Pitfalls::texture_added, false},
+                                      {"position_w0", &Pitfalls::position_w0, false},
+                                      {"normal_in_model_space", &Pitfalls::normal_in_model_space, false},
+                                      {"light_w_ignored", &Pitfalls::light_w_ignored, false},
+                                      {"light_always_directional", &Pitfalls::light_always_directional, false},
+                                      {"specular_without_clamp", &Pitfalls::specular_without_clamp, false}};
 
 }  // namespace
 

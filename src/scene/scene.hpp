@@ -140,6 +140,7 @@ struct ViewSettings {
     Gamma gamma = Gamma::Linear;
     bool shadows = true;
     bool normal_maps = true;  // off: the same surfaces without their normal maps, to compare
+    TermMask kept_terms{};    // the exercise checker's references only (LightingInputs::kept)
 
     static ViewSettings from_scene(const Scene& s) {
         return {s.shading, s.terms, s.specular_model, {}, DebugView::Shaded, s.gamma, s.shadows, s.normal_maps};

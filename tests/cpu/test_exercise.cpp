@@ -65,7 +65,10 @@ TEST(ExerciseFile, LightsHasTheSheetsStepsAndMistakes) {
     EXPECT_EQ(mistakes, (std::vector<std::string>{"normal_with_world", "normal_w1", "no_renormalize",
                                                    "specular_without_gate", "reflect_sign", "to_light_reversed",
                                                    "eye_reversed", "diffuse_without_clamp", "no_texture",
-                                                   "texture_added"}));
+                                                   "texture_added", "no_ambient", "no_diffuse", "no_specular",
+                                                   "position_w0", "normal_in_model_space", "light_w_ignored",
+                                                   "light_always_directional", "blinn_half_vector",
+                                                   "lit_per_vertex", "specular_without_clamp"}));
     for (const ExerciseMistake& m : ex.mistakes) {
         EXPECT_FALSE(m.explanation.en.empty());
         EXPECT_FALSE(m.explanation.hu.empty());
@@ -130,7 +133,7 @@ TEST(ExerciseFile, PitfallNamesSetTheirFields) {
     EXPECT_TRUE(p.eye_reversed);
     EXPECT_FALSE(p.reflect_sign);
     EXPECT_FALSE(set_pitfall(p, "eye"));
-    EXPECT_EQ(pitfall_names().size(), 10u);
+    EXPECT_EQ(pitfall_names().size(), 15u);
 }
 
 // --- The student's files as text ---

@@ -11,6 +11,7 @@
 #include "exercise/loop_guard.hpp"
 #include "gpu/student_program.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -74,7 +75,9 @@ TEST_F(GlExercise, ThreeCorrectSolutionsPassEveryStep) {
 // Each mistake fails the step it belongs to, and that step names it (the
 // two that negate the same dot product name each other too). Other steps
 // may fail as well where their scenes show the mistake: there they name it
-// or nothing, never another mistake.
+// (with another that gives the same picture there: a light used the wrong
+// way leaves the lit-from-the-eye ellipsoid in its ambient light alone, as
+// no_diffuse does) or nothing, never another mistake alone.
 TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
     const std::map<std::string, std::pair<std::string, std::vector<std::string>>> expected{
         {"normal_with_world", {"world_normal", {"normal_with_world"}}},
@@ -96,7 +99,9 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
         EXPECT_EQ(named(s), want.second) << mistake << ":\n" << report;
         for (const StepResult& other : r.steps) {
             if (!other.passed && !other.mistakes.empty()) {
-                EXPECT_EQ(named(other), named(s)) << mistake << ", step " << other.id << ":\n" << report;
+                const std::vector<std::string> names = named(other);
+                EXPECT_NE(std::find(names.begin(), names.end(), mistake), names.end())
+                    << mistake << ", step " << other.id << ":\n" << report;
             }
         }
     }
