@@ -57,9 +57,13 @@ Image difference_heat_map(const Image& a, const Image& b, const std::vector<std:
 ReferenceRenders::ReferenceRenders(const Exercise& exercise) : exercise_(exercise), geometry_(exercise.scenes.size()) {}
 
 ReferenceImage render_exercise_reference(const ExerciseScene& es, const std::vector<ObjectGeometry>& geometry,
-                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures) {
+                                         const ReferenceVariant& variant, int width, int height,
+                                         TextureCache& textures) {
     ViewSettings view = ViewSettings::from_scene(es.scene);
-    view.pitfalls = pitfalls;
+    view.pitfalls = variant.pitfalls;
+    view.kept_terms = variant.terms;
+    if (variant.specular_model) view.specular_model = *variant.specular_model;
+    if (variant.shading) view.shading = *variant.shading;
     ReferenceOptions options;
     options.width = width;
     options.height = height;
@@ -101,15 +105,15 @@ ReferenceImage render_exercise_outputs(const ExerciseScene& es, const std::vecto
     return out;
 }
 
-ReferenceImage ReferenceRenders::render(const PictureKey& picture, const Pitfalls& pitfalls) {
+ReferenceImage ReferenceRenders::render(const PictureKey& picture, const ReferenceVariant& variant) {
     const std::size_t scene = picture.second;
     const ExerciseScene& es = exercise_.scenes[scene];
     if (geometry_[scene].empty())
         for (const Object& o : es.scene.objects) geometry_[scene].push_back(build_geometry(es.scene, o));
     if (picture.first == PictureKind::Position || picture.first == PictureKind::Normal)
-        return render_exercise_outputs(es, geometry_[scene], picture.first, pitfalls, exercise_.width, exercise_.height,
-                                       textures_);
-    return render_exercise_reference(es, geometry_[scene], pitfalls, exercise_.width, exercise_.height, textures_);
+        return render_exercise_outputs(es, geometry_[scene], picture.first, variant.pitfalls, exercise_.width,
+                                       exercise_.height, textures_);  // the vertex stage's pitfalls only
+    return render_exercise_reference(es, geometry_[scene], variant, exercise_.width, exercise_.height, textures_);
 }
 
 namespace {
@@ -126,10 +130,14 @@ const ReferenceImage& ReferenceRenders::correct(const PictureKey& picture) {
     return it->second;
 }
 
-const ReferenceImage& ReferenceRenders::with(const PictureKey& picture, std::size_t mistake) {
-    auto key = std::make_pair(reference_key(picture), std::ptrdiff_t(mistake));
+const ReferenceImage& ReferenceRenders::with(const PictureKey& picture, std::size_t mistake, bool alternative) {
+    // Keys: -1 the right picture, 2m a mistake's, 2m + 1 its alternative.
+    auto key = std::make_pair(reference_key(picture), std::ptrdiff_t(2 * mistake + (alternative ? 1 : 0)));
     auto it = images_.find(key);
-    if (it == images_.end()) it = images_.emplace(key, render(key.first, exercise_.mistakes[mistake].pitfalls)).first;
+    if (it == images_.end()) {
+        const ExerciseMistake& m = exercise_.mistakes[mistake];
+        it = images_.emplace(key, render(key.first, alternative ? m.alternative.value() : m.reference)).first;
+    }
     return it->second;
 }
 
@@ -193,20 +201,43 @@ StepResult judge_step(const Exercise& exercise, const ExerciseStep& step, const 
     // in every scene of the step, and some scene shows it: differs from the
     // right reference, and is not one flat colour (a flat picture, such as a
     // texture added to a white surface, is what many unfinished shaders
-    // give: it tells nothing).
+    // give: it tells nothing). A term left out is the exception: the
+    // ambient colour alone on a surface drawn without specular is what a
+    // shader that has no diffuse term yet gives, and that is what it is
+    // named for; the other mistakes that give that flat picture too are
+    // named with it (a light used the wrong way leaves the ambient alone as
+    // well). Flat matches otherwise go to `unshown` (judge_exercise).
+    std::vector<std::size_t> flat_matches;
+    bool term_left_out = false;
     for (std::size_t m : step.mistakes) {
-        bool shown = false, matches = true;
-        for (std::size_t s : step.scenes) {
-            const ReferenceImage& ref = refs.correct({kind, s});
-            const std::vector<std::uint8_t> mask = judged_pixels(ref);
-            const Image wrong = refs.with({kind, s}, m).to_image();
-            shown = shown || (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance) &&
-                              !flat(wrong, mask, exercise.tolerance));
-            matches = matches && within(compare_images(*student.find(kind, s), wrong, mask), exercise.tolerance);
-            if (!matches) break;
+        const ExerciseMistake& mistake = exercise.mistakes[m];
+        for (const bool alternative : {false, true}) {  // its picture, then its "or" picture
+            if (alternative && !mistake.alternative) break;
+            bool differs = false, varied = false, matches = true;
+            for (std::size_t s : step.scenes) {
+                const ReferenceImage& ref = refs.correct({kind, s});
+                const std::vector<std::uint8_t> mask = judged_pixels(ref);
+                const Image wrong = refs.with({kind, s}, m, alternative).to_image();
+                if (!within(compare_images(wrong, ref.to_image(), mask), exercise.tolerance)) {
+                    differs = true;
+                    varied = varied || !flat(wrong, mask, exercise.tolerance);
+                }
+                matches = matches && within(compare_images(*student.find(kind, s), wrong, mask), exercise.tolerance);
+                if (!matches) break;
+            }
+            if (!differs || !matches) continue;
+            if (varied) {
+                r.mistakes.push_back(m);
+            } else {
+                flat_matches.push_back(m);
+                const ReferenceVariant& v = alternative ? *mistake.alternative : mistake.reference;
+                term_left_out = term_left_out || !(v.terms == TermMask{});
+            }
+            break;  // one picture of the mistake is enough
         }
-        if (matches) (shown ? r.mistakes : unshown).push_back(m);
     }
+    if (term_left_out) r.mistakes.insert(r.mistakes.end(), flat_matches.begin(), flat_matches.end());
+    else unshown = flat_matches;
     std::sort(r.mistakes.begin(), r.mistakes.end());  // the file's order, whatever the step's
     return r;
 }

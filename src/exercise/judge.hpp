@@ -36,9 +36,11 @@ std::vector<std::uint8_t> judged_pixels(const ReferenceImage& ref);
 Image difference_heat_map(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask);
 
 // The CPU reference of one exercise scene (its camera and light as they
-// are in `scene`), with `pitfalls`; `geometry` built from scene.scene.
+// are in `scene`), drawn as `variant` says (`{}`: right); `geometry` built
+// from scene.scene.
 ReferenceImage render_exercise_reference(const ExerciseScene& scene, const std::vector<ObjectGeometry>& geometry,
-                                         const Pitfalls& pitfalls, int width, int height, TextureCache& textures);
+                                         const ReferenceVariant& variant, int width, int height,
+                                         TextureCache& textures);
 
 // The CPU reference of one exercise scene's vertex outputs: the world
 // position or the normal the sheet's vertex shader gives (with the vertex
@@ -48,8 +50,8 @@ ReferenceImage render_exercise_outputs(const ExerciseScene& scene, const std::ve
                                        PictureKind kind, const Pitfalls& pitfalls, int width, int height,
                                        TextureCache& textures);
 
-// The CPU reference of an exercise's pictures, right or with a mistake's
-// pitfalls; geometry and textures made once. correct(scene) and
+// The CPU reference of an exercise's pictures, right or as a mistake draws
+// them; geometry and textures made once. correct(scene) and
 // with(scene, mistake): the colour picture (Fragment and Together alike).
 class ReferenceRenders {
 public:
@@ -57,10 +59,11 @@ public:
     const ReferenceImage& correct(std::size_t scene) { return correct({PictureKind::Fragment, scene}); }
     const ReferenceImage& with(std::size_t scene, std::size_t mistake) { return with({PictureKind::Fragment, scene}, mistake); }
     const ReferenceImage& correct(const PictureKey& picture);
-    const ReferenceImage& with(const PictureKey& picture, std::size_t mistake);
+    // `alternative`: the mistake's "or" picture (ExerciseMistake::alternative, which it must have).
+    const ReferenceImage& with(const PictureKey& picture, std::size_t mistake, bool alternative = false);
 
 private:
-    ReferenceImage render(const PictureKey& picture, const Pitfalls& pitfalls);
+    ReferenceImage render(const PictureKey& picture, const ReferenceVariant& variant);
     const Exercise& exercise_;
     std::vector<std::vector<ObjectGeometry>> geometry_;
     TextureCache textures_;

@@ -407,14 +407,27 @@ StagePictures render_exercise_pictures(StudentProgram& program, const Exercise& 
         ShaderFile solution_vertex = read_shader_file(exercise.solution_dir, exercise.vertex_file);
         if (!solution_vertex.problem) {
             solution_vertex.text = with_student_varyings(solution_vertex.text, fragment.text, exercise.interface);
-            fragment_stage.emplace(solution_vertex, fragment, guard, exercise.interface);
-            if (!fragment_stage->ok()) {
-                const std::string why = fragment_stage->log().empty() ? "it does not link" : fragment_stage->log()[0].message;
+            // An input the exercise's vertex shader does not write (a colour
+            // lit per vertex): some drivers link it all the same and read
+            // zero (Mesa), so it is looked for in the text first.
+            std::string unmatched;
+            std::vector<std::string> outputs;
+            for (const Declaration& d : declarations(solution_vertex.text))
+                if (d.storage == "out") outputs.push_back(d.name);
+            for (const Declaration& d : declarations(fragment.text))
+                if (d.storage == "in" && std::find(outputs.begin(), outputs.end(), d.name) == outputs.end()) unmatched = d.name;
+            if (unmatched.empty()) fragment_stage.emplace(solution_vertex, fragment, guard, exercise.interface);
+            if (!fragment_stage || !fragment_stage->ok()) {
+                const std::string why = !unmatched.empty()
+                                            ? (hu ? "a(z) " + unmatched + " bemenetet csak a te vertex shadered írja"
+                                                  : "it reads " + unmatched + ", which only your vertex shader writes")
+                                        : fragment_stage->log().empty() ? "it does not link"
+                                                                        : fragment_stage->log()[0].message;
                 out.warnings.push_back(
                     {exercise.fragment_file, 0,
-                     hu ? exercise.fragment_file + " nem fordul le a feladat saját vertex shaderével (" + why +
+                     hu ? exercise.fragment_file + " nem rajzolható a feladat saját vertex shaderével (" + why +
                               "): a lépéseit a te " + exercise.vertex_file + " fájloddal értékeljük"
-                        : exercise.fragment_file + " does not build with the exercise's own vertex shader (" + why +
+                        : exercise.fragment_file + " cannot be drawn with the exercise's own vertex shader (" + why +
                               "): its steps are judged with your " + exercise.vertex_file});
                 fragment_stage.reset();
             }

@@ -11,6 +11,7 @@
 #include "exercise/loop_guard.hpp"
 #include "gpu/student_program.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -83,7 +84,9 @@ TEST_F(GlExercise, ThreeCorrectSolutionsPassEveryStep) {
 // Each mistake fails the step it belongs to, and that step names it (the
 // two that negate the same dot product name each other too). Other steps
 // may fail as well where their scenes show the mistake: there they name it
-// or nothing, never another mistake.
+// (with another that gives the same picture there: a light used the wrong
+// way leaves the lit-from-the-eye ellipsoid in its ambient light alone, as
+// no_diffuse does) or nothing, never another mistake alone.
 TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
     const std::map<std::string, std::pair<std::string, std::vector<std::string>>> expected{
         {"normal_with_world", {"world_normal", {"normal_with_world"}}},
@@ -97,7 +100,7 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
         {"no_texture", {"texture", {"no_texture"}}},
         // Added to a white surface the texture saturates it: the ambient
         // step fails first, and names what the texture step's pictures show.
-        {"texture_added", {"ambient", {"texture_added"}}},
+        {"texture_added", {"ambient", {"texture_added", "no_ambient"}}},
     };
     for (const auto& [mistake, want] : expected) {
         CheckReport r = check(folder("mistake_" + mistake));
@@ -107,7 +110,9 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
         EXPECT_EQ(named(s), want.second) << mistake << ":\n" << report;
         for (const StepResult& other : r.steps) {
             if (!other.passed && !other.mistakes.empty()) {
-                EXPECT_EQ(named(other), named(s)) << mistake << ", step " << other.id << ":\n" << report;
+                const std::vector<std::string> names = named(other);
+                EXPECT_NE(std::find(names.begin(), names.end(), mistake), names.end())
+                    << mistake << ", step " << other.id << ":\n" << report;
             }
         }
     }
@@ -154,19 +159,30 @@ TEST_F(GlExercise, PartialSolutionsInTheSheetsOrderTickTheirSteps) {
     struct Partial {
         std::string dir;
         std::vector<std::string> ticks, crosses;
+        // What each cross names: the term not written yet, or the next
+        // part's mistake (the skeleton's texture alone is also what a
+        // texture added to the white ambient plane gives).
+        std::map<std::string, std::vector<std::string>> names;
     };
     const std::vector<Partial> partials{
-        {vertex_only.string(), {"world_position", "world_normal"}, {"ambient"}},
-        {folder("partial_2_ambient"), {"world_position", "world_normal", "ambient"}, {"diffuse"}},
-        {folder("partial_3_diffuse"), {"world_position", "world_normal", "ambient", "diffuse"}, {"specular"}},
-        {folder("partial_4_specular"), {"world_position", "world_normal", "ambient", "diffuse", "specular"},
-         {"specular_gate", "texture"}},
+        {vertex_only.string(), {"world_position", "world_normal"}, {"ambient"}, {{"ambient", {"texture_added", "no_ambient"}}}},
+        {folder("partial_2_ambient"), {"world_position", "world_normal", "ambient"}, {"diffuse"}, {{"diffuse", {"no_diffuse"}}}},
+        {folder("partial_3_diffuse"),
+         {"world_position", "world_normal", "ambient", "diffuse"},
+         {"specular"},
+         {{"specular", {"no_specular"}}}},
+        {folder("partial_4_specular"),
+         {"world_position", "world_normal", "ambient", "diffuse", "specular"},
+         {"specular_gate", "texture"},
+         {{"specular_gate", {"specular_without_gate"}}, {"texture", {"no_texture"}}}},
         {folder("partial_5_gate"),
          {"world_position", "world_normal", "ambient", "diffuse", "specular", "specular_gate"},
-         {"texture"}},
+         {"texture"},
+         {{"texture", {"no_texture"}}}},
         {solution_folder(),
          {"world_position", "world_normal", "ambient", "diffuse", "specular", "specular_gate", "texture", "point_light",
           "directional_light", "together"},
+         {},
          {}},
     };
     for (const Partial& p : partials) {
@@ -174,6 +190,11 @@ TEST_F(GlExercise, PartialSolutionsInTheSheetsOrderTickTheirSteps) {
         const std::string report = report_text(exercise(), r, Language::English);
         EXPECT_EQ(ticked(r), p.ticks) << p.dir << ":\n" << report;
         EXPECT_EQ(failed(r), p.crosses) << p.dir << ":\n" << report;
+        for (const auto& [id, names] : p.names) {
+            EXPECT_EQ(named(step(r, id)), names) << p.dir << ", " << id << ":\n" << report;
+            for (const std::string& name : names)
+                EXPECT_NE(step_message(exercise(), step(r, id), Language::Hungarian).find(name), std::string::npos);
+        }
         // Everything after: waiting, for a step that does not pass.
         EXPECT_EQ(ticked(r).size() + failed(r).size() + waiting(r).size(), r.steps.size()) << p.dir << ":\n" << report;
         for (const StepResult& s : r.steps)
