@@ -7,27 +7,6 @@
 
 namespace lightlab {
 
-namespace {
-
-// The text with comments blanked, newlines kept (lines still count).
-std::string code_only(const std::string& text) {
-    std::string out = text;
-    for (std::size_t i = 0; i + 1 < out.size(); ++i) {
-        if (out[i] == '/' && out[i + 1] == '/') {
-            while (i < out.size() && out[i] != '\n') out[i++] = ' ';
-        } else if (out[i] == '/' && out[i + 1] == '*') {
-            std::size_t end = out.find("*/", i + 2);
-            end = end == std::string::npos ? out.size() : end + 2;
-            for (; i < end; ++i)
-                if (out[i] != '\n') out[i] = ' ';
-            --i;
-        }
-    }
-    return out;
-}
-
-}  // namespace
-
 std::vector<Declaration> declarations(const std::string& text) {
     // One declaration per statement at the top level: `[layout(...)]
     // [flat|smooth|...] [precision] storage type name [= value | [n]] ;`.
@@ -35,7 +14,7 @@ std::vector<Declaration> declarations(const std::string& text) {
         R"((?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|centroid|highp|mediump|lowp)\s+)*)"
         R"(\b(uniform|in|out)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*(?:=|;|\[))");
     std::vector<Declaration> out;
-    const std::string code = code_only(text);
+    const std::string code = without_comments(text);
     int depth = 0, line = 1;
     std::size_t statement = 0;  // where the current top-level statement starts
     for (std::size_t i = 0; i <= code.size(); ++i) {

@@ -24,7 +24,8 @@ std::size_t invalid_utf8_at(const std::string& s) {
     return std::string::npos;
 }
 
-// The text with comments blanked (newlines kept, so lines still count).
+}  // namespace
+
 std::string without_comments(const std::string& text) {
     std::string out = text;
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
@@ -41,7 +42,6 @@ std::string without_comments(const std::string& text) {
     return out;
 }
 
-}  // namespace
 
 std::optional<ShaderMessage> check_shader_text(const std::string& file, const std::string& text) {
     if (text.size() > kMaxShaderBytes)

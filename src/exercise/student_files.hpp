@@ -66,6 +66,10 @@ bool accepted_glsl_version(int number, const std::string& profile);
 std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::string& vertex_file,
                                             const std::string& fragment_file);
 
+// `text` with its comments blanked, newlines kept (lines still count, and
+// every offset is the same).
+std::string without_comments(const std::string& text);
+
 // The first line (1-based) of `text` where `name` appears as a whole word
 // outside comments; 0 when nowhere.
 int find_name_line(const std::string& text, const std::string& name);

@@ -37,6 +37,23 @@ const char* glsl_type_name(GLenum type) {
     }
 }
 
+// A program's active uniforms (GL_ACTIVE_UNIFORMS, glGetActiveUniform) or
+// vertex inputs (GL_ACTIVE_ATTRIBUTES, glGetActiveAttrib): name and type.
+template <class Get>
+std::vector<std::pair<std::string, GLenum>> active_variables(GLuint program, GLenum count_name, Get get) {
+    std::vector<std::pair<std::string, GLenum>> out;
+    GLint count = 0;
+    glGetProgramiv(program, count_name, &count);
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLint size = 0;
+        GLenum type = 0;
+        get(program, GLuint(i), GLsizei(sizeof name), nullptr, &size, &type, name);
+        out.emplace_back(name, type);
+    }
+    return out;
+}
+
 }  // namespace
 
 StudentProgram::StudentProgram(const std::string& dir, const std::string& vertex_file,
@@ -90,20 +107,7 @@ void StudentProgram::check_interface(const std::string& vertex_text, const std::
         return ShaderMessage{vertex_first ? fragment_file_ : vertex_file_, line, ""};
     };
     const GLuint p = program_.id();
-    // The program's active uniforms or vertex inputs: name and type.
-    auto active = [p](GLenum count_name, auto get) {
-        std::vector<std::pair<std::string, GLenum>> out;
-        GLint count = 0;
-        glGetProgramiv(p, count_name, &count);
-        for (GLint i = 0; i < count; ++i) {
-            char name[256];
-            GLint size = 0;
-            GLenum type = 0;
-            get(p, GLuint(i), GLsizei(sizeof name), nullptr, &size, &type, name);
-            out.emplace_back(name, type);
-        }
-        return out;
-    };
+    auto active = [p](GLenum count_name, auto get) { return active_variables(p, count_name, get); };
     // --- Uniforms the student declared and uses: the interface's types ---
     auto one_of = [](const std::vector<std::string>& types) {
         std::string s = types[0];
@@ -187,16 +191,8 @@ StudentProgram::FloatTexture::~FloatTexture() {
 }
 
 GLenum StudentProgram::uniform_type(const char* name) const {
-    const GLuint p = program_.id();
-    GLint count = 0;
-    glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
-    for (GLint i = 0; i < count; ++i) {
-        char n[256];
-        GLint size = 0;
-        GLenum type = 0;
-        glGetActiveUniform(p, GLuint(i), GLsizei(sizeof n), nullptr, &size, &type, n);
-        if (std::string(n) == name) return type;
-    }
+    for (const auto& [n, type] : active_variables(program_.id(), GL_ACTIVE_UNIFORMS, glGetActiveUniform))
+        if (n == name) return type;
     return 0;
 }
 
