@@ -31,8 +31,8 @@ std::string vec_text(const glm::vec3& v) {
 }
 
 // "lights.frag:12: message" (no line number when the message has none).
-std::string message_line(const ShaderMessage& m) {
-    return m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + m.message;
+std::string message_line(const ShaderMessage& m, Language language) {
+    return m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + log_message_text(m.message, language);
 }
 
 // Wrapped at the panel's edge, never cut.
@@ -144,10 +144,10 @@ ExercisePanelRequests draw_exercise_panel(const Exercise& exercise, Language lan
     if (st.checking) ImGui::TextDisabled("%s", tr(StringId::ExerciseChecking, language));
     else if (st.status) ImGui::TextWrapped("%s", exercise_status_text(*st.status, language).c_str());
     if (st.report) {
-        for (const ShaderMessage& m : st.report->log) wrapped(kErrorColour, message_line(m));
+        for (const ShaderMessage& m : st.report->log) wrapped(kErrorColour, message_line(m, language));
         if (!st.report->warnings.empty()) {  // what built but may not be meant, above the checklist
             ImGui::TextColored(kWarningColour, "%s", tr(StringId::ExerciseWarnings, language));
-            for (const ShaderMessage& m : st.report->warnings) wrapped(kWarningColour, message_line(m));
+            for (const ShaderMessage& m : st.report->warnings) wrapped(kWarningColour, message_line(m, language));
         }
     }
     ImGui::Separator();

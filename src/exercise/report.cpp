@@ -98,6 +98,48 @@ const char* language_code(Language l) { return hungarian(l) ? "hu" : "en"; }
 
 }  // namespace
 
+std::string log_message_text(const std::string& message, Language language) {
+    if (!hungarian(language)) return message;
+    // The English parts of the checker's messages (exercise/student_files.cpp,
+    // gpu/student_program.cpp), longest first where one holds another.
+    static const std::pair<const char*, const char*> parts[] = {
+        {" bytes: longer than a shader may be here (", " bájt: hosszabb, mint amekkora egy shader itt lehet ("},
+        {"the file is empty", "a fájl üres"},
+        {"not a text file (a control byte ", "nem szövegfájl (vezérlőbájt: "},
+        {"not a text file (not UTF-8 at offset ", "nem szövegfájl (nem UTF-8, eltolás: "},
+        {" at offset ", ", eltolás: "},
+        {"no main function", "nincs main függvény"},
+        {"not a regular file", "nem közönséges fájl"},
+        {"no such file", "nincs ilyen fájl"},
+        {"cannot be read", "nem olvasható"},
+        {"#include is not allowed: each of the exercise's shaders is one file, compiled from its own text (write the code here)",
+         "az #include nem megengedett: a feladat minden shadere egyetlen fájl, a saját szövegéből fordítjuk (ide írd a kódot)"},
+        {" is not allowed: the exercise's shaders may not include other files",
+         " nem megengedett: a feladat shaderei nem hívhatnak be más fájlt"},
+        {"#line is not allowed: it would name another file or other lines than this file's own",
+         "a #line nem megengedett: más fájlt vagy más sorokat nevezne meg, mint ennek a fájlnak a sajátjait"},
+        {"no #version line: compiled as #version 330 core", "nincs #version sor: #version 330 core-ként fordítjuk"},
+        {" is compiled as #version 330 core, the exercise's version",
+         " helyett #version 330 core-ként fordítjuk, a feladat verziójaként"},
+        {"; the exercise's interface has ", "; a feladat interfészében: "},
+        {" is declared ", " típusa itt "},
+        {" must be at layout(location = ", " helye layout(location = "},
+        {"), where the mesh's data is", ") kell legyen, ott van a mesh adata"},
+        {"no output ", "nincs kimenet: "},
+        {" cannot be drawn with the exercise's own vertex shader (", " nem rajzolható a feladat saját vertex shaderével ("},
+        {"): its steps are judged with your ", "): a lépéseit a te fájloddal értékeljük: "},
+    };
+    std::string out = message;
+    for (const auto& [en, hu] : parts)
+        for (std::size_t at = out.find(en); at != std::string::npos; at = out.find(en, at + std::strlen(hu)))
+            out.replace(at, std::strlen(en), hu);
+    return out;
+}
+
+namespace {
+
+}  // namespace
+
 StepResult::State StepResult::state() const {
     if (!waiting_for.empty()) return State::Waiting;
     if (!not_applicable.empty()) return State::NotApplicable;
@@ -178,10 +220,12 @@ std::string step_message(const Exercise& exercise, const StepResult& step, Langu
 std::string report_json(const Exercise& exercise, const CheckReport& report) {
     using nlohmann::json;
     const Language language = report.language;
-    auto messages = [](const std::vector<ShaderMessage>& list) {
+    auto messages = [language](const std::vector<ShaderMessage>& list) {
         json out = json::array();
-        for (const ShaderMessage& m : list)
-            out.push_back({{"file", m.file}, {"line", m.line > 0 ? json(m.line) : json(nullptr)}, {"message", m.message}});
+        for (const ShaderMessage& m : list)  // the checker's own in the language, the driver's as written
+            out.push_back({{"file", m.file},
+                           {"line", m.line > 0 ? json(m.line) : json(nullptr)},
+                           {"message", log_message_text(m.message, language)}});
         return out;
     };
     json steps = json::array();
@@ -305,12 +349,14 @@ std::vector<std::string> report_changes(const CheckReport& before, const CheckRe
 std::string report_text(const Exercise& exercise, const CheckReport& report, Language language) {
     const bool hu = hungarian(language);
     std::string out = exercise.title.in(language) + "\n";
-    // The driver's log and warnings as it wrote them, after file:line.
+    // The log and warnings after file:line: the driver's as it wrote them,
+    // the checker's own in the language.
     for (const ShaderMessage& m : report.log)
-        out += "  " + m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + m.message + "\n";
+        out += "  " + m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + log_message_text(m.message, language) +
+               "\n";
     for (const ShaderMessage& m : report.warnings)
         out += "  " + m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + (hu ? ": figyelmeztetés: " : ": warning: ") +
-               m.message + "\n";
+               log_message_text(m.message, language) + "\n";
     const std::string indent(9, ' ');  // under the title, past "  [XX] "
     int passed = 0, failed = 0, waiting = 0, not_applicable = 0;
     for (std::size_t i = 0; i < report.steps.size() && i < exercise.steps.size(); ++i) {

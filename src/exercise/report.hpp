@@ -59,6 +59,13 @@ struct CheckReport {
     bool passed() const;
 };
 
+// A compile-log or warning message in `language`: the checker's own
+// messages (an empty or binary file, no main, #include refused, no
+// #version, an interface type or location, ...) said in Hungarian, by the
+// parts they are made of; the driver's messages, and every name and
+// number, stay as written.
+std::string log_message_text(const std::string& message, Language language);
+
 // One step's sentence for the report and the JSON: why it was not judged
 // (the checker's reasons in `language`), or how it differs and which
 // mistake that looks like.

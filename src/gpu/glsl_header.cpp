@@ -83,4 +83,50 @@ std::string replace_glsl_version(const std::string& source, const std::string& h
     return header + out;
 }
 
+std::string without_uniform_initializers(const std::string& source) {
+    std::string out;
+    out.reserve(source.size());
+    std::size_t i = 0;
+    int depth = 0;
+    bool line_comment = false, block_comment = false;
+    auto word_at = [&](std::size_t at, const char* word) {
+        const std::size_t n = std::char_traits<char>::length(word);
+        auto is_name = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+        return source.compare(at, n, word) == 0 && (at == 0 || !is_name(source[at - 1])) &&
+               (at + n >= source.size() || !is_name(source[at + n]));
+    };
+    while (i < source.size()) {
+        const char c = source[i];
+        if (line_comment) {
+            line_comment = c != '\n';
+        } else if (block_comment) {
+            if (c == '*' && i + 1 < source.size() && source[i + 1] == '/') block_comment = false, out += "*/", i += 2;
+            if (!block_comment) continue;
+        } else if (c == '/' && i + 1 < source.size() && (source[i + 1] == '/' || source[i + 1] == '*')) {
+            (source[i + 1] == '/' ? line_comment : block_comment) = true;
+            out += source.substr(i, 2);
+            i += 2;
+            continue;
+        } else if (c == '{' || c == '}') {
+            depth += c == '{' ? 1 : -1;
+        } else if (depth == 0 && word_at(i, "uniform")) {
+            // The declaration up to its ';': what follows a top-level '='
+            // goes, but its newlines stay (lines keep their numbers).
+            const std::size_t end = source.find(';', i);
+            const std::size_t eq = source.find('=', i);
+            if (end != std::string::npos && eq != std::string::npos && eq < end) {
+                out += source.substr(i, eq - i);
+                while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
+                for (std::size_t k = eq; k < end; ++k)
+                    if (source[k] == '\n') out += '\n';
+                i = end;
+                continue;
+            }
+        }
+        out += c;
+        ++i;
+    }
+    return out;
+}
+
 }  // namespace lightlab

@@ -23,4 +23,11 @@ int glsl_version_line(const std::string& source);
 // without a #version line is returned as it is.
 std::string replace_glsl_version(const std::string& source, const std::string& header);
 
+// `source` with every uniform's initializer taken out (`uniform vec3
+// light_pos = vec3(0, 5, 5);` becomes `uniform vec3 light_pos;`), newlines
+// kept: GLSL ES 3.00 has no uniform initializers, and the course's own
+// shaders give them. The checker sets every uniform it knows anyway; one it
+// does not know is warned about as never set.
+std::string without_uniform_initializers(const std::string& source);
+
 }  // namespace lightlab

@@ -3,6 +3,7 @@
 
 #include "exercise/shader_log.hpp"
 #include "gpu/gl_features.hpp"
+#include "gpu/glsl_header.hpp"
 
 namespace lightlab {
 
@@ -12,7 +13,11 @@ namespace {
 // desktop #version the student may write becomes 300 es with its
 // precisions, as the lab's own shaders do (gpu/glsl_header.hpp); the
 // `#line 1` after it keeps the student's line numbers.
-std::string for_context(const PreparedShader& p) { return gl_is_es() ? with_glsl_header(p.compiled) : p.compiled; }
+// Uniform initializers (the course's own shaders have them) are taken out
+// there too: GLSL ES 3.00 has none.
+std::string for_context(const PreparedShader& p) {
+    return gl_is_es() ? with_glsl_header(without_uniform_initializers(p.compiled)) : p.compiled;
+}
 
 }  // namespace
 

@@ -45,7 +45,7 @@ NR_DIR="$D/mistake_no_renormalize"
 "$BIN" check "$NR_DIR" --json >"$W/nr.json"; rc=$?
 [[ $rc -eq 1 ]] || fail "mistake_no_renormalize --json: exit $rc, expected 1"
 mapfile -t nr_failed < <(jq -r '.steps[] | select(.state == "failed") | .id' "$W/nr.json")
-[[ ${#nr_failed[@]} -ge 1 && " ${nr_failed[*]} " == *" diffuse "* ]] || fail "mistake_no_renormalize: failed ${nr_failed[*]}"
+[[ ${#nr_failed[@]} -ge 1 && " ${nr_failed[*]} " == *" specular "* ]] || fail "mistake_no_renormalize: failed ${nr_failed[*]}"
 nr_total=$(jq '.steps | length' "$W/nr.json")
 nr_passed=$(jq '[.steps[] | select(.passed)] | length' "$W/nr.json")
 "$BIN" check "$NR_DIR" >"$W/nr.txt"; rc=$?
@@ -67,8 +67,8 @@ want=$(jq --argjson ids "$(jq -c '[.steps[] | select(.state == "failed") | .id]'
 [[ $(ls "$W/nr-out" | wc -l) -eq $want ]] || fail "--out: $want pictures expected, got $(ls "$W/nr-out")"
 # Hungarian: the checklist, the hint and the line, and the JSON's titles, hints and messages; ids stay.
 "$BIN" check "$NR_DIR" --language hu --out "$W/nr-out-hu" >"$W/nr-hu.txt"
-[[ $(after_cross "$W/nr-hu.txt" diffuse 1) == "         eltér a referenciától "* ]] || fail "hu: message $(cat "$W/nr-hu.txt")"
-[[ $(after_cross "$W/nr-hu.txt" diffuse 2) == "         Tipp: $(hint_of diffuse hu)" ]] || fail "hu: hint $(cat "$W/nr-hu.txt")"
+[[ $(after_cross "$W/nr-hu.txt" specular 1) == "         eltér a referenciától "* ]] || fail "hu: message $(cat "$W/nr-hu.txt")"
+[[ $(after_cross "$W/nr-hu.txt" specular 2) == "         Tipp: $(hint_of specular hu)" ]] || fail "hu: hint $(cat "$W/nr-hu.txt")"
 grep -q "^$nr_passed / $nr_total lépés kész, ${#nr_failed[@]} hibás" "$W/nr-hu.txt" || fail "hu: summary $(cat "$W/nr-hu.txt")"
 tail -n 1 "$W/nr-hu.txt" | grep -qF "A hibás lépések képei itt vannak: $W/nr-out-hu (" || fail "hu: --out line $(tail -n 1 "$W/nr-hu.txt")"
 "$BIN" check "$NR_DIR" --language hu --json >"$W/nr-hu.json"; rc=$?

@@ -288,3 +288,19 @@ TEST(ReportJson, AReportThatDoesNotFitIsOneLine) {
               "the check's report has step \"position\" where the exercise has none");
     EXPECT_NE(error_of([](nlohmann::json& j) { j["steps"][1]["title"] = 3; }).find("could not be read"), std::string::npos);
 }
+
+// The checker's own log and warning messages follow the language; the
+// driver's, and every name and number in them, stay as written.
+TEST(ReportText, TheCheckersOwnLogMessagesFollowTheLanguage) {
+    EXPECT_EQ(log_message_text("the file is empty", Language::Hungarian), "a fájl üres");
+    EXPECT_EQ(log_message_text("no #version line: compiled as #version 330 core", Language::Hungarian),
+              "nincs #version sor: #version 330 core-ként fordítjuk");
+    EXPECT_EQ(log_message_text("uniform Kd is declared vec3; the exercise's interface has uniform vec4 Kd",
+                               Language::Hungarian),
+              "uniform Kd típusa itt vec3; a feladat interfészében: uniform vec4 Kd");
+    EXPECT_EQ(log_message_text("300000 bytes: longer than a shader may be here (256 KiB)", Language::Hungarian),
+              "300000 bájt: hosszabb, mint amekkora egy shader itt lehet (256 KiB)");
+    const std::string driver = "0:12(5): error: syntax error, unexpected IDENTIFIER";
+    EXPECT_EQ(log_message_text(driver, Language::Hungarian), driver);
+    EXPECT_EQ(log_message_text("the file is empty", Language::English), "the file is empty");
+}

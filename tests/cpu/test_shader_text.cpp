@@ -209,3 +209,18 @@ TEST(GlslHeader, EveryDesktopVersionBecomesTheEsHeader) {
     EXPECT_EQ(glsl_version_line("// #version 1\n#versionX\n#version_2\n  # version 330"), 3);
     EXPECT_EQ(replace_glsl_version("void main() {}\n", es), "void main() {}\n");  // none: as it is
 }
+
+// The page's GLSL ES 3.00 has no uniform initializers: they are taken out,
+// lines kept; function bodies, comments and other declarations untouched.
+TEST(GlslHeader, UniformInitializersAreTakenOutForES) {
+    const std::string in = "uniform vec3 light_pos = vec3( 0, 5, 5 );\n"
+                           "uniform vec4 La = vec4(0.1f,\n  0.1f, 0.1f, 1);\n"
+                           "uniform sampler2D texImage;\n"
+                           "// uniform float x = 1.0;\n"
+                           "void main() { float k = 2.0; }\n";
+    EXPECT_EQ(without_uniform_initializers(in), "uniform vec3 light_pos;\n"
+                                                "uniform vec4 La\n;\n"
+                                                "uniform sampler2D texImage;\n"
+                                                "// uniform float x = 1.0;\n"
+                                                "void main() { float k = 2.0; }\n");
+}

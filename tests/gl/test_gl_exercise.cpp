@@ -91,7 +91,7 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
     const std::map<std::string, std::pair<std::string, std::vector<std::string>>> expected{
         {"normal_with_world", {"world_normal", {"normal_with_world"}}},
         {"normal_w1", {"world_normal", {"normal_w1"}}},
-        {"no_renormalize", {"diffuse", {"no_renormalize"}}},
+        {"no_renormalize", {"specular", {"no_renormalize"}}},
         {"diffuse_without_clamp", {"diffuse", {"diffuse_without_clamp"}}},
         {"to_light_reversed", {"diffuse", {"to_light_reversed"}}},
         {"reflect_sign", {"specular", {"reflect_sign", "eye_reversed"}}},
@@ -123,8 +123,8 @@ TEST_F(GlExercise, EachMistakeFailsItsStepWithItsId) {
 // vertex shader), and the final check of both together waits for it. A
 // fragment mistake never fails a vertex step. The gate touches only its
 // own step (no other scene has the light behind a surface); a normal not
-// normalized again fails diffuse, whose ellipsoid's normals are far from
-// unit length, and the steps that need diffuse wait.
+// normalized again fails specular, whose highlight on the sphere shows the
+// interpolated normals' shorter length, and the steps that need it wait.
 TEST_F(GlExercise, EachStageIsJudgedAlone) {
     for (const char* vertex_mistake : {"mistake_normal_with_world", "mistake_normal_w1"}) {
         const CheckReport r = check(folder(vertex_mistake));
@@ -141,9 +141,9 @@ TEST_F(GlExercise, EachStageIsJudgedAlone) {
     }
     EXPECT_EQ(failed(check(folder("mistake_specular_without_gate"))), std::vector<std::string>{"specular_gate"});
     const CheckReport unnormalized = check(folder("mistake_no_renormalize"));
-    EXPECT_EQ(failed(unnormalized), std::vector<std::string>{"diffuse"});
-    EXPECT_EQ(waiting(unnormalized), (std::vector<std::string>{"specular", "specular_gate", "texture", "point_light",
-                                                               "directional_light", "together"}));
+    EXPECT_EQ(failed(unnormalized), std::vector<std::string>{"specular"});
+    EXPECT_EQ(waiting(unnormalized),
+              (std::vector<std::string>{"specular_gate", "texture", "point_light", "directional_light", "together"}));
 }
 
 // A student working in the sheet's order sees exactly the steps done as

@@ -286,7 +286,7 @@ try {
     // Through the editor itself, as a student does it: a click into the
     // fragment shader's field (the lower half of the editor, right of the
     // 380-point panel), Ctrl+A, the solution pasted (the page's paste
-    // event, as Ctrl+V gives it), Ctrl+S: saved, checked, nine ticks again.
+    // event, as Ctrl+V gives it), Ctrl+S: saved, checked, every step ticked again.
     // Keys are held over a few frames: ImGui 1.86 reads them once a frame.
     const solutionFrag = fs.readFileSync(path.join(root, 'exercises/solutions/lights/lights.frag'), 'utf8');
     await page.mouse.click(380 + (1280 - 380) / 2, 800 - 40);
@@ -310,8 +310,32 @@ try {
     const pasted = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
     const savedFrag = await readStudent(page, 'lights.frag');
     check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
-          `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of 9 steps pass, ` +
+          `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of ${pasted.report ? pasted.report.steps.length : 0} steps pass, ` +
           `the saved lights.frag ${savedFrag === solutionFrag ? 'is' : 'is not'} the pasted text (${savedFrag.length} of ${solutionFrag.length} characters)`);
+    // Every correct formulation of tests/data/exercise/ passes in the page
+    // too: the sheet's written otherwise, and the course's own conventions
+    // (no layout, vs_in_normal, vs_out_tex0, uniforms with initializers,
+    // which GLSL ES has not: the page takes them out; #version 130, none),
+    // a file saved with a byte-order mark. A directional-only shader's
+    // point-light steps, and a point-only one's directional step, do not apply.
+    for (const name of ['correct_max', 'correct_vec3', 'course_conventions', 'course_conventions_directional', 'solution_bom']) {
+      // An empty file first: its report (not built) tells the next one
+      // from the report before, which passed as well.
+      await writeStudent(page, 'lights.frag', '');
+      await waitStatus(page, (s) => s.report && s.report.compile && !s.report.compile.ok, 60000);
+      for (const f of ['lights.vert', 'lights.frag']) {
+        await writeStudent(page, f, fs.readFileSync(path.join(root, 'tests/data/exercise', name, f), 'utf8'));
+        await settle(page, 2);
+      }
+      const done = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
+      const notPassed = done.report ? done.report.steps.filter((st) => st.state !== 'passed').map((st) => `${st.id}: ${st.state}`) : [];
+      const allowed = done.report && done.report.steps.every((st) => st.state === 'passed' || st.state === 'not_applicable');
+      check(`exercise-formulation-${name}`, done.report && done.report.passed && allowed,
+            !done.report ? 'no report'
+            : !done.report.compile.ok ? `did not build: ${JSON.stringify(done.report.compile.log.slice(0, 2))}`
+            : `${done.report.passed ? 'passed' : 'failed'}; not ticked: ${notPassed.join(', ') || 'none'}`);
+    }
+    await writeStudent(page, 'lights.vert', fs.readFileSync(path.join(root, 'exercises/solutions/lights/lights.vert'), 'utf8'));
     // An endless loop saved: the page's check stops it (its loops are
     // guarded, exercise/loop_guard.hpp) and says so; the page goes on.
     const endlessFrag = fs.readFileSync(path.join(root, 'tests/data/exercise/endless_loop/lights.frag'), 'utf8');

@@ -31,7 +31,7 @@ void main()
 	vec4 diffuse = Ld * Kd * di;
 
 	vec4 specular = vec4(0);
-	if ( di > 0 )
+	if ( di > 0.0f )
 	{
 		vec3 e = normalize( eye_pos - vs_out_pos );
 		vec3 r = reflect( -toLight, normal );
