@@ -124,6 +124,17 @@ add_library(lightlab_exercise STATIC
 )
 target_link_libraries(lightlab_exercise PUBLIC lightlab_reference)
 
+# grade: a class's submissions (Moodle's export, archives unpacked with
+# limits, the shaders found) and the grading outputs (CSV, JUnit, JSON,
+# the HTML report, Gradescope's results.json); no GL. Desktop only.
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(lightlab_grade STATIC
+  src/grade/submissions.cpp
+  src/grade/class_outputs.cpp
+)
+target_link_libraries(lightlab_grade PUBLIC lightlab_exercise PkgConfig::LIBARCHIVE OpenSSL::Crypto)
+
 # gpu: the only code that calls GL (shader programs, buffers, the renderer)
 add_library(lightlab_gpu STATIC
   src/gpu/shader_program.cpp
@@ -208,7 +219,7 @@ add_library(lightlab_app STATIC
   src/app/pitfall_visibility.cpp
   src/app/pitfall_demos.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
+target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_grade lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
   src/app/window_app.cpp
   src/app/window_loads.cpp

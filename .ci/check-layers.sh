@@ -22,10 +22,11 @@ declare -A may_include=(
   [scene]="lighting"
   [reference]="lighting scene"
   [exercise]="lighting scene reference"
+  [grade]="lighting scene reference exercise"
   [gpu]="lighting scene reference exercise"
   [platform]=""
   [ui]="lighting scene reference"
-  [app]="lighting scene reference exercise gpu platform ui"
+  [app]="lighting scene reference exercise grade gpu platform ui"
 )
 # system headers (a prefix of the <...> path) and the folders that may include them
 declare -A system_header=(

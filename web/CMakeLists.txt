@@ -87,6 +87,9 @@ set(desktop_only
 foreach(f ${desktop_only})
   list(REMOVE_ITEM lightlab_sources "${LIGHTLAB_ROOT}/src/${f}")
 endforeach()
+# Grading a class (src/grade/, `lightlab grade`): a teacher's command, with
+# libarchive and OpenSSL, which the page has not.
+list(FILTER lightlab_sources EXCLUDE REGEX "/src/grade/|/src/app/grade_command\\.cpp$")
 add_executable(lightlab ${lightlab_sources} web_main.cpp)
 target_include_directories(lightlab PRIVATE "${LIGHTLAB_ROOT}/src" "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(lightlab PRIVATE GLM_FORCE_CXX17 LIGHTLAB_SOURCE_DATA_DIR="/lightlab"

@@ -338,7 +338,7 @@ Exercise read_exercise(const json& root, const std::string& name, const std::str
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const std::string p = "steps[" + std::to_string(i) + "]";
         const json& s = expect_object(steps[i], p);
-        known_keys(s, p, {"id", "title", "hint", "stage", "output", "needs", "scenes", "mistakes"});
+        known_keys(s, p, {"id", "title", "hint", "stage", "output", "needs", "points", "scenes", "mistakes"});
         ExerciseStep step;
         step.id = identifier(member(s, p, "id"), p + ".id");
         if (!step_ids.insert(step.id).second) fail(p + ".id", "\"" + step.id + "\" is given twice");
@@ -372,6 +372,7 @@ Exercise read_exercise(const json& root, const std::string& name, const std::str
                 step.needs.push_back(j);
             }
         }
+        if (auto it = s.find("points"); it != s.end()) step.points = number(*it, p + ".points", 0.0, kMaxStepPoints);
         const json& sc = expect_array(member(s, p, "scenes"), p + ".scenes");
         if (sc.empty()) fail(p + ".scenes", "expected at least one scene");
         for (std::size_t k = 0; k < sc.size(); ++k) {
@@ -413,6 +414,12 @@ Exercise parse_exercise(const std::string& json_text, const std::string& name, c
     } catch (const Problem& p) {
         throw ExerciseError(name + ": " + (p.where.empty() ? "" : p.where + ": ") + p.what);
     }
+}
+
+double max_score(const Exercise& exercise) {
+    double sum = 0.0;
+    for (const ExerciseStep& step : exercise.steps) sum += step.points;
+    return sum;
 }
 
 Exercise load_exercise_file(const std::string& path) {

@@ -90,6 +90,9 @@ struct ExerciseStep {
     // Earlier steps (into Exercise::steps) whose part this one needs: while
     // one of them does not pass, this step waits (not judged, never a tick).
     std::vector<std::size_t> needs;
+    // What the step is worth when it passes (`lightlab grade`, the
+    // autograder outputs: docs/grading.md); a waiting or failed step scores 0.
+    double points = 1.0;
 };
 
 // One variable of the interface between LightLab and the student's shaders.
@@ -150,5 +153,10 @@ Exercise load_exercise_file(const std::string& path);
 // needs a new field, its code in the CPU reference, and a line there:
 // docs/exercise.md). False for an unknown name.
 bool set_pitfall(Pitfalls& pitfalls, const std::string& name);
+
+// The most a step may be worth ("points"): a teacher's scale, not a typo's.
+inline constexpr double kMaxStepPoints = 1000.0;
+// The sum of every step's points: a student's best score.
+double max_score(const Exercise& exercise);
 
 }  // namespace lightlab

@@ -98,6 +98,15 @@ const char* language_code(Language l) { return hungarian(l) ? "hu" : "en"; }
 
 }  // namespace
 
+double report_score(const Exercise& exercise, const CheckReport& report) {
+    double score = 0.0;
+    for (std::size_t i = 0; i < report.steps.size() && i < exercise.steps.size(); ++i)
+        if (const StepResult::State state = report.steps[i].state();
+            state == StepResult::State::Passed || state == StepResult::State::NotApplicable)
+            score += exercise.steps[i].points;
+    return score;
+}
+
 std::string log_message_text(const std::string& message, Language language) {
     if (!hungarian(language)) return message;
     // The English parts of the checker's messages (exercise/student_files.cpp,

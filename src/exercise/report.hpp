@@ -59,6 +59,13 @@ struct CheckReport {
     bool passed() const;
 };
 
+// The sum of the points (ExerciseStep::points) of the steps that passed or
+// do not apply (a correct solution in the course's conventions, with a vec3
+// light_pos, has no directional light to judge: it is not marked down for
+// it, as passed() does not fail it); a failed or waiting step, and every
+// step of shaders that did not build or finish, scores 0.
+double report_score(const Exercise& exercise, const CheckReport& report);
+
 // A compile-log or warning message in `language`: the checker's own
 // messages (an empty or binary file, no main, #include refused, no
 // #version, an interface type or location, ...) said in Hungarian, by the

@@ -90,13 +90,8 @@ Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes)
     return img;
 }
 
-void write_png(const Image& image, const std::string& path) {
-    if (image.empty()) throw ImageError(path + ": cannot write an empty image");
-    std::filesystem::path target(path);
-    std::filesystem::path dir = target.parent_path().empty() ? "." : target.parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec))
-        throw ImageError(path + ": cannot write: folder " + dir.string() + " does not exist");
+std::string encode_png(const Image& image, const std::string& name) {
+    if (image.empty()) throw ImageError(name + ": cannot write an empty image");
     // Level 2 instead of stb's 8: about 3x faster on a render, 10-20% larger
     // (measured in docs/performance.md); the PNG stays lossless.
     stbi_write_png_compression_level = 2;
@@ -106,7 +101,18 @@ void write_png(const Image& image, const std::string& path) {
     };
     if (!stbi_write_png_to_func(append, &png, image.width, image.height, image.channels, image.pixels.data(),
                                 image.width * image.channels))
-        throw ImageError(path + ": cannot write PNG (cannot encode the image)");
+        throw ImageError(name + ": cannot write PNG (cannot encode the image)");
+    return png;
+}
+
+void write_png(const Image& image, const std::string& path) {
+    if (image.empty()) throw ImageError(path + ": cannot write an empty image");
+    std::filesystem::path target(path);
+    std::filesystem::path dir = target.parent_path().empty() ? "." : target.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throw ImageError(path + ": cannot write: folder " + dir.string() + " does not exist");
+    const std::string png = encode_png(image, path);
     try {
         write_file_atomically(path, png);
     } catch (const FileWriteError& e) {

@@ -48,6 +48,9 @@ Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes)
 // Write a PNG atomically (scene/atomic_file.hpp), so a reader never sees a
 // half-written file. Throws ImageError.
 void write_png(const Image& image, const std::string& path);
+// The PNG file's bytes, in memory (`lightlab grade`'s report embeds its
+// pictures). Throws ImageError naming `name` for an empty image.
+std::string encode_png(const Image& image, const std::string& name = "image");
 
 // Scale down (box-filtered, stb_image_resize) so neither side exceeds
 // `max_side`, keeping the aspect ratio; an image that fits is returned as is.
