@@ -210,6 +210,8 @@ add_library(lightlab_app STATIC
   src/app/frame_timing.cpp
   src/app/selection_bounds.cpp
   src/app/exercise_command.cpp
+  src/app/student_draw.cpp
+  src/app/grade_command.cpp
   src/app/exercise_files.cpp
   src/app/shader_editor.cpp
   src/app/background_check.cpp
@@ -219,6 +221,8 @@ add_library(lightlab_app STATIC
   src/app/pitfall_visibility.cpp
   src/app/pitfall_demos.cpp
 )
+# `lightlab grade` writes the version into its results.json.
+target_compile_definitions(lightlab_app PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lightlab_app PUBLIC lightlab_gpu lightlab_grade lightlab_platform lightlab_ui PkgConfig::IMGUI Threads::Threads)
 add_library(lightlab_app_window STATIC
   src/app/window_app.cpp
@@ -248,7 +252,7 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 # shaders' header text (gpu/glsl_header) calls no GL either.
 add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
   src/app/exercise_layout.cpp src/app/pitfall_demos.cpp src/app/data_dir.cpp src/gpu/glsl_header.cpp)
-target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
+target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise lightlab_grade GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Importers that crash, loop or use too much memory on purpose, in place of

@@ -134,6 +134,19 @@ done
 "$LL" check "$ROOT/exercises/solutions/lights" >/dev/null || say "lightlab check of the exercise's solution failed"
 say "lightlab check of a correct exercise folder: cold $(median <"$OUT/check.cold") ms (target < 3000), warm $(median <"$OUT/check.warm") ms (target < 1000); a folder with a mistake, warm: $(median <"$OUT/check.mistake") ms"
 
+# --- 5c. Grading a class (docs/grading.md, "Cost"): a generated Moodle zip
+# of 300 students (correct solutions, each known mistake, compile errors,
+# an endless loop in every hundred: tests/cli/make_class.py) graded at
+# --jobs 2; the whole run's wall time, per student, and the peak memory of
+# LightLab and its children together (bench/tree_peak.py samples it) ---
+CLASS_N=${CLASS_N:-300}
+python3 "$ROOT/tests/cli/make_class.py" bench "$ROOT" "$OUT/class.zip" "$CLASS_N"
+rm -rf "$OUT/class-out"
+python3 "$ROOT/bench/tree_peak.py" "$OUT/grade.json" "$LL" grade "$OUT/class.zip" --out "$OUT/class-out" --jobs 2 \
+  >"$OUT/grade.txt" 2>&1 || true
+gs=$(jq -r .seconds "$OUT/grade.json")
+say "lightlab grade of $CLASS_N students at --jobs 2: $(printf '%.1f' "$gs") s (target < 120), $(awk -v s="$gs" -v n="$CLASS_N" 'BEGIN {printf "%.0f", 1000 * s / n}') ms per student; peak memory $(jq -r .peak_mib "$OUT/grade.json") MiB, LightLab and its children together (target < 2048); $(tail -n 1 "$OUT/grade.txt")"
+
 # --- 6. Loading a 1M-triangle OBJ: assimp, load_model, the cache ---
 "$BUILD/load_bench" --obj "$OUT/sphere-1m.obj" --write-sphere 1024 512 >"$OUT/load.json"
 say "OBJ $(jq -r .triangles "$OUT/load.json") triangles: assimp $(jq -r .assimp_ms "$OUT/load.json") ms, load_model $(jq -r .load_model_ms "$OUT/load.json") ms (ratio $(jq -r .load_over_assimp "$OUT/load.json"), target <= 1.5); cached: first $(jq -r .cached_first_ms "$OUT/load.json") ms, second $(jq -r .cached_second_ms "$OUT/load.json") ms ($(jq -r .first_over_second "$OUT/load.json")x, target >= 5)"

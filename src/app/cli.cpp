@@ -9,6 +9,8 @@
 #include "app/key_bindings.hpp"
 #include "app/exercise_command.hpp"
 #include "app/exercise_window.hpp"
+#include "app/grade_command.hpp"
+#include "app/student_draw.hpp"
 #include "app/load_progress.hpp"
 #include "app/render_job.hpp"
 #include "app/window_app.hpp"
@@ -121,6 +123,8 @@ int run_cli(int argc, char** argv) {
     CLI::App* keys = app.add_subcommand("keys", "List the window's keys as docs/controls.md's table (app/key_bindings.hpp)");
     ExerciseConfig exercise_cfg;
     const ExerciseCommands exercise = add_exercise_commands(app, exercise_cfg);  // app/exercise_command.cpp
+    GradeConfig grade_cfg;
+    CLI::App* grade = add_grade_command(app, grade_cfg);  // app/grade_command.cpp
     // The model importer's process (scene/importer_process.hpp): LightLab
     // started again by itself; hidden from --help (no group).
     std::string import_path;
@@ -128,6 +132,9 @@ int run_cli(int argc, char** argv) {
     CLI::App* importer = app.add_subcommand(kImporterSubcommand, "")->group("");
     importer->add_option("--model", import_path)->required();
     importer->add_flag("--progress", import_progress);
+    // The student's shaders drawn in a child of `check` and `grade` (app/student_draw.hpp): hidden too.
+    StudentDrawArgs draw_args;
+    CLI::App* student_draw = add_student_draw_command(app, draw_args);
     app.require_subcommand(0, 1);
 
     try {
@@ -149,6 +156,7 @@ int run_cli(int argc, char** argv) {
     cfg.command = render->parsed() ? Command::Render : grid->parsed() ? Command::Grid : Command::Window;
 
     if (importer->parsed()) run_model_importer(import_path, import_progress);
+    if (student_draw->parsed()) run_student_draw(draw_args);
     try {
         if (bench->parsed()) return run_bench(bench_cfg);
         if (keys->parsed()) {
@@ -157,6 +165,7 @@ int run_cli(int argc, char** argv) {
         }
         if (exercise.exercise_new->parsed()) return run_exercise_new(exercise_cfg);
         if (exercise.check->parsed()) return run_check(exercise_cfg);
+        if (grade->parsed()) return run_grade(grade_cfg);
         if (exercise.exercise->parsed()) {
             if (exercise_cfg.dir.empty()) {
                 std::fprintf(stderr, "lightlab: exercise: a folder is needed: exercise DIR, or exercise new DIR\n");

@@ -18,6 +18,8 @@ struct ExerciseConfig {
     bool json = false;          // check: print the JSON object instead of the checklist
     std::string out_dir;        // check: per failed step, student | reference | difference PNGs here
     double timeout_seconds = 10.0;  // check: the child's limit for building and drawing
+    std::string gradescope_path;    // check: Gradescope's results.json here (docs/grading.md)
+    std::string junit_path;         // check: the JUnit XML of the steps here
     Language language = Language::English;
     // `exercise DIR`, the window:
     int window_width = 1280, window_height = 800;

@@ -64,6 +64,9 @@ struct ClassResults {
     double max_score = 0.0;             // max_score(exercise)
     std::vector<StudentResult> students;  // sorted by name, then id, then folder
     std::vector<IdenticalGroup> identical;
+    // What was refused in SUBMISSIONS outside any student's folder (an
+    // absolute path in the class zip), one line each.
+    std::vector<std::string> notes;
     double seconds = 0.0;  // the whole run: "timing" only
     int jobs = 1;          // "timing" only
 };
