@@ -248,7 +248,7 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 # shaders' header text (gpu/glsl_header) calls no GL either.
 add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
   src/app/exercise_layout.cpp src/app/pitfall_demos.cpp src/app/data_dir.cpp src/gpu/glsl_header.cpp)
-target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise GTest::gtest_main)
+target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise lightlab_grade GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
   LIGHTLAB_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Importers that crash, loop or use too much memory on purpose, in place of
