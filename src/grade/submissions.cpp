@@ -436,6 +436,20 @@ Listing read_zip(archive* a, const SubmissionLimits& limits, Budget* shared) {
         const std::string& file = e.parts.back();
         const bool candidate = candidate_stage(file).has_value(), zip = is_zip_name(file);
         if (!candidate && !zip) {  // only listed: shaders are text, nothing else is read
+            // A zip inside a submission may not unpack to more than the
+            // limit by its own word either (the sizes it declares): a bomb is
+            // refused whole, as the teacher is told, though these files are
+            // never unpacked. The class zip's own files are not counted so:
+            // a class's PDFs and screenshots are no reason to refuse it.
+            if (shared && archive_entry_size_is_set(ae)) {
+                const std::uint64_t declared = std::uint64_t(std::max<la_int64_t>(0, archive_entry_size(ae)));
+                if (declared > bytes_left()) {
+                    out.refused = over_bytes();
+                    break;
+                }
+                own.bytes -= declared;
+                shared->bytes -= declared;
+            }
             out.entries.push_back(std::move(e));
             continue;
         }
