@@ -92,7 +92,7 @@ def test_class(root, out):
         add(z, d + "../../escaped.frag", sol_f)
         add(z, "/tmp/lightlab-grade-absolute.vert", sol_v)
         add(z, d + "passwd.frag", b"/etc/passwd", mode=0o120777)  # a symlink entry
-        add(z, d + "big.txt", b"x" * (300 << 10))  # over 256 KiB
+        add(z, d + "backup.frag", b"// " + b"x" * (300 << 10))  # a shader over 256 KiB
         add(z, d + "notes.bin", bytes(range(256)))
         # Folders off: the files carry the student's prefix.
         v, f = shaders(root, "mistake_reflect_sign")

@@ -16,5 +16,19 @@ mkdir -p "$out/ref"
 for s in flat gouraud phong; do
   "$lightlab" render --msaa 0 --size 320x240 --shading "$s" --out "$out/ref/$s.png" >/dev/null
 done
+# A small class graded by the native program: its report.html is opened
+# in the same Chromium (run.mjs, "grade"): Alice right, Bob with a vertex
+# mistake, Carol with nothing to check, and a name that is markup.
+root=$(cd "$here/../.." && pwd)
+class="$out/class"
+mkdir -p "$class/Alice" "$class/Bob" "$class/Carol" "$class/Eve <script>alert(1)</script>"
+cp "$root/exercises/solutions/lights/lights."{vert,frag} "$class/Alice/"
+cp "$root/tests/data/exercise/mistake_normal_with_world/lights."{vert,frag} "$class/Bob/"
+cp "$root/tests/data/exercise/correct_vec3/lights."{vert,frag} "$class/Eve <script>alert(1)</script>/"
+echo "not finished" >"$class/Carol/readme.txt"
+rc=0
+"$lightlab" grade "$class" --out "$out/graded" --jobs 2 >"$out/grade.txt" 2>&1 || rc=$?
+[[ $rc -eq 1 ]] || { echo "browser_tests: lightlab grade of the small class: exit $rc, expected 1 (Carol)" >&2; cat "$out/grade.txt" >&2; exit 1; }
+export LIGHTLAB_GRADE_REPORT="$out/graded/report.html"
 export NODE_PATH=
 node "$here/run.mjs" "$web" "$out/ref" "$out"

@@ -133,7 +133,7 @@ function compareToReference(name, img, refFile, meanLimit, p99Limit) {
 
 const W = 320, H = 240;
 try {
-  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise, shadowmap
+  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise, shadowmap, grade
   const run = (name) => !only || only === name;
   // (1) The canvas with panel=0 is `lightlab render --msaa 0` of the same
   // scene and size, in each shading mode.
@@ -396,6 +396,43 @@ try {
     check('shadow-map-window-shows-the-map', changed > 20000 && greys.size > 16 && lit > 5000 && !status.error,
           `${changed} pixels changed, ${greys.size} grey levels among them (> 16: the map's depths), ` +
           `${lit} of them brighter than 80 (> 5000), error "${status.error || ''}"`);
+    await page.close();
+  }
+  // (9) `lightlab grade`'s report.html, as a teacher opens it from the
+  // disk: nothing fetched from the network, the class table there and
+  // sortable, the failed step's three pictures shown, a student's name
+  // that is markup shown as text (browser_tests.sh grades the class).
+  const report = process.env.LIGHTLAB_GRADE_REPORT;
+  if (run('grade') && report) {
+    const page = await browser.newPage();
+    const fetched = [];
+    page.on('request', (r) => { if (!/^(file|data):/.test(r.url())) fetched.push(r.url()); });
+    const dialogs = [];
+    page.on('dialog', async (d) => { dialogs.push(d.message()); await d.dismiss(); });
+    await page.goto('file://' + path.resolve(report), { waitUntil: 'load' });
+    const names = () => page.$$eval('#class-table tbody tr', (rows) => rows.map((r) => r.dataset.name));
+    const rows = await names();
+    check('grade-report-table', rows.length === 4 && ['Alice', 'Bob', 'Carol'].every((n) => rows.includes(n)),
+          `rows ${JSON.stringify(rows)}`);
+    // The score's heading sorts: lowest first, then highest first.
+    const scoreHeading = await page.$$('#class-table thead th');
+    await scoreHeading[2].click();
+    const up = await page.$$eval('#class-table tbody tr', (rs) => rs.map((r) => parseFloat(r.cells[2].dataset.value)));
+    await scoreHeading[2].click();
+    const down = await page.$$eval('#class-table tbody tr', (rs) => rs.map((r) => parseFloat(r.cells[2].dataset.value)));
+    const sorted = (a, f) => a.every((v, i) => i === 0 || f(a[i - 1], v));
+    check('grade-report-sorts', sorted(up, (a, b) => a <= b) && sorted(down, (a, b) => a >= b) && up[0] !== down[0],
+          `by score up ${JSON.stringify(up)}, down ${JSON.stringify(down)}`);
+    // Bob's failed step: three pictures, decoded.
+    const bob = await page.$eval('#class-table tbody tr[data-name="Bob"] a', (a) => a.getAttribute('href'));
+    const pictures = await page.$$eval(`${bob} img`, (imgs) => imgs.map((i) => [i.src.slice(0, 22), i.naturalWidth]));
+    check('grade-report-pictures', pictures.length >= 3 && pictures.every(([src, w]) => src === 'data:image/png;base64,' && w > 0),
+          `Bob's pictures ${JSON.stringify(pictures)}`);
+    const text = await page.$eval('#class-table', (t) => t.innerText);
+    const scripts = await page.$$eval('script', (s) => s.length);
+    check('grade-report-escapes', text.includes('Eve <script>alert(1)</script>') && scripts === 1 && dialogs.length === 0,
+          `markup name shown as text: ${text.includes('Eve <script>')}, ${scripts} script element(s), dialogs ${JSON.stringify(dialogs)}`);
+    check('grade-report-offline', fetched.length === 0, `fetched ${JSON.stringify(fetched)}`);
     await page.close();
   }
 } catch (e) {
