@@ -132,6 +132,8 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(lightlab_grade STATIC
   src/grade/submissions.cpp
   src/grade/class_outputs.cpp
+  src/grade/class_report_html.cpp
+  src/grade/output_text.cpp
 )
 target_link_libraries(lightlab_grade PUBLIC lightlab_exercise PkgConfig::LIBARCHIVE OpenSSL::Crypto)
 

@@ -1,10 +1,12 @@
 // The files `lightlab grade SUBMISSIONS --out DIR` writes from one
-// ClassResults (grades.csv, junit.xml, results.json, report.html), and the
-// ones `lightlab check DIR --gradescope FILE --junit FILE` writes for one
-// student (docs/grading.md). Pure functions returning the text: no files,
-// no GL. The data is grade/class_results.hpp; the texts of the steps are
-// exercise/report.hpp's, in the class's language (results.language) or, for
-// one student, the report's.
+// ClassResults (grades.csv, Moodle's grading worksheet, junit.xml,
+// results.json, report.html), and the ones `lightlab check DIR --gradescope
+// FILE --junit FILE` writes for one student (docs/grading.md). Pure
+// functions returning the text: no files, no GL; the page is
+// grade/class_report_html.cpp, the others grade/class_outputs.cpp. The data
+// is grade/class_results.hpp; the texts of the steps are exercise/report.hpp's,
+// in the class's language (results.language) or, for one student, the
+// report's.
 #pragma once
 
 #include "exercise/exercise.hpp"
@@ -29,6 +31,18 @@ std::string format_score(double score);
 // RFC 4180 (CRLF, quoted where needed), UTF-8 without a BOM: one row per
 // student, "name,id,identifier,folder,score,max,status,<step ids>,mistakes,problem".
 std::string grades_csv(const Exercise& exercise, const ClassResults& results);
+// Moodle's offline grading worksheet, for the assignment's "Upload grading
+// worksheet" (assignfeedback_offline): RFC 4180 as grades_csv, with the
+// columns "Identifier" ("Participant 123456"), "Full name", "Grade" (the
+// score; 0 when not graded), "Maximum Grade", "Last modified (grade)"
+// (empty) and "Feedback comments" (one line in results.language: the score,
+// the failed steps with their mistakes, the waiting ones, or the problem).
+// One row per student with an id: without Moodle's participant number a
+// row cannot be matched. Moodle finds the columns by its own words in the
+// teacher's language: these are English Moodle's, so a teacher whose
+// Moodle speaks another language switches it to English to upload, and the
+// comments column is read only where the assignment has feedback comments.
+std::string moodle_worksheet_csv(const Exercise& exercise, const ClassResults& results);
 // JUnit XML: one <testsuite> per student, one <testcase> per step.
 std::string junit_xml(const Exercise& exercise, const ClassResults& results);
 // The same for one student (`check --junit`), in the report's language.

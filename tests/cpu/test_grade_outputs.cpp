@@ -2,10 +2,11 @@
 // with the real exercise (exercises/lights.json): a student who passes, one
 // with wrong pictures (named mistakes, pictures), a compile failure, a
 // time-out, one not graded, names with accents, with quotes, a comma and a
-// newline, and with "<script>". grades.csv is read back with an RFC 4180
-// reader, junit.xml checked for balance, escapes and counts, results.json
-// for its keys, sums and stable bytes, the HTML for escapes, embedded
-// pictures and nothing to load, Gradescope's file for its sums.
+// newline, and with "<script>". grades.csv and Moodle's grading worksheet
+// are read back with an RFC 4180 reader, junit.xml checked for balance,
+// escapes and counts, results.json for its keys, sums and stable bytes, the
+// HTML for escapes, embedded pictures and nothing to load, Gradescope's
+// file for its sums.
 #include "exercise/exercise.hpp"
 #include "exercise/judge.hpp"
 #include "exercise/report.hpp"
@@ -461,6 +462,77 @@ TEST(GradeCsv, NamesAreNotReadAsFormulasAndBytesAreUtf8) {
     EXPECT_EQ(rows[1][0], "'=HYPERLINK(\"x\")");
     EXPECT_EQ(rows[2][0], "Bad\xEF\xBF\xBD Name");
     EXPECT_EQ(rows[3][0], "Two\r\nlines");
+}
+
+// --- Moodle's grading worksheet ------------------------------------------------
+
+TEST(GradeMoodle, ReadsBackWithTheWorksheetColumns) {
+    const Exercise ex = lights();
+    const ClassResults c = the_class(ex);
+    const std::string csv = moodle_worksheet_csv(ex, c);
+    EXPECT_EQ(csv.rfind("Identifier,", 0), 0u) << "no BOM, the header first";
+    const auto rows = read_csv(csv);
+    const std::vector<std::string> header{"Identifier", "Full name", "Grade", "Maximum Grade", "Last modified (grade)",
+                                          "Feedback comments"};
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows[0], header);
+    // Bobby has no participant number: Moodle could not match him, so no row.
+    ASSERT_EQ(rows.size(), 1 + c.students.size() - 1);
+    std::vector<const StudentResult*> with_id;
+    for (const StudentResult& s : c.students)
+        if (!s.id.empty()) with_id.push_back(&s);
+    ASSERT_EQ(with_id.size(), rows.size() - 1);
+    for (std::size_t i = 0; i < with_id.size(); ++i) {
+        const std::vector<std::string>& row = rows[i + 1];
+        ASSERT_EQ(row.size(), header.size());
+        EXPECT_EQ(row[0], "Participant " + with_id[i]->id);
+        EXPECT_EQ(row[1], with_id[i]->name);
+        EXPECT_EQ(row[2], format_score(with_id[i]->score)) << with_id[i]->name;
+        EXPECT_EQ(row[3], "11.5");
+        EXPECT_EQ(row[4], "") << "the worksheet's own column: no time of ours";
+    }
+    for (const auto& row : rows) EXPECT_NE(row[1], kQuotedName);
+    auto feedback = [&](std::size_t row) { return rows.at(row).at(5); };
+    EXPECT_EQ(feedback(1), "11.5/11.5: every step passes");  // Éva
+    EXPECT_EQ(rows[2][2], "4.5");                               // Ádám
+    EXPECT_EQ(feedback(2),
+              "4.5/11.5: failed world_normal (normal_with_world), specular (reflect_sign); "
+              "waiting specular_gate, texture, point_light, directional_light, together");
+    EXPECT_EQ(feedback(3), "0/11.5: the shaders did not build");  // Péter
+    EXPECT_EQ(feedback(4), std::string("0/11.5: ") + kTimeout);   // Anna
+    EXPECT_EQ(rows[5][2], "0");                                   // Zsolt, not graded
+    EXPECT_EQ(feedback(5), std::string("Not graded: ") + kProblem);
+    EXPECT_EQ(rows[6][1], kScriptName);  // the CSV's text: Moodle does not read the name
+    EXPECT_EQ(feedback(6),
+              "5.5/11.5: failed specular (reflect_sign, eye_reversed); "
+              "waiting specular_gate, texture, point_light, directional_light, together");
+}
+
+TEST(GradeMoodle, CommentsInTheClassLanguageEscapedForMoodlesHtml) {
+    const Exercise ex = lights();
+    ClassResults c = the_class(ex);
+    c.language = Language::Hungarian;
+    c.students[0].name = "=HYPERLINK(\"x\")";
+    c.students[1].name = "Bad\xff Name";
+    c.students[4].problem = "several candidates: <b>a.frag</b> & b.frag";
+    // A step of Éva's that could not be judged although her shaders ran.
+    StepResult& texture = c.students[0].report.steps[step_index(ex, "texture")];
+    texture.passed = false;
+    texture.failure = "the picture could not be read";
+    const std::string csv = moodle_worksheet_csv(ex, c);
+    EXPECT_TRUE(clean_utf8(csv));
+    const auto rows = read_csv(csv);
+    ASSERT_EQ(rows.size(), 7u);
+    EXPECT_EQ(rows[1][1], "'=HYPERLINK(\"x\")");
+    EXPECT_EQ(rows[2][1], "Bad\xEF\xBF\xBD Name");
+    EXPECT_EQ(rows[2][2], "4.5") << "Grade keeps the point Moodle reads in any language";
+    EXPECT_EQ(rows[2][5],
+              "4,5/11,5: hibás world_normal (normal_with_world), specular (reflect_sign); "
+              "vár specular_gate, texture, point_light, directional_light, together");
+    EXPECT_EQ(rows[1][2], format_score(report_score(ex, c.students[0].report)));
+    EXPECT_NE(rows[1][2], "11.5");
+    EXPECT_NE(rows[1][5].find(": nem értékelt texture"), std::string::npos) << rows[1][5];
+    EXPECT_EQ(rows[5][5], "Nincs értékelve: several candidates: &lt;b&gt;a.frag&lt;/b&gt; &amp; b.frag");
 }
 
 // --- junit.xml ------------------------------------------------------------------
