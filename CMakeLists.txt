@@ -131,6 +131,9 @@ pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(lightlab_grade STATIC
   src/grade/submissions.cpp
+  src/grade/archive_listing.cpp
+  src/grade/shader_candidates.cpp
+  src/grade/submission_text.cpp
   src/grade/class_outputs.cpp
 )
 target_link_libraries(lightlab_grade PUBLIC lightlab_exercise PkgConfig::LIBARCHIVE OpenSSL::Crypto)

@@ -570,6 +570,38 @@ TEST_F(GradeSubmissions, AZipInsideOverItsLimitsIsRefusedAndTheClassGoesOn) {
     ASSERT_NO_FATAL_FAILURE(expect_written(c.students[2], kVertex, kFragment));
 }
 
+// A zip inside declares what it unpacks to: over the limit it is refused
+// whole though its files are never unpacked (none is a shader), while the
+// same files directly in the class zip are only listed and refuse nothing.
+TEST_F(GradeSubmissions, AZipInsideDeclaringMoreThanTheLimitIsRefusedButTheClassZipsOwnFilesAreNot) {
+    const std::string page(4000, 'x');  // deflates to little: the zips stay small, their declared sizes do not
+    ZipWriter docs;
+    for (int i = 0; i < 20; ++i) docs.file("page" + std::to_string(i) + ".png", page);  // 80000 bytes declared
+    const std::string docs_zip = docs.bytes();
+    ZipWriter zip;
+    zip.file("Eve/lights.vert", kVertex).file("Eve/docs.zip", docs_zip).file("Eve/lights.frag", kFragment);
+    zip.file("Frank/lights.vert", kVertex).file("Frank/lights.frag", kFragment);
+    for (int i = 0; i < 20; ++i) zip.file("Frank/page" + std::to_string(i) + ".png", page);
+    SubmissionLimits limits;
+    limits.max_unpacked_bytes = 32 << 10;
+    ASSERT_LT(docs_zip.size(), limits.max_unpacked_bytes) << "the inner zip itself is read from the class zip";
+
+    const ClassSubmissions c = collect(write_zip(zip), limits);
+    EXPECT_TRUE(c.notes.empty()) << all_notes(c.notes);
+    ASSERT_EQ(c.students.size(), 2u);
+    const Submission &eve = c.students[0], &frank = c.students[1];
+    EXPECT_EQ(eve.name, "Eve");
+    EXPECT_EQ(eve.notes, std::vector<std::string>{"docs.zip: unpacks to more than 32 KiB, not used"});
+    ASSERT_NO_FATAL_FAILURE(expect_written(eve, kVertex, kFragment));  // her other files still used
+    EXPECT_EQ(frank.name, "Frank");
+    EXPECT_TRUE(frank.notes.empty()) << all_notes(frank.notes);
+    ASSERT_NO_FATAL_FAILURE(expect_written(frank, kVertex, kFragment));
+    expect_written_only_in_work({"class.zip"});
+    // Within the default limits the zip inside is opened: its declared size was the only reason.
+    const ClassSubmissions within = collect(write_zip(zip), {});
+    EXPECT_TRUE(within.students[0].notes.empty()) << all_notes(within.students[0].notes);
+}
+
 TEST_F(GradeSubmissions, InputThatIsNoClassThrows) {
     const std::string text = (root_ / "class.zip").string();
     test::write_file(text, "this is not a zip\n");
