@@ -32,7 +32,7 @@ constexpr int kExitBadInput = 2;
 // The folders of DIR that grade makes and makes again on every run.
 constexpr const char* kShadersFolder = "shaders";    // each student's two files, as checked
 constexpr const char* kPicturesFolder = "pictures";  // the failed steps' pictures
-constexpr const char* kOutputs[] = {"grades.csv", "report.html", "junit.xml", "results.json"};
+constexpr const char* kOutputs[] = {"grades.csv", "moodle_worksheet.csv", "report.html", "junit.xml", "results.json"};
 // Marks DIR as grade's: a later run may make its folders and files again.
 constexpr const char* kMarker = ".lightlab-grade";
 
@@ -270,6 +270,7 @@ int run_grade(const GradeConfig& cfg) {
     try {
         const fs::path out(cfg.out_dir);
         write_file_atomically((out / "grades.csv").string(), grades_csv(exercise, results));
+        write_file_atomically((out / "moodle_worksheet.csv").string(), moodle_worksheet_csv(exercise, results));
         write_file_atomically((out / "junit.xml").string(), junit_xml(exercise, results));
         write_file_atomically((out / "report.html").string(), report_html(exercise, results));
         write_file_atomically((out / "results.json").string(), results_json(exercise, results));

@@ -2,7 +2,8 @@
 // students at a time, each in a child process with a time limit
 // (app/student_draw.hpp), the CPU references drawn once for the run; the
 // submissions found by grade/submissions.hpp, the outputs (grades.csv,
-// report.html, junit.xml, results.json) written by grade/class_outputs.hpp.
+// moodle_worksheet.csv, report.html, junit.xml, results.json) written by
+// grade/class_outputs.hpp.
 // docs/grading.md is the teacher's page.
 #pragma once
 

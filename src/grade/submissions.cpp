@@ -13,6 +13,7 @@
 #include <openssl/evp.h>
 
 #include <fcntl.h>
+#include <locale.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -419,9 +420,39 @@ std::vector<IdenticalGroup> identical_groups(const std::vector<Submission>& stud
     return groups;
 }
 
+namespace {
+
+// libarchive turns a zip's UTF-8 names (Moodle's "Kovács Éva_...") into
+// the current locale's charset and gives no name at all when it cannot:
+// in the C locale a program starts in, every accented name. So the
+// reading thread uses a UTF-8 locale while it reads, whatever the
+// teacher's environment says; the names stay the bytes they were.
+class Utf8Names {
+public:
+    Utf8Names() {
+        for (const char* name : {"C.UTF-8", "C.utf8", "en_US.UTF-8"})
+            if ((locale_ = ::newlocale(LC_CTYPE_MASK, name, nullptr)) != nullptr) break;
+        if (locale_ != nullptr) previous_ = ::uselocale(locale_);
+    }
+    ~Utf8Names() {
+        if (locale_ == nullptr) return;
+        ::uselocale(previous_);
+        ::freelocale(locale_);
+    }
+    Utf8Names(const Utf8Names&) = delete;
+    Utf8Names& operator=(const Utf8Names&) = delete;
+
+private:
+    locale_t locale_ = nullptr;
+    locale_t previous_ = nullptr;
+};
+
+}  // namespace
+
 ClassSubmissions collect_submissions(const std::string& submissions, const std::string& work_dir,
                                      const std::string& vertex_file, const std::string& fragment_file,
                                      const SubmissionLimits& limits) {
+    const Utf8Names utf8_names;
     check_file_name(vertex_file);
     check_file_name(fragment_file);
     if (lower(vertex_file) == lower(fragment_file))

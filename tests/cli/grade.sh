@@ -16,7 +16,7 @@ python3 "$HERE/make_class.py" test "$ROOT" "$W/box/class.zip" || fail "make_clas
 # --- The class: exit 1 (some submissions cannot be graded), all rows there ---
 "$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 2 --timeout 4 >"$W/grade.txt" 2>"$W/grade.err"; rc=$?
 [[ $rc -eq 1 ]] || fail "grade: exit $rc, expected 1 ($(cat "$W/grade.txt" "$W/grade.err"))"
-for f in grades.csv report.html junit.xml results.json; do
+for f in grades.csv moodle_worksheet.csv report.html junit.xml results.json; do
   [[ -s "$W/box/out/$f" ]] || fail "grade: no $f"
 done
 grep -q "^graded 10 of 15 submissions in " "$W/grade.txt" || fail "grade: summary line $(tail -n 1 "$W/grade.txt")"
@@ -62,6 +62,22 @@ for name, words in [("Üres Ödön", "vertex"), ("Kettős Kata", "several"), ("B
 print("\n".join(bad)); sys.exit(1 if bad else 0)
 EOF
 
+# --- moodle_worksheet.csv: Moodle's grading worksheet, a row per participant number ---
+python3 - "$W/box/out/moodle_worksheet.csv" <<'EOF' || fail "moodle_worksheet.csv: see above"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], encoding="utf-8", newline="")))
+bad = []
+need = ["Identifier", "Full name", "Grade", "Maximum Grade", "Last modified (grade)", "Feedback comments"]
+if not rows or list(rows[0].keys()) != need: bad.append(f"columns {list(rows[0].keys()) if rows else None}")
+by_id = {r["Identifier"]: r for r in rows}
+if len(rows) != 15: bad.append(f"{len(rows)} rows, expected 15 (every student has a participant number)")
+k = by_id.get("Participant 100001", {})
+if (k.get("Full name"), k.get("Grade"), k.get("Maximum Grade")) != ("Kovács Éva", "10", "10"): bad.append(f"Kovács Éva: {k}")
+a = by_id.get("Participant 100003", {})
+if a.get("Grade") != "8" or "normal_with_world" not in a.get("Feedback comments", ""): bad.append(f"Szabó Anna: {a}")
+print("\n".join(bad)); sys.exit(1 if bad else 0)
+EOF
+
 # --- results.json: the schema, the identical pair, the refusals said ---
 J="$W/box/out/results.json"
 [[ $(jq -c '[.version, .exercise.id, .exercise.max_score, (.students | length), (.lightlab_version | length > 0), (.gl_renderer | length > 0)]' "$J") \
@@ -77,7 +93,7 @@ for word in '\.\.' 'link' 'KiB|256|large|big' ; do
 done
 grep -Eqi 'bomb.zip' <<<"$(notes_of "Bomba Béla")" || fail "Bomba Béla's notes: $(notes_of "Bomba Béla")"
 grep -Eqi 'many.zip' <<<"$(notes_of "Sok Sándor")" || fail "Sok Sándor's notes: $(notes_of "Sok Sándor")"
-grep -Eqi 'binary' <<<"$(notes_of "Bináris Bence") $(jq -r '.students[] | select(.name == "Bináris Bence") | .problem' "$J")" \
+grep -Eqi 'not a text file' <<<"$(notes_of "Bináris Bence") $(jq -r '.students[] | select(.name == "Bináris Bence") | .problem' "$J")" \
   || fail "Bináris Bence: binary not said"
 jq -e '.students[] | select(.name == "Kovács Éva") | .files | length == 2 and all(.sha256 | test("^[0-9a-f]{64}$"))' "$J" >/dev/null \
   || fail "results.json files: $(jq -c '.students[] | select(.name == "Kovács Éva") | .files' "$J")"
@@ -117,7 +133,7 @@ jq -S 'del(.timing)' "$J" | cmp -s "$W/first.json" - || fail "results.json diffe
 C="$W/folders"; mkdir -p "$C/Alice" "$C/Bob/deep" "$W/secret"
 cp "$SOL"/lights.vert "$SOL"/lights.frag "$C/Alice/"
 cp "$D/mistake_no_ambient/lights.vert" "$C/Bob/deep/"
-printf 'void main() { secret }\n' >"$W/secret/lights.frag"
+printf 'void main() { TOP_SECRET_2026 }\n' >"$W/secret/lights.frag"
 ln -s "$W/secret/lights.frag" "$C/Bob/deep/lights.frag"
 cp "$D/mistake_no_ambient/lights.frag" "$C/Bob/lights.frag"
 "$BIN" grade "$C" --out "$W/folders-out" --jobs 2 >"$W/folders.txt" 2>&1; rc=$?
@@ -125,7 +141,7 @@ cp "$D/mistake_no_ambient/lights.frag" "$C/Bob/lights.frag"
 grep -q '^Alice: 10/10$' "$W/folders.txt" || fail "Alice: $(cat "$W/folders.txt")"
 jq -e '.students[] | select(.name == "Bob") | .graded and (.notes | join(" ") | test("link"; "i"))' "$W/folders-out/results.json" >/dev/null \
   || fail "Bob's symlink: $(jq -c '.students[] | select(.name == "Bob") | [.graded, .notes, .problem]' "$W/folders-out/results.json")"
-grep -rq secret "$W/folders-out" && fail "the symlinked file was read into the outputs"
+grep -rq TOP_SECRET_2026 "$W/folders-out" && fail "the symlinked file was read into the outputs"
 
 # --- Bad input: exit 2, one line ---
 expect_exit 2 'nothing-here.*no such' "$BIN" grade "$W/nothing-here.zip" --out "$W/o2"
