@@ -121,7 +121,8 @@ td.waiting, td.na { color: #222; }
 .legend .waiting, .legend .na { color: #222; }
 table { border-collapse: collapse; } th, td { border: 1px solid #ddd; padding: .2rem .45rem; }
 #class-table th { cursor: pointer; background: #fafafa; position: sticky; top: 0; }
-#class-table td.num { text-align: right; font-variant-numeric: tabular-nums; }
+#class-table td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+#class { overflow-x: auto; } #class-table td.problem { min-width: 24rem; }
 .student { border-top: 1px solid #ddd; margin-top: 1.5rem; } .problem { color: #b71c1c; }
 .step { margin: .8rem 0 1.2rem 1rem; } .pictures { display: flex; gap: 1rem; flex-wrap: wrap; }
 figure { margin: 0; text-align: center; } figcaption { color: #555; font-size: 13px; }

@@ -12,9 +12,13 @@ rm -rf "$W" /tmp/lightlab-grade-absolute.vert; mkdir -p "$W/box"
 SOL="$ROOT/exercises/solutions/lights"
 D="$ROOT/tests/data/exercise"
 python3 "$HERE/make_class.py" test "$ROOT" "$W/box/class.zip" || fail "make_class.py"
+# Each student's time limit: what the endless loop costs. Under the
+# sanitizers (make test-asan) a correct check takes seconds, not a tenth.
+LIMIT=4
+ldd "$BIN" | grep -q libasan && LIMIT=30
 
 # --- The class: exit 1 (some submissions cannot be graded), all rows there ---
-"$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 2 --timeout 4 >"$W/grade.txt" 2>"$W/grade.err"; rc=$?
+"$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 2 --timeout "$LIMIT" >"$W/grade.txt" 2>"$W/grade.err"; rc=$?
 [[ $rc -eq 1 ]] || fail "grade: exit $rc, expected 1 ($(cat "$W/grade.txt" "$W/grade.err"))"
 for f in grades.csv moodle_worksheet.csv report.html junit.xml results.json; do
   [[ -s "$W/box/out/$f" ]] || fail "grade: no $f"
@@ -124,7 +128,7 @@ EOF
 
 # --- Reproducible: a second run gives the same CSV and JSON (but for "timing") ---
 cp "$W/box/out/grades.csv" "$W/first.csv"; jq -S 'del(.timing)' "$J" >"$W/first.json"
-"$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 1 --timeout 4 >/dev/null 2>&1; rc=$?
+"$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 1 --timeout "$LIMIT" >/dev/null 2>&1; rc=$?
 [[ $rc -eq 1 ]] || fail "second grade: exit $rc"
 cmp -s "$W/first.csv" "$W/box/out/grades.csv" || fail "grades.csv differs between runs: $(diff "$W/first.csv" "$W/box/out/grades.csv" | head -5)"
 jq -S 'del(.timing)' "$J" | cmp -s "$W/first.json" - || fail "results.json differs between runs: $(jq -S 'del(.timing)' "$J" | diff "$W/first.json" - | head -5)"

@@ -21,10 +21,10 @@ done
 # mistake, Carol with nothing to check, and a name that is markup.
 root=$(cd "$here/../.." && pwd)
 class="$out/class"
-mkdir -p "$class/Alice" "$class/Bob" "$class/Carol" "$class/Eve <script>alert(1)</script>"
+mkdir -p "$class/Alice" "$class/Bob" "$class/Carol" "$class/Eve <img src=x onerror=alert(1)>"
 cp "$root/exercises/solutions/lights/lights."{vert,frag} "$class/Alice/"
 cp "$root/tests/data/exercise/mistake_normal_with_world/lights."{vert,frag} "$class/Bob/"
-cp "$root/tests/data/exercise/correct_vec3/lights."{vert,frag} "$class/Eve <script>alert(1)</script>/"
+cp "$root/tests/data/exercise/correct_vec3/lights."{vert,frag} "$class/Eve <img src=x onerror=alert(1)>/"
 echo "not finished" >"$class/Carol/readme.txt"
 rc=0
 "$lightlab" grade "$class" --out "$out/graded" --jobs 2 >"$out/grade.txt" 2>&1 || rc=$?

@@ -430,8 +430,11 @@ try {
           `Bob's pictures ${JSON.stringify(pictures)}`);
     const text = await page.$eval('#class-table', (t) => t.innerText);
     const scripts = await page.$$eval('script', (s) => s.length);
-    check('grade-report-escapes', text.includes('Eve <script>alert(1)</script>') && scripts === 1 && dialogs.length === 0,
-          `markup name shown as text: ${text.includes('Eve <script>')}, ${scripts} script element(s), dialogs ${JSON.stringify(dialogs)}`);
+    const handlers = await page.$$eval('[onerror]', (s) => s.length);
+    check('grade-report-escapes', text.includes('Eve <img src=x onerror=alert(1)>') && scripts === 1 && handlers === 0 &&
+          dialogs.length === 0,
+          `markup name shown as text: ${text.includes('Eve <img')}, ${scripts} script element(s), ${handlers} onerror ` +
+          `attribute(s), dialogs ${JSON.stringify(dialogs)}`);
     check('grade-report-offline', fetched.length === 0, `fetched ${JSON.stringify(fetched)}`);
     await page.close();
   }
