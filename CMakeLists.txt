@@ -216,6 +216,7 @@ add_library(lightlab_app STATIC
   src/app/selection_bounds.cpp
   src/app/exercise_command.cpp
   src/app/student_draw.cpp
+  src/app/self_spawn.cpp
   src/app/grade_command.cpp
   src/app/exercise_files.cpp
   src/app/shader_editor.cpp

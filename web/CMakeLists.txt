@@ -72,7 +72,7 @@ target_compile_options(imgui_web PRIVATE -w)
 file(GLOB_RECURSE lightlab_sources CONFIGURE_DEPENDS "${LIGHTLAB_ROOT}/src/*.cpp")
 # Desktop only: the headless EGL context and the driver pin (the browser
 # gives the context), the CLI commands that need them (bench, check,
-# and check's child: app/student_draw), assimp's importer in its own
+# and check's child: app/student_draw, app/self_spawn), assimp's importer in its own
 # process (no processes in a browser: scene/model_loader_web.cpp reads
 # OBJ and glTF in-process),
 # the exercise's background check in a child process (the page runs it
@@ -82,7 +82,7 @@ file(GLOB_RECURSE lightlab_sources CONFIGURE_DEPENDS "${LIGHTLAB_ROOT}/src/*.cpp
 # command line (web/web_main.cpp reads the page's query).
 set(desktop_only
   platform/egl_context.cpp platform/driver_pin.cpp
-  app/main.cpp app/cli.cpp app/bench_command.cpp app/exercise_command.cpp app/student_draw.cpp
+  app/main.cpp app/cli.cpp app/bench_command.cpp app/exercise_command.cpp app/student_draw.cpp app/self_spawn.cpp
   scene/model_import_assimp.cpp scene/importer_process.cpp app/background_check.cpp
   platform/frame_loop.cpp platform/page_services.cpp)
 foreach(f ${desktop_only})

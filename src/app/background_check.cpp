@@ -2,19 +2,17 @@
 // child process, its JSON read back when the child ends.
 #include "app/background_check.hpp"
 
+#include "app/self_spawn.hpp"
+
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <vector>
-
-extern char** environ;
 
 namespace lightlab {
 
@@ -43,29 +41,13 @@ private:
 // report's "language"), its stdout into a non-blocking pipe.
 bool ChildProcessCheck::start(const ExerciseConfig& cfg) {
     stop();
-    int fds[2];
-    if (::pipe(fds) != 0) return false;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, fds[0]);
-    posix_spawn_file_actions_addclose(&actions, fds[1]);
-    std::vector<std::string> args{"lightlab", "check", cfg.dir, "--json", "--timeout", "5",
+    std::vector<std::string> args{"check", cfg.dir, "--json", "--timeout", "5",
                                   "--language", cfg.language == Language::Hungarian ? "hu" : "en"};
     if (!cfg.exercise_path.empty()) args.insert(args.end(), {"--exercise", cfg.exercise_path});
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[1]);
-    if (rc != 0) {
-        ::close(fds[0]);
-        pid_ = -1;
-        return false;
-    }
-    fd_ = fds[0];
-    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);
+    const SelfChild child = spawn_self(args);
+    if (child.pid < 0) return false;
+    pid_ = child.pid;
+    fd_ = child.fd;
     output_.clear();
     return true;
 }

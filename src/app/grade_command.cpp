@@ -71,17 +71,25 @@ std::string prepare_out_dir(const GradeConfig& cfg) {
     return {};
 }
 
-// A student's result from the checklist of their drawing; the failed
-// steps' pictures in memory (the report embeds them) and under
-// DIR/pictures/<the student's shaders folder>/.
-StudentResult grade_one(const Exercise& exercise, const Submission& submission, const StudentDrawing& drawing,
-                        ReferenceRenders& refs, const Pictures& solution, const GradeConfig& cfg) {
+// A submission as a row that is not graded (yet): who, what was refused,
+// the files, and why it cannot be graded when it cannot.
+StudentResult not_graded(const Submission& submission) {
     StudentResult r;
     r.name = submission.name;
     r.id = submission.id;
     r.folder = submission.folder;
     r.notes = submission.notes;
     r.files = submission.files;
+    r.problem = submission.problem;
+    return r;
+}
+
+// A student's result from the checklist of their drawing; the failed
+// steps' pictures in memory (the report embeds them) and under
+// DIR/pictures/<the student's shaders folder>/.
+StudentResult grade_one(const Exercise& exercise, const Submission& submission, const StudentDrawing& drawing,
+                        ReferenceRenders& refs, const Pictures& solution, const GradeConfig& cfg) {
+    StudentResult r = not_graded(submission);
     r.graded = true;
     r.report = judge_drawing(exercise, drawing, refs, solution);
     r.report.language = cfg.language;
@@ -100,17 +108,6 @@ StudentResult grade_one(const Exercise& exercise, const Submission& submission, 
             r.pictures.push_back(std::move(p));
         }
     }
-    return r;
-}
-
-StudentResult not_graded(const Submission& submission) {
-    StudentResult r;
-    r.name = submission.name;
-    r.id = submission.id;
-    r.folder = submission.folder;
-    r.notes = submission.notes;
-    r.files = submission.files;
-    r.problem = submission.problem;
     return r;
 }
 

@@ -1,16 +1,15 @@
 // The student's shaders drawn in a child process (see student_draw.hpp).
 #include "app/student_draw.hpp"
 
+#include "app/self_spawn.hpp"
 #include "gpu/student_program.hpp"
 #include "platform/egl_context.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,8 +21,6 @@
 #include <cstring>
 #include <optional>
 #include <stdexcept>
-
-extern char** environ;
 
 namespace lightlab {
 
@@ -133,30 +130,14 @@ StudentDrawProcess::StudentDrawProcess(const Exercise& exercise, const std::stri
                                        const std::string& dir, Language language, DrawWhat what,
                                        double timeout_seconds)
     : exercise_(exercise), timeout_seconds_(timeout_seconds) {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);  // dup2 clears O_CLOEXEC on stdout
-    std::vector<std::string> args{"lightlab", kStudentDrawSubcommand, dir, "--exercise", exercise_path,
-                                  "--language", language == Language::Hungarian ? "hu" : "en",
-                                  "--draw", draw_name(what)};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
     start_ = std::chrono::steady_clock::now();
     deadline_ = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(timeout_seconds));
-    const int rc = posix_spawn(&pid_, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[1]);
-    if (rc != 0) {
-        ::close(fds[0]);
-        pid_ = -1;
-        throw std::runtime_error(std::string("cannot start the shader check: ") + std::strerror(rc));
-    }
-    fd_ = fds[0];
-    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);
+    const SelfChild child = spawn_self({kStudentDrawSubcommand, dir, "--exercise", exercise_path, "--language",
+                                        language == Language::Hungarian ? "hu" : "en", "--draw", draw_name(what)});
+    if (child.pid < 0) throw std::runtime_error(std::string("cannot start the shader check: ") + std::strerror(child.error));
+    pid_ = child.pid;
+    fd_ = child.fd;
 }
 
 StudentDrawProcess::~StudentDrawProcess() {
