@@ -440,6 +440,7 @@ std::string results_json(const Exercise& exercise, const ClassResults& results) 
         {"gl_renderer", results.gl_renderer},
         {"language", language_code(results.language)},
         {"submissions", results.submissions},
+        {"notes", results.notes},
         {"summary", summary_json(summarize(exercise, results))},
         {"students", students},
         {"identical", identical},

@@ -355,12 +355,24 @@ std::string html_student(const Exercise& exercise, const StudentResult& s, std::
     return out + "</section>\n";
 }
 
+// What was refused in SUBMISSIONS outside any student's folder (an
+// absolute path in the class zip): nothing when there is none.
+std::string html_class_notes(const ClassResults& results) {
+    if (results.notes.empty()) return {};
+    const bool hu = results.language == Language::Hungarian;
+    std::string out = std::string("<section id=\"class-notes\">\n<h2>") +
+                      (hu ? "Egyik hallgatóhoz sem tartozó, elutasított bejegyzések" : "Refused outside any student's folder") +
+                      "</h2>\n<ul>\n";
+    for (const std::string& note : results.notes) out += "<li>" + escape_markup(note) + "</li>\n";
+    return out + "</ul>\n</section>\n";
+}
+
 }  // namespace
 
 std::string report_html(const Exercise& exercise, const ClassResults& results) {
     const ClassSummary summary = summarize(exercise, results);
     std::string out = html_header(exercise, results, summary) + "<main>\n" + html_summary(exercise, summary, results.language) +
-                      html_table(exercise, results) + html_identical(results) + "<section id=\"students\">\n<h2>" +
+                      html_table(exercise, results) + html_identical(results) + html_class_notes(results) + "<section id=\"students\">\n<h2>" +
                       chrome(results.language).students + "</h2>\n";
     for (std::size_t n = 0; n < results.students.size(); ++n)
         out += html_student(exercise, results.students[n], n, results.language);

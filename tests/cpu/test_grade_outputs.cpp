@@ -629,7 +629,7 @@ TEST(GradeResultsJson, HasTheSchemaInOrder) {
     for (const auto& [key, value] : in_order.items()) keys.push_back(key);
     const json j = json::parse(text);
     EXPECT_EQ(keys, (std::vector<std::string>{"version", "exercise", "lightlab_version", "gl_renderer", "language",
-                                              "submissions", "summary", "students", "identical", "timing"}));
+                                              "submissions", "notes", "summary", "students", "identical", "timing"}));
     EXPECT_EQ(j["version"], 1);
     EXPECT_EQ(j["exercise"]["id"], "lights");
     EXPECT_EQ(j["exercise"]["file"], "exercises/lights.json");
