@@ -14,8 +14,10 @@ D="$ROOT/tests/data/exercise"
 python3 "$HERE/make_class.py" test "$ROOT" "$W/box/class.zip" || fail "make_class.py"
 # Each student's time limit: what the endless loop costs. Under the
 # sanitizers (make test-asan) a correct check takes seconds, not a tenth.
+# (Not `ldd | grep -q`: grep quits at the first match, ldd gets SIGPIPE,
+# and pipefail makes the pipeline false.)
 LIMIT=4
-ldd "$BIN" | grep -q libasan && LIMIT=30
+[[ $(ldd "$BIN" 2>/dev/null) == *libasan* ]] && LIMIT=30
 
 # --- The class: exit 1 (some submissions cannot be graded), all rows there ---
 "$BIN" grade "$W/box/class.zip" --out "$W/box/out" --jobs 2 --timeout "$LIMIT" >"$W/grade.txt" 2>"$W/grade.err"; rc=$?
