@@ -31,12 +31,7 @@ constexpr int kExitBadInput = 2;
 
 void write_step_images(const Exercise& exercise, const CheckReport& report, const Pictures& student,
                        ReferenceRenders& refs, const std::string& out_dir) {
-    for (const FailedStepImages& f : failed_step_images(exercise, report, student, refs)) {
-        const std::string base = (fs::path(out_dir) / (f.step + "-" + f.scene)).string();
-        write_png(f.student, base + "-student.png");
-        write_png(f.reference, base + "-reference.png");
-        write_png(f.difference, base + "-difference.png");
-    }
+    for (const FailedStepImages& f : failed_step_images(exercise, report, student, refs)) write_step_pictures(f, out_dir);
 }
 
 // One folder as a class of one (grade/class_results.hpp): the folder's
@@ -53,7 +48,6 @@ StudentResult folder_result(const ExerciseConfig& cfg, const Exercise& exercise,
         r.files.push_back({file, sha256_hex(f.text)});
     }
     r.report = report;
-    r.score = report_score(exercise, report);
     return r;
 }
 

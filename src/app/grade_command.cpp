@@ -93,20 +93,13 @@ StudentResult grade_one(const Exercise& exercise, const Submission& submission, 
     r.graded = true;
     r.report = judge_drawing(exercise, drawing, refs, solution);
     r.report.language = cfg.language;
-    r.score = report_score(exercise, r.report);
     r.seconds = drawing.seconds;
     if (drawing.finished && drawing.ok) {
         const fs::path folder = fs::path(cfg.out_dir) / kPicturesFolder / fs::path(submission.dir).filename();
         std::error_code ec;
         fs::create_directories(folder, ec);
-        for (const FailedStepImages& f : failed_step_images(exercise, r.report, drawing.student, refs)) {
-            StepPictures p{f.step, f.scene, encode_png(f.student), encode_png(f.reference), encode_png(f.difference)};
-            const std::string base = (folder / (f.step + "-" + f.scene)).string();
-            write_file_atomically(base + "-student.png", p.student_png);
-            write_file_atomically(base + "-reference.png", p.reference_png);
-            write_file_atomically(base + "-difference.png", p.difference_png);
-            r.pictures.push_back(std::move(p));
-        }
+        for (const FailedStepImages& f : failed_step_images(exercise, r.report, drawing.student, refs))
+            r.pictures.push_back(write_step_pictures(f, folder.string()));
     }
     return r;
 }
@@ -165,13 +158,13 @@ void check_all(const Exercise& exercise, const std::string& exercise_path, const
     }
 }
 
-void print_summary(const ClassResults& c, const GradeConfig& cfg) {
+void print_summary(const Exercise& exercise, const ClassResults& c, const GradeConfig& cfg) {
     int graded = 0;
     for (const StudentResult& s : c.students) {
         const std::string who = s.id.empty() ? s.name : s.name + " (" + s.id + ")";
         if (s.graded) {
             ++graded;
-            std::printf("%s: %g/%g\n", who.c_str(), s.score, c.max_score);
+            std::printf("%s: %g/%g\n", who.c_str(), student_score(exercise, s), max_score(exercise));
         } else {
             std::printf("%s: not graded: %s\n", who.c_str(), s.problem.c_str());
         }
@@ -257,7 +250,6 @@ int run_grade(const GradeConfig& cfg) {
     results.gl_renderer = renderer;
     results.submissions = cfg.submissions;
     results.language = cfg.language;
-    results.max_score = max_score(exercise);
     results.identical = identical_groups(subs.students);
     results.notes = subs.notes;
     results.jobs = jobs;
@@ -275,7 +267,7 @@ int run_grade(const GradeConfig& cfg) {
         std::fprintf(stderr, "%s\n", e.what());
         return kExitBadInput;
     }
-    print_summary(results, cfg);
+    print_summary(exercise, results, cfg);
     const bool all = std::all_of(results.students.begin(), results.students.end(),
                                  [](const StudentResult& s) { return s.graded; });
     return all ? 0 : kExitNotAllGraded;

@@ -4,6 +4,7 @@
 #include "app/self_spawn.hpp"
 #include "gpu/student_program.hpp"
 #include "platform/egl_context.hpp"
+#include "scene/atomic_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
@@ -269,6 +271,21 @@ std::vector<FailedStepImages> failed_step_images(const Exercise& exercise, const
         }
     }
     return out;
+}
+
+StepPictures write_step_pictures(const FailedStepImages& images, const std::string& dir) {
+    StepPictures p{images.step, images.scene, encode_png(images.student), encode_png(images.reference),
+                   encode_png(images.difference)};
+    const std::string base = (std::filesystem::path(dir) / (images.step + "-" + images.scene)).string();
+    for (const auto& [png, suffix] : {std::pair{&p.student_png, "-student.png"}, std::pair{&p.reference_png, "-reference.png"},
+                                      std::pair{&p.difference_png, "-difference.png"}}) {
+        try {
+            write_file_atomically(base + suffix, *png);
+        } catch (const FileWriteError& e) {
+            throw ImageError(base + suffix + ": cannot write: " + e.what());
+        }
+    }
+    return p;
 }
 
 }  // namespace lightlab

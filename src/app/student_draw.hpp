@@ -14,6 +14,7 @@
 #include "exercise/judge.hpp"
 #include "exercise/stage_pictures.hpp"
 #include "exercise/student_files.hpp"
+#include "grade/class_results.hpp"
 
 #include <sys/types.h>
 
@@ -60,6 +61,11 @@ struct FailedStepImages {
 };
 std::vector<FailedStepImages> failed_step_images(const Exercise& exercise, const CheckReport& report,
                                                  const Pictures& student, ReferenceRenders& refs);
+// Writes them as DIR/STEP-SCENE-student.png, -reference.png and
+// -difference.png (docs/exercise.md names them so), each whole or not at
+// all; returns their PNG bytes (grade's report embeds them). Throws
+// ImageError.
+StepPictures write_step_pictures(const FailedStepImages& images, const std::string& dir);
 
 // The hidden subcommand, parsed into `args`: `__draw-student DIR --exercise
 // FILE --language en|hu --draw student|solution|both`.

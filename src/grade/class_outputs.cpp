@@ -44,10 +44,6 @@ const StepResult* step_of(const Exercise& exercise, const StudentResult& student
     return nullptr;
 }
 
-double student_score(const Exercise& exercise, const StudentResult& student) {
-    return student.graded ? report_score(exercise, student.report) : 0.0;
-}
-
 std::string log_line(const ShaderMessage& m, Language language) {
     return m.file + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + log_message_text(m.message, language);
 }
@@ -497,6 +493,10 @@ std::string gradescope_json(const Exercise& exercise, const StudentResult& stude
     out["output"] = line;
     out["tests"] = tests;
     return dump(out);
+}
+
+double student_score(const Exercise& exercise, const StudentResult& student) {
+    return student.graded ? report_score(exercise, student.report) : 0.0;
 }
 
 }  // namespace lightlab

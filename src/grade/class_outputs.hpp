@@ -24,6 +24,11 @@ namespace lightlab {
 // finish).
 const char* step_cell(const StepResult& step);
 
+// A student's score: report_score() of a graded student's report, 0 when
+// not graded. Every output and `grade`'s summary line use it, so none can
+// disagree with the steps it shows.
+double student_score(const Exercise& exercise, const StudentResult& student);
+
 // A score as the CSV and the page write it: up to 3 decimals, no trailing
 // zeros ("7", "7.5", "0.333").
 std::string format_score(double score);

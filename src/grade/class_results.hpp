@@ -43,7 +43,6 @@ struct StudentResult {
     std::vector<std::string> notes;
     std::vector<CheckedFile> files;  // the vertex and the fragment shader, in that order, when found
     CheckReport report;              // when graded
-    double score = 0.0;              // report_score(), 0 when not graded
     std::vector<StepPictures> pictures;  // judged failed steps
     double seconds = 0.0;                // this student's check: results.json's "timing" only
 };
@@ -61,7 +60,6 @@ struct ClassResults {
     std::string gl_renderer;       // GL_RENDERER of the checking context ("llvmpipe (LLVM 15.0.6, 256 bits)")
     std::string submissions;       // SUBMISSIONS as given
     Language language = Language::English;
-    double max_score = 0.0;             // max_score(exercise)
     std::vector<StudentResult> students;  // sorted by name, then id, then folder
     std::vector<IdenticalGroup> identical;
     // What was refused in SUBMISSIONS outside any student's folder (an

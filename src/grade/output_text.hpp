@@ -55,7 +55,6 @@ Cell cell_of(const StepResult& step);
 // steps are the exercise's in order (read_report_json checks it), found by
 // id should one be missing. Null when not graded or not there.
 const StepResult* step_of(const Exercise& exercise, const StudentResult& student, std::size_t index);
-double student_score(const Exercise& exercise, const StudentResult& student);
 
 // "file:line: message" (no line for the file as a whole), the checker's own
 // messages in `language`; log_text is one such line per message.

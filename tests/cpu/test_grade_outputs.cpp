@@ -112,7 +112,6 @@ ClassResults the_class(const Exercise& ex) {
     c.lightlab_version = "0.9.0";
     c.gl_renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
     c.submissions = "class.zip";
-    c.max_score = max_score(ex);
     c.seconds = 12.5;
     c.jobs = 2;
 
@@ -144,7 +143,6 @@ ClassResults the_class(const Exercise& ex) {
     script.report = judged_report(ex, {{"specular", {"reflect_sign", "eye_reversed"}}});
 
     c.students = {eva, adam, peter, anna, zsolt, bobby, script};
-    for (StudentResult& s : c.students) s.score = s.graded ? report_score(ex, s.report) : 0.0;
     c.identical = {{{1, 6}}};
     return c;
 }
@@ -487,7 +485,8 @@ TEST(GradeMoodle, ReadsBackWithTheWorksheetColumns) {
         ASSERT_EQ(row.size(), header.size());
         EXPECT_EQ(row[0], "Participant " + with_id[i]->id);
         EXPECT_EQ(row[1], with_id[i]->name);
-        EXPECT_EQ(row[2], format_score(with_id[i]->score)) << with_id[i]->name;
+        const double score = with_id[i]->graded ? report_score(ex, with_id[i]->report) : 0.0;
+        EXPECT_EQ(row[2], format_score(score)) << with_id[i]->name;
         EXPECT_EQ(row[3], "11.5");
         EXPECT_EQ(row[4], "") << "the worksheet's own column: no time of ours";
     }
@@ -821,7 +820,7 @@ TEST(GradeGradescope, ScoreIsTheSumOfTheTests) {
             max += t["max_score"].get<double>();
         }
         EXPECT_DOUBLE_EQ(j["score"].get<double>(), sum) << s.name;
-        EXPECT_DOUBLE_EQ(j["score"].get<double>(), s.score) << s.name;
+        EXPECT_DOUBLE_EQ(j["score"].get<double>(), s.graded ? report_score(ex, s.report) : 0.0) << s.name;
         EXPECT_DOUBLE_EQ(max, 11.5) << s.name;
         EXPECT_EQ(j["output_format"], "text");
         EXPECT_TRUE(j["output"].is_string());
