@@ -47,8 +47,20 @@ for target in scene_file model_memory texture_decode model_import; do
     for input in "$artifacts"*; do
       [[ -f $input ]] || continue
       if [[ $(basename "$input") == crash-* ]]; then
-        "$build/fuzz_model_memory" "$input" > "$build/fuzz-crash.log" 2>&1 || true
-        if ! owner=$("$root/scripts/fuzz-crash-owner.sh" "$build/fuzz-crash.log"); then
+        # Run alone, an input may not crash at all: in fork mode a job runs
+        # many inputs in one process, and assimp 5.2 keeps state between
+        # imports (its heap, its loggers), so a crash can need the inputs
+        # before it. Three tries; one that never crashes alone has no stack
+        # to judge, and is judged by the importer process below, as every
+        # kept input is.
+        reproduced=0
+        for _ in 1 2 3; do
+          if ! "$build/fuzz_model_memory" "$input" > "$build/fuzz-crash.log" 2>&1; then reproduced=1; break; fi
+        done
+        if (( ! reproduced )); then
+          echo "fuzz: model_memory: $(basename "$input") does not crash when run alone (three tries); its job's report:" >&2
+          grep -E 'ERROR:|runtime error:' "$log" | sort -u | head -6 >&2 || true
+        elif ! owner=$("$root/scripts/fuzz-crash-owner.sh" "$build/fuzz-crash.log"); then
           echo "fuzz: model_memory: $(basename "$input") crashes in our code, not assimp's ($owner):" >&2
           grep -E 'ERROR:|SUMMARY:|^ +#[0-9]+ ' "$build/fuzz-crash.log" | head -12 >&2
           status=1
