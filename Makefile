@@ -9,7 +9,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 WERROR ?= 0
 WERROR_FLAG = $(if $(filter 1,$(WERROR)),-DLIGHTLAB_WERROR=ON,)
 
-.PHONY: all deps configure build run test test-asan fuzz bench figures corpus-check fresh-clone-test web web-serve test-web clean
+.PHONY: all deps configure build run test test-asan fuzz bench figures corpus-check fresh-clone-test web web-serve web-dist test-web clean
 
 all: build
 
@@ -95,7 +95,8 @@ fresh-clone-test:
 
 # LightLab in the browser (docs/web.md): the same sources compiled to
 # WebAssembly by Debian's emscripten into $(WEB_BUILD)/ (index.html, .js,
-# .wasm, .data): a static folder any web server can serve. web-deps.sh
+# .wasm, .data, page.js, and the exercise's editor.js, CodeMirror bundled
+# from npm by scripts/web-editor.sh): a static folder any web server can serve. web-deps.sh
 # installs emscripten and Chromium and fetches the SDL2 and ImGui sources
 # (Debian source packages) when missing. emscripten's tools need Debian's
 # node modules on NODE_PATH.
@@ -106,7 +107,14 @@ web:
 	@./scripts/web-deps.sh $(WEB_BUILD)/deps
 	$(WEB_ENV) emcmake cmake -S web -B $(WEB_BUILD) -DLIGHTLAB_WEB_DEPS=$(CURDIR)/$(WEB_BUILD)/deps $(WERROR_FLAG) >/dev/null
 	$(WEB_ENV) cmake --build $(WEB_BUILD) -j$(JOBS)
-	@ls -l $(WEB_BUILD)/index.html $(WEB_BUILD)/index.js $(WEB_BUILD)/index.wasm $(WEB_BUILD)/index.data
+	./scripts/web-editor.sh $(WEB_BUILD)
+	@ls -l $(WEB_BUILD)/index.html $(WEB_BUILD)/index.js $(WEB_BUILD)/index.wasm $(WEB_BUILD)/index.data $(WEB_BUILD)/page.js $(WEB_BUILD)/editor.js
+
+# The folder a teacher copies to a static host, and its zip:
+# $(WEB_BUILD)/dist/lightlab-web/ (the page, course.html, an example
+# course/ folder) and $(WEB_BUILD)/dist/lightlab-web.zip (docs/web.md).
+web-dist: web
+	./scripts/web-dist.sh $(WEB_BUILD) $(WEB_BUILD)/dist
 
 # Serves $(WEB_BUILD)/ on 127.0.0.1 (Ctrl+C stops it).
 web-serve: web

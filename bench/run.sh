@@ -183,18 +183,32 @@ fi
 # 1280x720 without the panel in headless Chromium, on SwiftShader (Chromium's
 # own CPU WebGL2) and on Mesa's llvmpipe through ANGLE (--use-angle=gl-egl:
 # the native program's rasterizer), beside the native window on llvmpipe
-# under Xvfb (both present every frame) and the headless bench ---
+# under Xvfb (both present every frame) and the headless bench, and beside
+# the peer a course would pick instead: three.js r170 drawing the same
+# scene (bench/threejs/), in the same browser, alternating with our page,
+# the same seconds each (the goal: at least its frame rate on both) ---
 WEB=${WEB_BUILD:-$ROOT/build-web}
 if [[ -f $WEB/index.wasm && -x /usr/bin/chromium && -d $ROOT/tests/web/node_modules/puppeteer-core ]] &&
    command -v Xvfb >/dev/null; then
   start_xvfb
   : >"$OUT/web.fps"; : >"$OUT/web-llvmpipe.fps"; : >"$OUT/native-window.fps"; : >"$OUT/native.fps"; : >"$OUT/web.first"
+  : >"$OUT/three.fps"; : >"$OUT/three-llvmpipe.fps"
+  three=0
+  [[ -f $ROOT/tests/web/node_modules/three/build/three.module.js ]] && three=1
+  llvm='--use-angle=gl-egl --ignore-gpu-blocklist'
   for ((r = 0; r < ROUNDS; ++r)); do
     (cd "$ROOT/tests/web" && NODE_PATH= node fps.mjs "$WEB" 10) >"$OUT/web.json"
     jq -r .fps "$OUT/web.json" >>"$OUT/web.fps"; jq -r .first_frame_ms "$OUT/web.json" >>"$OUT/web.first"
-    (cd "$ROOT/tests/web" && WEB_GL_ARGS='--use-angle=gl-egl --ignore-gpu-blocklist' NODE_PATH= node fps.mjs "$WEB" 10) \
-      >"$OUT/web-llvmpipe.json"
+    if ((three)); then
+      (cd "$ROOT/tests/web" && NODE_PATH= node fps.mjs "$WEB" 10 --threejs) >"$OUT/three.json"
+      jq -r .fps "$OUT/three.json" >>"$OUT/three.fps"
+    fi
+    (cd "$ROOT/tests/web" && WEB_GL_ARGS=$llvm NODE_PATH= node fps.mjs "$WEB" 10) >"$OUT/web-llvmpipe.json"
     jq -r .fps "$OUT/web-llvmpipe.json" >>"$OUT/web-llvmpipe.fps"
+    if ((three)); then
+      (cd "$ROOT/tests/web" && WEB_GL_ARGS=$llvm NODE_PATH= node fps.mjs "$WEB" 10 --threejs) >"$OUT/three-llvmpipe.json"
+      jq -r .fps "$OUT/three-llvmpipe.json" >>"$OUT/three-llvmpipe.fps"
+    fi
     DISPLAY=$D "$LL" --window-size 1280x720 --no-panel --no-vsync --frames 150 --timing 2>/dev/null | tail -1 |
       jq -r .fps >>"$OUT/native-window.fps"
     "$LL" bench --size 1280x720 --frames 100 | jq -r .fps >>"$OUT/native.fps"
@@ -204,6 +218,12 @@ if [[ -f $WEB/index.wasm && -x /usr/bin/chromium && -d $ROOT/tests/web/node_modu
   ws=$(one <"$OUT/web.fps"); wl=$(one <"$OUT/web-llvmpipe.fps"); nw=$(one <"$OUT/native-window.fps")
   say "web build, default scene 1280x720, no panel: $ws fps on SwiftShader, $wl fps on llvmpipe (ANGLE: $(jq -r .renderer "$OUT/web-llvmpipe.json")); native window $nw fps (llvmpipe, Xvfb), headless bench $(one <"$OUT/native.fps") fps; web/native window: $(ratio "$wl" "$nw") on the same llvmpipe, $(ratio "$ws" "$nw") on SwiftShader (goal >= 0.5)"
   say "web build: first frame $(median <"$OUT/web.first") ms after navigation (SwiftShader; goal <= 3000); download $(jq -r .bytes "$OUT/web.json") bytes, $(jq -r .bytes_gzip "$OUT/web.json") gzipped (goal < 8 MB)"
+  if ((three)); then
+    ts=$(one <"$OUT/three.fps"); tl=$(one <"$OUT/three-llvmpipe.fps")
+    say "three.js r170, the same scene: $ts fps on SwiftShader, $tl fps on llvmpipe; LightLab's page / three.js: $(ratio "$ws" "$ts") on SwiftShader, $(ratio "$wl" "$tl") on llvmpipe (goal >= 1)"
+  else
+    say "three.js comparison: skipped (tests/web's npm packages without three: npm ci in tests/web)"
+  fi
 else
   say "web build: skipped (make web, then make test-web once for the browser and its npm packages; Xvfb)"
 fi

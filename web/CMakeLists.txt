@@ -114,4 +114,9 @@ target_link_options(lightlab PRIVATE
   "SHELL:--preload-file ${LIGHTLAB_ROOT}/exercises@/lightlab/exercises"
   "SHELL:--preload-file ${font}@${font}"
   "SHELL:--shell-file ${CMAKE_CURRENT_SOURCE_DIR}/shell.html" -sMINIFY_HTML=0)
-set_target_properties(lightlab PROPERTIES SUFFIX ".html" OUTPUT_NAME index)
+set_target_properties(lightlab PROPERTIES SUFFIX ".html" OUTPUT_NAME index
+  # The page is linked from shell.html: a change to it links again.
+  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell.html")
+# The page's own script (what a person reads when something is missing,
+# the course's files, the hand-in), beside index.html.
+configure_file(page.js "${CMAKE_CURRENT_BINARY_DIR}/page.js" COPYONLY)

@@ -3,6 +3,8 @@
 // same names, values and messages), then the same run_window() as the
 // desktop's `lightlab`. Files the user opens with the page's file input
 // arrive as SDL_DROPFILE events, as a file dropped on the desktop window.
+// The query is web/page.js's: a scene or exercise named by a URL has been
+// fetched by then, and its parameter names the copy under /course/.
 #include "app/cli.hpp"
 #include "app/exercise_files.hpp"
 #include "app/exercise_window.hpp"
@@ -16,6 +18,7 @@
 #include <SDL.h>
 #include <emscripten.h>
 
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -72,8 +75,9 @@ std::vector<std::string> options_from_query(const std::string& query) {
             continue;
         }
         if (key == "exercise") {  // first, whatever the order: it decides which window
-            if (value != "1") throw SceneError("?exercise=" + value + ": 1 opens the exercise");
-            args.insert(args.begin(), {"--exercise", "1"});
+            // 1: the lab's own; a path: of the page's data, or page.js's copy of a URL.
+            if (value != "1" && value.empty()) throw SceneError("?exercise=: 1, or the exercise file's URL");
+            args.insert(args.begin(), {"--exercise", value == "1" || value[0] == '/' ? value : "/lightlab/" + value});
             continue;
         }
         auto it = options.find(key);
@@ -92,13 +96,26 @@ std::vector<std::string> options_from_query(const std::string& query) {
 // ?exercise=1: the exercise window (docs/exercise.md) with its shader
 // editor, on the student's folder in the page (kept in the browser's
 // storage, web/shell.html); the sheet's starting point is written there the
-// first time. Takes language=, size=, frames=.
-int start_exercise(const std::vector<std::string>& args) {
+// first time. Takes language=, size=, frames=. The shaders are written in
+// the page's own editor under the canvas (web/editor/editor.js), not the
+// window's ImGui one.
+//
+// The course's exercise (page.js's copy of ?exercise=URL) has a folder of
+// its own, named for where it came from: /persist/course/HOST/PATH.
+std::string student_folder(const std::string& exercise_path) {
+    if (exercise_path.rfind("/course/", 0) != 0) return "/persist/exercise";
+    std::string folder = "/persist/course";
+    for (char c : exercise_path.substr(std::string("/course").size()))
+        folder += std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '-' || c == '_' ? c : '_';
+    return folder;
+}
+
+int start_exercise(const std::string& exercise_path, const std::vector<std::string>& args) {
     ExerciseConfig cfg;
-    cfg.dir = "/persist/exercise";
-    cfg.editor = true;
+    if (exercise_path != "1") cfg.exercise_path = exercise_path;
+    // The canvas: the page's width, above the page's editor (web/page.js).
     cfg.window_width = EM_ASM_INT({ return window.innerWidth; });
-    cfg.window_height = EM_ASM_INT({ return window.innerHeight; });
+    cfg.window_height = EM_ASM_INT({ return LightLabPage.canvasHeight(); });
     for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
         const std::string& option = args[i];
         const std::string& value = args[i + 1];
@@ -113,8 +130,22 @@ int start_exercise(const std::vector<std::string>& args) {
             throw SceneError("?" + option.substr(2) + ": not a parameter of the exercise (language, size, frames)");
         }
     }
-    std::optional<Exercise> exercise = load_exercise(cfg);
-    if (!exercise) throw SceneError(default_exercise_path() + ": cannot be read");
+    const std::string start_error = emscripten_run_script_string("LightLabPage.startError()");
+    if (!start_error.empty()) page_status_error(start_error);  // page.js shows it; the lab's exercise instead
+    std::optional<Exercise> exercise;
+    try {
+        exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
+    } catch (const ExerciseError& e) {
+        if (cfg.exercise_path.empty()) throw;
+        // The course's file is refused: its message, and the lab's exercise.
+        const std::string message = page_public_text(e.what());
+        std::fprintf(stderr, "%s\n", message.c_str());
+        page_notice(message);
+        page_status_error(message);
+        cfg.exercise_path.clear();
+        exercise = load_exercise_file(default_exercise_path());
+    }
+    cfg.dir = student_folder(cfg.exercise_path);
     if (missing_student_file(cfg, *exercise)) {
         const StarterFiles files = write_starter_files(cfg, *exercise);
         if (!files.error.empty()) throw SceneError(files.error);
@@ -128,7 +159,7 @@ int start(const std::string& query) {
     cfg.window.width = EM_ASM_INT({ return window.innerWidth; });
     cfg.window.height = EM_ASM_INT({ return window.innerHeight; });
     std::vector<std::string> args = options_from_query(query);
-    if (!args.empty() && args[0] == "--exercise") return start_exercise({args.begin() + 2, args.end()});
+    if (!args.empty() && args[0] == "--exercise") return start_exercise(args[1], {args.begin() + 2, args.end()});
     CLI::App app{"LightLab in the browser", "lightlab"};
     app.add_option("--scene", cfg.scene_path, "Scene file (JSON)")->check(CLI::ExistingFile);
     std::string window_size_text;
@@ -140,18 +171,29 @@ int start(const std::string& query) {
         throw SceneError(std::string("page parameters: ") + e.what());
     }
     if (!window_size_text.empty()) std::tie(cfg.window.width, cfg.window.height) = parse_size(window_size_text);
+    // A scene of the course's server that cannot be read: its message, and the default scene.
+    cfg.window.default_scene_if_unreadable = cfg.scene_path.rfind("/course/", 0) == 0;
+    if (const std::string e = emscripten_run_script_string("LightLabPage.startError()"); !e.empty())
+        cfg.window.start_errors.push_back(e);  // a course file not downloaded (page.js)
     return run_window(cfg);
 }
 
 }  // namespace
 
 int main() {
-    const std::string query = emscripten_run_script_string("window.location.search");
+    // SDL's keys from the canvas only, not the whole page: the page's
+    // editor and buttons take theirs as the browser gives them (SDL would
+    // stop the browser's own action of every key it reads).
+    SDL_SetHint(SDL_HINT_EMSCRIPTEN_KEYBOARD_ELEMENT, "#canvas");
+    const std::string query = emscripten_run_script_string("LightLabPage.query()");
     try {
         return start(query);
     } catch (const std::exception& e) {  // SceneError, GeometryError, ImageError, a GL or SDL failure
-        std::fprintf(stderr, "%s\n", e.what());
-        page_status_error(e.what());
+        const std::string message = page_public_text(e.what());
+        std::fprintf(stderr, "%s\n", message.c_str());
+        page_status_error(message);
+        // In words, in the page's language (no WebGL2: what to do).
+        EM_ASM({ LightLabPage.startFailed(UTF8ToString($0)); }, message.c_str());
         return 2;
     }
 }

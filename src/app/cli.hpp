@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lightlab {
 
@@ -24,6 +25,10 @@ struct WindowOptions {
     double frame_time_ms = 0.0;      // --frame-time MS: animations step this much per frame; 0 = the clock
     Language language = Language::English;  // --language en|hu: the UI's (Hungarian: the course's)
     bool timing = false;             // --timing: at exit, one JSON line of frame times on stdout
+    // The page's scene from the course's server (web/web_main.cpp): one
+    // that cannot be read gives its message on screen and the default scene.
+    bool default_scene_if_unreadable = false;
+    std::vector<std::string> start_errors;  // shown on screen at start (the page: a course file not downloaded)
 };
 
 // One configuration for interactive and headless runs.

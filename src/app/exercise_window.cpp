@@ -97,6 +97,8 @@ ExerciseApp::ExerciseApp(const ExerciseConfig& cfg, const Exercise& exercise)
         if (exercise.scenes[i].name == "textured_plane") select_scene(i);  // the sheet's scene first
     stamp_ = student_files_stamp(cfg, exercise);
     editor_.load(cfg, exercise);
+    // In a browser: the page's editor and hand-in buttons take these files (web/page.js).
+    page_exercise_files(cfg.dir, exercise.vertex_file, exercise.fragment_file, exercise.name);
     if (!check_->start(cfg)) panel_.status = ExerciseStatus{StringId::ExerciseCheckNotStarted, ""};
 }
 

@@ -65,6 +65,10 @@ WindowApp::WindowApp(const RunConfig& cfg, FirstScene first)
         std::fprintf(stderr, "warning: %s\n", w.c_str());
         st_.error(w, 0.0);
     }
+    for (const std::string& e : cfg.window.start_errors) {
+        message_error(e);
+        page_notice(e);
+    }
     if (!window_.set_vsync(st_.vsync) && st_.vsync) st_.vsync = window_.vsync();
     // Adding, removing or retyping a light never waits for a compile: the
     // faster fixed-count program is built once the lights are left alone.
@@ -407,7 +411,17 @@ int run_window(const RunConfig& cfg) {
     // opens), then the window, the renderers and ImGui ---
     // Shared with the frame loop, which outlives this call in a browser
     // (platform/frame_loop.hpp).
-    auto app = std::make_shared<WindowApp>(cfg, load_first_scene(cfg));
+    RunConfig run = cfg;
+    FirstScene first;
+    try {
+        first = load_first_scene(run);
+    } catch (const std::exception& e) {  // SceneError, GeometryError, ImageError: the scene or one of its files
+        if (!run.window.default_scene_if_unreadable || run.scene_path.empty()) throw;
+        run.window.start_errors.push_back(page_public_text(e.what()));
+        run.scene_path.clear();
+        first = load_first_scene(run);
+    }
+    auto app = std::make_shared<WindowApp>(run, std::move(first));
     return run_frame_loop(
         [app] {
             if (app->quit()) return false;

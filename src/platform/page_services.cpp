@@ -15,5 +15,8 @@ void page_capture_written() {}
 void page_persist_files() {}
 void page_offer_download(const std::string&) {}
 void page_copy_text(const char*) {}
+void page_notice(const std::string&) {}
+std::string page_public_text(const std::string& text) { return text; }
+void page_exercise_files(const std::string&, const std::string&, const std::string&, const std::string&) {}
 
 }  // namespace lightlab

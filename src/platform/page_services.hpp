@@ -43,4 +43,19 @@ void page_offer_download(const std::string& path);
 // page's paste event (web/shell.html, ImGuiSession::paste_text).
 void page_copy_text(const char* text);
 
+// In a browser: one line shown above the canvas until closed (web/page.js):
+// a file of the course's server that could not be read.
+void page_notice(const std::string& text);
+// In a browser, the course's files are copies under /course/HOST/...
+// (web/page.js): `text` with each such path named by its URL again. On
+// the desktop, `text`.
+std::string page_public_text(const std::string& text);
+
+// In a browser, the exercise page's editor and hand-in (web/page.js, the
+// editor web/editor/editor.js): the student's folder, the two files' names
+// and the exercise's name. The page's editor saves into that folder; the
+// window sees the save, as one from any other editor, and checks it.
+void page_exercise_files(const std::string& dir, const std::string& vertex, const std::string& fragment,
+                         const std::string& name);
+
 }  // namespace lightlab

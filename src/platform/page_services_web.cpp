@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
 #include <utility>
 
 namespace lightlab {
@@ -69,6 +70,8 @@ void page_status_probe(const std::string& json_object) {
 void page_status_report(const std::string& json_object) {
     status().report = nlohmann::json::parse(json_object, nullptr, false);
     write_status();
+    // The page's editor marks the compile messages' lines (web/page.js).
+    EM_ASM({ if (window.LightLabPage) LightLabPage.report(UTF8ToString($0)); }, json_object.c_str());
 }
 
 bool page_capture_requested() { return std::exchange(status().capture_requested, false); }
@@ -99,6 +102,34 @@ void page_offer_download(const std::string& path) {
             setTimeout(function() { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
         },
         path.c_str());
+}
+
+void page_notice(const std::string& text) {
+    EM_ASM({ if (window.LightLabPage) LightLabPage.notice(UTF8ToString($0)); }, text.c_str());
+}
+
+std::string page_public_text(const std::string& text) {
+    // page.js's localPath(): /course/HOST/PATH is the copy of
+    // PROTOCOL//HOST/PATH; a path begins the text or follows a space or a quote.
+    static const std::string protocol = emscripten_run_script_string("location.protocol");
+    static const std::string prefix = "/course/";
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        const bool starts = i == 0 || text[i - 1] == ' ' || text[i - 1] == '"' || text[i - 1] == '\'';
+        if (starts && text.compare(i, prefix.size(), prefix) == 0) {
+            out += protocol + "//";
+            i += prefix.size();
+        } else {
+            out += text[i++];
+        }
+    }
+    return out;
+}
+
+void page_exercise_files(const std::string& dir, const std::string& vertex, const std::string& fragment,
+                         const std::string& name) {
+    EM_ASM({ if (window.LightLabPage) LightLabPage.setExercise(UTF8ToString($0), UTF8ToString($1), UTF8ToString($2), UTF8ToString($3)); },
+           dir.c_str(), vertex.c_str(), fragment.c_str(), name.c_str());
 }
 
 void page_copy_text(const char* text) {

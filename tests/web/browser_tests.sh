@@ -16,10 +16,16 @@ mkdir -p "$out/ref"
 for s in flat gouraud phong; do
   "$lightlab" render --msaa 0 --size 320x240 --shading "$s" --out "$out/ref/$s.png" >/dev/null
 done
+root=$(cd "$here/../.." && pwd)
+# The course's folder as a teacher hosts it (make web-dist), and its scene
+# drawn by the native program (run.mjs, "course").
+"$root/scripts/web-dist.sh" "$web" "$out/dist" 2>/dev/null
+[[ -f $out/dist/lightlab-web.zip ]] || { echo "browser_tests: web-dist wrote no zip" >&2; exit 1; }
+export LIGHTLAB_WEB_DIST="$out/dist/lightlab-web"
+"$lightlab" render --msaa 0 --size 320x240 --scene "$root/web/course/week8/scene.json" --out "$out/ref/course-scene.png" >/dev/null
 # A small class graded by the native program: its report.html is opened
 # in the same Chromium (run.mjs, "grade"): Alice right, Bob with a vertex
 # mistake, Carol with nothing to check, and a name that is markup.
-root=$(cd "$here/../.." && pwd)
 class="$out/class"
 mkdir -p "$class/Alice" "$class/Bob" "$class/Carol" "$class/Eve <img src=x onerror=alert(1)>"
 cp "$root/exercises/solutions/lights/lights."{vert,frag} "$class/Alice/"

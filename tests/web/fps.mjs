@@ -4,11 +4,15 @@
 // 1280x720 without the panel, and prints one JSON line: the time from the
 // navigation to the first drawn frame, frames a second over SECONDS, and
 // the bytes the page downloads (raw and gzip -9).
-//   [WEB_GL_ARGS=...] node tests/web/fps.mjs WEB_DIR [SECONDS] [QUERY]
+//   [WEB_GL_ARGS=...] node tests/web/fps.mjs WEB_DIR [SECONDS] [QUERY] [--threejs]
 // WEB_GL_ARGS: Chromium's WebGL back end, by default SwiftShader
 // ('--use-angle=swiftshader --enable-unsafe-swiftshader'); '--use-angle=gl-egl'
 // runs WebGL through ANGLE on Mesa's llvmpipe, the native program's renderer.
 // QUERY: more of the page's parameters (docs/web.md), e.g. shading=flat.
+// --threejs: instead of LightLab's page, three.js r170 drawing the same
+// scene (bench/threejs/: MeshPhongMaterial, the same lights, camera,
+// meshes and textures, a 2048 PCF-soft shadow map), measured the same way:
+// the peer's frame rate on the same rasterizer, in the same browser.
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -17,11 +21,19 @@ import puppeteer from 'puppeteer-core';
 
 const webDir = path.resolve(process.argv[2] || 'build-web');
 const seconds = Number(process.argv[3] || 10);
-const extraQuery = process.argv[4] ? '&' + process.argv[4] : '';
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm' };
+const threejs = process.argv.includes('--threejs');
+const extraQuery = process.argv[4] && process.argv[4] !== '--threejs' ? '&' + process.argv[4] : '';
+const repo = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
+// The three.js page's files: the page, the npm package, the scene's textures.
+const roots = threejs ? [['/three/', path.join(repo, 'tests/web/node_modules/three')], ['/assets/', path.join(repo, 'assets')],
+                         ['/', path.join(repo, 'bench/threejs')]]
+                      : [['/', webDir]];
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.png': 'image/png' };
 const server = http.createServer((req, res) => {
-  const file = path.join(webDir, new URL(req.url, 'http://x').pathname);
-  if (!file.startsWith(webDir) || !fs.existsSync(file)) { res.writeHead(404).end(); return; }
+  const name = new URL(req.url, 'http://x').pathname;
+  const [prefix, dir] = roots.find(([p]) => name.startsWith(p));
+  const file = path.join(dir, name.slice(prefix.length));
+  if (!file.startsWith(dir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404).end(); return; }
   res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
   fs.createReadStream(file).pipe(res);
 });
@@ -33,9 +45,13 @@ const browser = await puppeteer.launch({
 });
 const page = await browser.newPage();
 await page.setViewport({ width: 1280, height: 720 });
-const status = () => page.$eval('#status', (e) => { try { return JSON.parse(e.textContent); } catch { return {}; } });
+const status = threejs
+  ? () => page.evaluate(() => window.lightlabBench || {})
+  : () => page.$eval('#status', (e) => { try { return JSON.parse(e.textContent); } catch { return {}; } });
+const errors = [];
+page.on('pageerror', (e) => errors.push(e.message));
 const t0 = Date.now();
-await page.goto(`http://127.0.0.1:${server.address().port}/index.html?panel=0&size=1280x720${extraQuery}`);
+await page.goto(`http://127.0.0.1:${server.address().port}/index.html${threejs ? '' : '?panel=0&size=1280x720' + extraQuery}`);
 let s;
 while (!(s = await status()).ready && !s.error && Date.now() - t0 < 60000) await new Promise((r) => setTimeout(r, 10));
 const firstFrameMs = Date.now() - t0;
@@ -52,10 +68,11 @@ const unmasked = await page.evaluate(() => {
 await browser.close();
 server.close();
 let raw = 0, gz = 0;
-for (const f of ['index.html', 'index.js', 'index.wasm', 'index.data']) {
+for (const f of threejs ? [] : ['index.html', 'index.js', 'index.wasm', 'index.data', 'page.js', 'editor.js']) {
   const bytes = fs.readFileSync(path.join(webDir, f));
   raw += bytes.length;
   gz += zlib.gzipSync(bytes, { level: 9 }).length;
 }
 console.log(JSON.stringify({ first_frame_ms: firstFrameMs, fps: (f1 - f0) / ((c1 - c0) / 1000), frames: f1 - f0,
-                             bytes: raw, bytes_gzip: gz, renderer: unmasked || s.renderer, error: s.error || '' }));
+                             bytes: raw, bytes_gzip: gz, renderer: unmasked || s.renderer,
+                             error: s.error || errors.join('; ') || (s.ready ? '' : 'never drew a frame') }));

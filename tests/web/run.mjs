@@ -6,6 +6,7 @@
 // makes them with `lightlab render --msaa 0`); failures write the page's
 // image and a difference image to OUT_DIR. Exit 0 when every check passes.
 import http from 'node:http';
+import { spawn, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import puppeteer from 'puppeteer-core';
@@ -21,8 +22,15 @@ const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../.
 
 // --- A static server for the build folder (what `make web-serve` does) ---
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.data': 'application/octet-stream' };
+// Under /no-data/, the same files without index.data: a page whose
+// download failed (nowebgl's checks).
 const server = http.createServer((req, res) => {
-  const file = path.join(path.resolve(webDir), decodeURIComponent(new URL(req.url, 'http://x').pathname));
+  let name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+  if (name.startsWith('/no-data/')) {
+    name = name.slice('/no-data'.length);
+    if (name === '/index.data') { res.writeHead(404).end(); return; }
+  }
+  const file = path.join(path.resolve(webDir), name);
   if (!file.startsWith(path.resolve(webDir)) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
     res.writeHead(404).end();
     return;
@@ -83,13 +91,13 @@ function difference(a, b) {
 }
 
 // --- The page ---
-async function openPage(query, width, height) {
+async function openPage(query, width, height, at = base) {
   const page = await browser.newPage();
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
   const errors = [];
   page.on('pageerror', (e) => { errors.push(e.message); console.log('pageerror', e.message); });
   const t0 = Date.now();
-  await page.goto(`${base}?${query}`);
+  await page.goto(`${at}?${query}`);
   const status = await waitStatus(page, (s) => s.frames >= 2 || s.error);
   return { page, status, errors, loadMs: Date.now() - t0 };
 }
@@ -133,7 +141,7 @@ function compareToReference(name, img, refFile, meanLimit, p99Limit) {
 
 const W = 320, H = 240;
 try {
-  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise, shadowmap, grade
+  const only = process.env.LIGHTLAB_WEB_ONLY;  // one check's block, for debugging: render, grid, keys, probe, files, exercise, shadowmap, grade, course, nowebgl
   const run = (name) => !only || only === name;
   // (1) The canvas with panel=0 is `lightlab render --msaa 0` of the same
   // scene and size, in each shading mode.
@@ -249,7 +257,9 @@ try {
     const writeStudent = (pg, name, text) => pg.evaluate((n, t) => Module.FS.writeFile('/persist/exercise/' + n, t), name, text);
     const readStudent = (pg, name) =>
       pg.evaluate((n) => new TextDecoder().decode(Module.FS.readFile('/persist/exercise/' + n)), name);
-    const { page, status } = await openPage(`exercise=1&size=1280x800`, 1280, 800);
+    // The canvas 1280x520 (the checklist and the three views), the page's
+    // editor under it.
+    const { page, status } = await openPage(`exercise=1&size=1280x520`, 1280, 860);
     const first = await waitStatus(page, (s) => s.report || s.error, 60000);
     const failing = first.report ? first.report.steps.filter((st) => !st.passed).map((st) => st.id) : [];
     check('exercise-starts-with-crosses', !!first.report && failing.length > 0 && !status.error,
@@ -283,35 +293,96 @@ try {
     const diffuse = broken.report ? broken.report.steps.find((st) => st.id === 'diffuse') : null;
     check('exercise-mistake-still-a-cross', diffuse && !diffuse.passed && diffuse.mistakes.includes('diffuse_without_clamp'),
           diffuse ? `diffuse: ${diffuse.message}` : 'no report');
-    // Through the editor itself, as a student does it: a click into the
-    // fragment shader's field (the lower half of the editor, right of the
-    // 380-point panel), Ctrl+A, the solution pasted (the page's paste
-    // event, as Ctrl+V gives it), Ctrl+S: saved, checked, every step ticked again.
-    // Keys are held over a few frames: ImGui 1.86 reads them once a frame.
+    // Through the page's editor, as a student does it: a click into the
+    // fragment shader, Ctrl+A, the solution pasted (a paste event, as
+    // Ctrl+V gives it from the system's clipboard), Ctrl+S: saved,
+    // checked, every step ticked again.
     const solutionFrag = fs.readFileSync(path.join(root, 'exercises/solutions/lights/lights.frag'), 'utf8');
-    await page.mouse.click(380 + (1280 - 380) / 2, 800 - 40);
-    await settle(page, 2);
-    const chord = async (key) => {
-      await page.keyboard.down('Control');
-      await page.keyboard.down(key);
-      await settle(page, 2);
-      await page.keyboard.up(key);
-      await page.keyboard.up('Control');
-      await settle(page, 2);
+    const fragEditor = '#editor .editor-pane[data-file="lights.frag"] .cm-content';
+    const chord = async (key, ...held) => {
+      for (const k of held) await page.keyboard.down(k);
+      await page.keyboard.press(key);
+      for (const k of held.reverse()) await page.keyboard.up(k);
     };
-    await chord('a');
-    await page.evaluate((t) => {
+    await page.click(fragEditor);
+    await chord('a', 'Control');
+    await page.$eval(fragEditor, (e, t) => {
       const data = new DataTransfer();
       data.setData('text/plain', t);
-      document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+      e.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
     }, solutionFrag);
-    await settle(page, 3);
-    await chord('s');
+    await chord('s', 'Control');
     const pasted = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
     const savedFrag = await readStudent(page, 'lights.frag');
     check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
           `after Ctrl+A, paste, Ctrl+S: ${pasted.report ? pasted.report.steps.filter((st) => st.passed).length : 0} of ${pasted.report ? pasted.report.steps.length : 0} steps pass, ` +
           `the saved lights.frag ${savedFrag === solutionFrag ? 'is' : 'is not'} the pasted text (${savedFrag.length} of ${solutionFrag.length} characters)`);
+    // docs/web/exercise-editor.png: the exercise page, every step ticked
+    // (not a check; a stalled screenshot is given up after 60 s).
+    if (!only || only === 'exercise')
+      await Promise.race([page.screenshot({ path: path.join(outDir, 'exercise-editor.png') }),
+                          new Promise((r) => setTimeout(r, 60000))]);
+    // Typed key by key, as a person types: the main keyboard's / * - + =
+    // (puppeteer sends some as keypad keys), the numeric keypad's
+    // operators, AltGr's characters as Windows sends them (Ctrl and Alt
+    // held: { } [ ] \ | & on a Hungarian keyboard), letters beyond ASCII;
+    // then Ctrl+S saves exactly that text. Undo (Ctrl+Z), redo (Ctrl+Y) and
+    // search (Ctrl+F) work.
+    const editorText = () => page.evaluate(() => LightLabPage.editor().texts()['lights.frag']);
+    await page.click(fragEditor);
+    await chord('a', 'Control');
+    await page.keyboard.press('Delete');
+    const typed = 'float a = 1.0 / 2.0 * 3.0 - 4.0 + 5.0; int b = 7 % 3;';
+    await page.keyboard.type(typed);
+    for (const k of ['NumpadDivide', 'NumpadMultiply', 'NumpadSubtract', 'NumpadAdd']) await page.keyboard.press(k);
+    await page.keyboard.down('Control');
+    await page.keyboard.down('Alt');
+    const altGr = '{}[]\\|&@#<>~^$';
+    for (const c of altGr) await page.keyboard.press(c);
+    await page.keyboard.up('Alt');
+    await page.keyboard.up('Control');
+    await page.keyboard.type(' // ő ű é');
+    const expected = typed + '/*-+' + altGr + ' // ő ű é';
+    const inEditor = await editorText();
+    await chord('s', 'Control');
+    const savedTyped = await waitStatus(page, (s) => s.report && !s.report.compile.ok, 60000);
+    const typedFile = await readStudent(page, 'lights.frag');
+    check('editor-typed-text-arrives', inEditor === expected && typedFile === expected && !!savedTyped.report,
+          `editor ${JSON.stringify(inEditor)}, saved ${JSON.stringify(typedFile)}, expected ${JSON.stringify(expected)}`);
+    await chord('z', 'Control');
+    const undone = await editorText();
+    await chord('y', 'Control');
+    const redone = await editorText();
+    await chord('f', 'Control');
+    const search = await page.$('#editor .editor-pane[data-file="lights.frag"] .cm-search');
+    await page.keyboard.press('Escape');
+    check('editor-undo-redo-search', undone !== expected && redone === expected && !!search,
+          `after Ctrl+Z ${JSON.stringify(undone.slice(-20))}, after Ctrl+Y ${redone === expected ? 'the typed text' : JSON.stringify(redone)}, ` +
+          `Ctrl+F ${search ? 'opens' : 'does not open'} the search panel`);
+    // A compile error: its line is marked, with the message as its title,
+    // and the message listed under the file. The solution with line 30
+    // (in main) broken, pasted and saved.
+    const brokenLines = solutionFrag.split('\n');
+    brokenLines[29] = '\tfloat di = ;';
+    const brokenFrag = brokenLines.join('\n');
+    await page.click(fragEditor);
+    await chord('a', 'Control');
+    await page.$eval(fragEditor, (e, t) => {
+      const data = new DataTransfer();
+      data.setData('text/plain', t);
+      e.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+    }, brokenFrag);
+    await chord('s', 'Control');
+    const failed = await waitStatus(page, (s) => s.report && !s.report.compile.ok &&
+      s.report.compile.log.some((m) => m.file === 'lights.frag' && m.line === 30), 60000);
+    await settle(page, 2);
+    const marks = await page.$$eval('#editor .editor-pane[data-file="lights.frag"] .cm-line', (lines) =>
+      lines.map((l, i) => [i + 1, l.classList.contains('cm-error-line'), l.title]).filter((x) => x[1]));
+    const listed = await page.$$eval('#editor .editor-pane[data-file="lights.frag"] .editor-messages li', (li) => li.map((l) => l.textContent));
+    const log = failed.report ? failed.report.compile.log : [];
+    check('editor-compile-error-line-marked', marks.length >= 1 && marks[0][0] === 30 && marks[0][2].length > 0 &&
+          listed.some((t) => t.startsWith('30: ')),
+          `marked lines ${JSON.stringify(marks)}, listed ${JSON.stringify(listed)}, log ${JSON.stringify(log.slice(0, 2))}`);
     // Every correct formulation of tests/data/exercise/ passes in the page
     // too: the sheet's written otherwise, and the course's own conventions
     // (no layout, vs_in_normal, vs_out_tex0, uniforms with initializers,
@@ -437,6 +508,155 @@ try {
           `attribute(s), dialogs ${JSON.stringify(dialogs)}`);
     check('grade-report-offline', fetched.length === 0, `fetched ${JSON.stringify(fetched)}`);
     await page.close();
+  }
+  // (10) The course's folder as a teacher hosts it: `make web-dist`'s
+  // output (browser_tests.sh makes it) served by `python3 -m http.server`.
+  // course.html's links open the course's scene and exercise, fetched
+  // over HTTP with the files they name; the scene is `lightlab render
+  // --msaa 0` of the same files; a missing or broken file says so, naming
+  // its URL, and the default scene is drawn; the exercise's hand-in
+  // (Download / Open my shaders, the checklist) works as a student uses it.
+  const dist = process.env.LIGHTLAB_WEB_DIST;
+  if (run('course') && dist) {
+    fs.writeFileSync(path.join(dist, 'course/broken.json'), '{"objects": [{"shape": "sphere", "radius": -1}]}\n');
+    const port = await new Promise((ok) => { const s = http.createServer(); s.listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => ok(p)); }); });
+    const python = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist], { stdio: 'ignore' });
+    const site = `http://127.0.0.1:${port}`;
+    try {
+      for (let i = 0; i < 100; i++) {  // the server is up
+        try { if ((await fetch(`${site}/course.html`)).ok) break; } catch { /* not yet */ }
+        await new Promise((r) => setTimeout(r, 100));
+      }
+      // course.html, its first link followed as a person does.
+      const index = await browser.newPage();
+      await index.setViewport({ width: 900, height: 600, deviceScaleFactor: 1 });
+      await index.goto(`${site}/course.html`);
+      const links = await index.$$eval('a', (as) => as.map((a) => a.getAttribute('href')));
+      check('course-index-links', links.includes('index.html?scene=course/week8/scene.json') &&
+            links.includes('index.html?exercise=course/week8/exercise.json'), `links ${JSON.stringify(links)}`);
+      await Promise.all([index.waitForNavigation(), index.click('#scene')]);
+      const followed = await waitStatus(index, (s) => s.frames >= 2 || s.error, 90000);
+      const statusShown = await index.$eval('#status', (e) => getComputedStyle(e).display !== 'none');
+      const shownText = await index.evaluate(() => document.body.innerText);
+      check('course-link-opens-the-scene', followed.ready && !followed.error && !statusShown && !shownText.includes('{"'),
+            `status ${JSON.stringify({ ready: followed.ready, error: followed.error })}, status element ${statusShown ? 'shown' : 'hidden'}`);
+      await index.close();
+      // The scene, pixel for pixel the native program's.
+      const scene = await openPage(`scene=course/week8/scene.json&panel=0&size=${W}x${H}`, W, H, `${site}/index.html`);
+      check('course-scene-loads', scene.status.ready && !scene.status.error, `status error "${scene.status.error}"`);
+      compareToReference('course-scene', await canvasImage(scene.page, path.join(outDir, 'course-scene.png')),
+                         path.join(refDir, 'course-scene.png'), 1.0, 4);
+      await scene.page.close();
+      // A missing file and a broken one: the message names the URL; the default scene is drawn.
+      for (const [name, file, pattern] of [['missing', 'course/nope.json', /: cannot be downloaded \(HTTP 404/],
+                                           ['broken', 'course/broken.json', /: objects\[0\]/]]) {
+        const bad = await openPage(`scene=${file}&panel=0&size=${W}x${H}`, W, H, `${site}/index.html`);
+        const st = await waitStatus(bad.page, (s) => s.error && s.frames >= 2, 30000);
+        const notice = await bad.page.$eval('#notice', (e) => (e.hidden ? '' : e.querySelector('span').textContent));
+        const url = `${site}/${file}`;
+        check(`course-${name}-file-message`, (st.error || '').startsWith(url + ':') && pattern.test(st.error) && notice === st.error,
+              `status error "${st.error}", notice "${notice}"`);
+        // The default scene, above the window's message (its lower third).
+        const top = (img) => crop(img, 0, 0, W, 150);
+        const drawn = top(await canvasImage(bad.page, path.join(outDir, `course-${name}.png`)));
+        const d = difference(drawn, top(readPng(path.join(refDir, 'phong.png'))));
+        check(`course-${name}-file-default-scene`, d.mean < 1.0 && d.p99 <= 4, `above the message: mean ${d.mean.toFixed(3)} (< 1), p99 ${d.p99} (<= 4)`);
+        await bad.page.close();
+      }
+      // The exercise: the course's own (its name, its folder in the page).
+      const ex = await openPage('exercise=course/week8/exercise.json&size=1280x520', 1280, 860, `${site}/index.html`);
+      const first = await waitStatus(ex.page, (s) => s.report || s.error, 90000);
+      const info = await ex.page.evaluate(() => LightLabPage.exercise());
+      check('course-exercise-opens', !!info && info.name === 'week8_lights' && info.dir.startsWith('/persist/course/') &&
+            !!first.report && !first.report.passed && !first.error,
+            `exercise ${JSON.stringify(info)}, ${first.report ? first.report.steps.filter((st) => st.passed).length + ' steps pass' : 'no report'}, error "${first.error}"`);
+      // Open my shaders: the student's own files, checked at once.
+      const opener = await ex.page.$('#open-shaders');
+      await opener.uploadFile(path.join(root, 'exercises/solutions/lights/lights.vert'), path.join(root, 'exercises/solutions/lights/lights.frag'));
+      const opened = await waitStatus(ex.page, (s) => s.report && s.report.passed, 90000);
+      check('course-open-my-shaders-checked', opened.report && opened.report.passed,
+            opened.report ? `${opened.report.steps.filter((st) => st.passed).length} of ${opened.report.steps.length} steps pass` : 'no report');
+      // Download my shaders: the saved files, byte for byte (CRLF and
+      // UTF-8 kept), in one zip named for the exercise.
+      const downloads = path.join(outDir, 'course-downloads');
+      fs.rmSync(downloads, { recursive: true, force: true });
+      fs.mkdirSync(downloads, { recursive: true });
+      const cdp = await ex.page.createCDPSession();
+      await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+      const solutionFrag = fs.readFileSync(path.join(root, 'exercises/solutions/lights/lights.frag'), 'utf8');
+      const saved = solutionFrag.replace(/\n/g, '\r\n') + '// a hallgató megjegyzése: ő, ű\r\n';
+      await ex.page.evaluate((dir, t) => Module.FS.writeFile(dir + '/lights.frag', t), info.dir, saved);
+      await waitStatus(ex.page, (s) => s.report && s.report.passed, 90000);
+      await settle(ex.page, 3);
+      const waitFile = async (name) => {
+        const file = path.join(downloads, name);
+        for (let i = 0; i < 200 && !fs.existsSync(file); i++) await new Promise((r) => setTimeout(r, 100));
+        return fs.existsSync(file) ? file : null;
+      };
+      await ex.page.click('#download-shaders');
+      const zipFile = await waitFile('week8_lights.zip');
+      let same = false, detail = 'no week8_lights.zip downloaded';
+      if (zipFile) {
+        const unpacked = path.join(downloads, 'unzipped');
+        execFileSync('python3', ['-m', 'zipfile', '-e', zipFile, unpacked]);  // also checks each file's CRC
+        const inPage = await ex.page.evaluate((dir) => ['lights.vert', 'lights.frag'].map((n) => Array.from(Module.FS.readFile(dir + '/' + n))), info.dir);
+        const got = ['lights.vert', 'lights.frag'].map((n) => fs.readFileSync(path.join(unpacked, n)));
+        same = got.every((b, i) => Buffer.compare(b, Buffer.from(inPage[i])) === 0) && got[1].toString('utf8') === saved;
+        detail = `the zip's lights.vert and lights.frag ${same ? 'equal' : 'differ from'} the saved files (${got.map((b) => b.length)} bytes)`;
+      }
+      check('course-download-my-shaders', same, detail);
+      // The checklist: the same JSON as the page's report (lightlab check --json's).
+      await ex.page.click('#checklist');
+      const listFile = await waitFile('week8_lights-checklist.json');
+      const report = (await readStatus(ex.page)).report;
+      const list = listFile ? JSON.parse(fs.readFileSync(listFile, 'utf8')) : null;
+      check('course-checklist-download', !!list && JSON.stringify(list) === JSON.stringify(report) && list.steps.length === 10,
+            list ? `${list.steps.length} steps, ${JSON.stringify(list) === JSON.stringify(report) ? 'equal to' : 'not'} the page's report` : 'no checklist downloaded');
+      await ex.page.close();
+      // A missing exercise: its message, and the lab's own exercise.
+      const noEx = await openPage('exercise=course/week9/exercise.json&size=1280x520', 1280, 860, `${site}/index.html`);
+      const noExSt = await waitStatus(noEx.page, (s) => s.report || (s.error && s.frames > 2), 90000);
+      const noExInfo = await noEx.page.evaluate(() => LightLabPage.exercise());
+      const noExNotice = await noEx.page.$eval('#notice', (e) => (e.hidden ? '' : e.querySelector('span').textContent));
+      check('course-missing-exercise-message', noExNotice.startsWith(`${site}/course/week9/exercise.json: cannot be downloaded (HTTP 404`) &&
+            !!noExInfo && noExInfo.name === 'lights', `notice "${noExNotice}", exercise ${JSON.stringify(noExInfo)}`);
+      await noEx.page.close();
+    } finally {
+      python.kill();
+    }
+  }
+
+  // (11) Without WebGL2 (Chromium with its GPU and software rasterizer
+  // off), and without the page's data: words a person reads, in the
+  // page's language, with no JSON shown.
+  if (run('nowebgl')) {
+    const bare = await puppeteer.launch({
+      executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, protocolTimeout: 90000,
+      args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-software-rasterizer', '--disable-dev-shm-usage',
+             '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+    });
+    try {
+      const cases = [['no-webgl2-en', bare, `${base}?language=en`, 'LightLab needs WebGL2'],
+                     ['no-webgl2-hu', bare, `${base}?language=hu`, 'A LightLabhoz WebGL2 kell'],
+                     ['no-data-en', browser, base.replace('/index.html', '/no-data/index.html'), 'The page’s files could not be downloaded'],
+                     ['no-data-hu', browser, base.replace('/index.html', '/no-data/index.html') + '?language=hu', 'Az oldal fájljai nem töltődtek le']];
+      for (const [name, b, url, title] of cases) {
+        const pg = await b.newPage();
+        await pg.goto(url);
+        let h1 = '';
+        try {
+          await pg.waitForSelector('#fatal:not([hidden])', { timeout: 60000 });
+          h1 = await pg.$eval('#fatal h1', (e) => e.textContent);
+        } catch { /* not shown: the check says so */ }
+        const shown = await pg.evaluate(() => document.body.innerText);
+        const canvasShown = await pg.$eval('#canvas', (e) => !e.hidden);
+        check(name, h1.startsWith(title) && !shown.includes('{"') && !canvasShown,
+              `heading "${h1}", JSON shown: ${shown.includes('{"')}, canvas shown: ${canvasShown}`);
+        await pg.close();
+      }
+    } finally {
+      await bare.close();
+    }
   }
 } catch (e) {
   check('run', false, e.stack || String(e));
