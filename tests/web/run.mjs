@@ -304,14 +304,18 @@ try {
       await page.keyboard.press(key);
       for (const k of held.reverse()) await page.keyboard.up(k);
     };
-    await page.click(fragEditor);
-    await chord('a', 'Control');
-    await page.$eval(fragEditor, (e, t) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', t);
-      e.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    }, solutionFrag);
-    await chord('s', 'Control');
+    // Everything in the fragment shader replaced by `text`, pasted, then saved.
+    const pasteAndSave = async (text) => {
+      await page.click(fragEditor);
+      await chord('a', 'Control');
+      await page.$eval(fragEditor, (e, t) => {
+        const data = new DataTransfer();
+        data.setData('text/plain', t);
+        e.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+      }, text);
+      await chord('s', 'Control');
+    };
+    await pasteAndSave(solutionFrag);
     const pasted = await waitStatus(page, (s) => s.report && s.report.passed, 60000);
     const savedFrag = await readStudent(page, 'lights.frag');
     check('exercise-editor-paste-and-save', pasted.report && pasted.report.passed && savedFrag === solutionFrag,
@@ -365,14 +369,7 @@ try {
     const brokenLines = solutionFrag.split('\n');
     brokenLines[29] = '\tfloat di = ;';
     const brokenFrag = brokenLines.join('\n');
-    await page.click(fragEditor);
-    await chord('a', 'Control');
-    await page.$eval(fragEditor, (e, t) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', t);
-      e.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    }, brokenFrag);
-    await chord('s', 'Control');
+    await pasteAndSave(brokenFrag);
     const failed = await waitStatus(page, (s) => s.report && !s.report.compile.ok &&
       s.report.compile.log.some((m) => m.file === 'lights.frag' && m.line === 30), 60000);
     await settle(page, 2);
