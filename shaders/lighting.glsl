@@ -40,7 +40,12 @@ struct Light {
 // llvmpipe runs a loop of constant length unrolled, about twice as fast as
 // the same loop to a uniform end (docs/performance.md). For more lights,
 // which kinds are present is fixed instead: llvmpipe runs a loop's body at
-// least once, so an empty loop costs as much as one light.
+// least once, so an empty loop costs as much as one light. With the ends
+// fixed, each kind's loop is written out (FIXED_POINT_SLOTS(F) is F(1)
+// F(2)...): SwiftShader, the browser's CPU WebGL, runs a loop to constant
+// ends as a loop and reads the uniform block at a variable index, 1.5x
+// the default scene's frame (docs/performance.md); the sums are the
+// same, in the same order.
 #ifdef FIXED_LIGHT_ENDS
 #define light_ends ivec4(FIXED_LIGHT_ENDS)
 #else
@@ -182,13 +187,17 @@ uniform mat4 shadow_matrix;           // world -> shadow map [0,1]^3
 uniform sampler2DShadow shadow_map;
 uniform float shadow_texel;           // 1 / shadow map size
 
+// The nine taps written out, row by row as the CPU's loop takes them (a
+// loop here cost SwiftShader a third of the frame: docs/performance.md).
+#define SHADOW_TAP(x, y) texture(shadow_map, vec3(q.xy + vec2(x, y) * shadow_texel, q.z))
 float shadow_visibility(vec3 position_world) {
     vec4 p = shadow_matrix * vec4(position_world, 1.0);
     vec3 q = p.xyz / p.w;
     if (any(lessThan(q, vec3(0.0))) || any(greaterThan(q, vec3(1.0)))) return 1.0;  // outside the map: lit
-    float lit = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) lit += texture(shadow_map, vec3(q.xy + vec2(x, y) * shadow_texel, q.z));
+    // One sum, left to right: the loop's order of additions.
+    float lit = SHADOW_TAP(-1.0, -1.0) + SHADOW_TAP(0.0, -1.0) + SHADOW_TAP(1.0, -1.0)
+              + SHADOW_TAP(-1.0, 0.0) + SHADOW_TAP(0.0, 0.0) + SHADOW_TAP(1.0, 0.0)
+              + SHADOW_TAP(-1.0, 1.0) + SHADOW_TAP(0.0, 1.0) + SHADOW_TAP(1.0, 1.0);
     return lit / 9.0;
 }
 
@@ -200,13 +209,19 @@ vec3 shadowed_contribution(vec3 position_world, vec3 n, vec3 to_eye) {
 
 // Adds the spot and the directional lights, one by one in packed order (the
 // CPU's order of additions), to `color`; the clustered pass uses it too.
+#define ADD_SPOT_LIGHT(i) color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
+#define ADD_DIRECTIONAL_LIGHT(i) color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
+#define ADD_POINT_LIGHT(i) color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
 void add_spot_and_directional(inout vec3 color, vec3 position_world, vec3 n, vec3 to_eye) {
+#ifdef FIXED_LIGHT_ENDS
+    FIXED_SPOT_SLOTS(ADD_SPOT_LIGHT)
+    FIXED_DIRECTIONAL_SLOTS(ADD_DIRECTIONAL_LIGHT)
+#else
     if (has_spot_lights)
-        for (int i = light_ends.y; i < light_ends.z; ++i)
-            color += light_contribution(light_at(i), LIGHT_SPOT, position_world, n, to_eye);
+        for (int i = light_ends.y; i < light_ends.z; ++i) ADD_SPOT_LIGHT(i)
     if (has_directional_lights)
-        for (int i = light_ends.z; i < light_ends.w; ++i)
-            color += light_contribution(light_at(i), LIGHT_DIRECTIONAL, position_world, n, to_eye);
+        for (int i = light_ends.z; i < light_ends.w; ++i) ADD_DIRECTIONAL_LIGHT(i)
+#endif
 }
 
 // ambient + emission + the sum over the enabled lights, before the texture,
@@ -217,9 +232,12 @@ vec3 shade(vec3 position_world, vec3 n, vec3 eye_world) {
     vec3 color = ambient_term() + surface_emission;
     if (terms == TERMS_A) return color;
     color += shadowed_contribution(position_world, n, to_eye);
+#ifdef FIXED_LIGHT_ENDS
+    FIXED_POINT_SLOTS(ADD_POINT_LIGHT)
+#else
     if (has_point_lights)
-        for (int i = light_ends.x; i < light_ends.y; ++i)
-            color += light_contribution(light_at(i), LIGHT_POINT, position_world, n, to_eye);
+        for (int i = light_ends.x; i < light_ends.y; ++i) ADD_POINT_LIGHT(i)
+#endif
     add_spot_and_directional(color, position_world, n, to_eye);
     return color;
 }

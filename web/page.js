@@ -251,6 +251,16 @@ var LightLabPage = (function () {
     try { return new TextDecoder().decode(Module.FS.readFile(path)); } catch (e) { return ''; }
   }
   function say(message) { el('saved').textContent = message; }
+  // Unsaved text is kept in the browser (localStorage) as it is typed, so
+  // a closed tab or a reload does not lose it; a save clears it.
+  function draftKey(name) { return 'lightlab-draft:' + exercise.dir + '/' + name; }
+  function readDraft(name) { try { return localStorage.getItem(draftKey(name)); } catch (e) { return null; } }
+  function keepDraft(name, value) {
+    try {
+      if (value === null) localStorage.removeItem(draftKey(name));
+      else localStorage.setItem(draftKey(name), value);
+    } catch (e) { /* storage full or off: the editor still holds the text */ }
+  }
   function store() {
     Module.FS.syncfs(false, function (err) { if (err) console.error('LightLab: the shaders were not stored in the browser: ' + err); });
   }
@@ -264,6 +274,7 @@ var LightLabPage = (function () {
       try {
         Module.FS.writeFile(exercise.dir + '/' + name, new TextEncoder().encode(texts[name]));
         editor.markSaved(name, texts[name]);
+        keepDraft(name, null);
         written.push(name);
       } catch (e) {
         notice(name + ': ' + text.notSaved + ' (' + e + ')');  // the text stays in the editor
@@ -343,6 +354,7 @@ var LightLabPage = (function () {
       Module.FS.writeFile(exercise.dir + '/' + exercise[role], byRole[role]);  // the window sees the save and checks it
       // In the editor too, as one change (Ctrl+Z brings the text before back).
       editor.setText(exercise[role], new TextDecoder().decode(byRole[role]));
+      keepDraft(exercise[role], null);
       names.push(exercise[role]);
     });
     store();
@@ -404,8 +416,13 @@ var LightLabPage = (function () {
       document.body.classList.add('exercise');
       el('editor').hidden = false;
       editor = LightLabEditor.open(el('editor'), [vertex, fragment].map(function (n) {
-        return { name: n, text: readText(dir + '/' + n) };
-      }), save);
+        var saved = readText(dir + '/' + n), draft = readDraft(n);
+        return { name: n, text: saved, draft: draft !== null && draft !== saved ? draft : undefined };
+      }), save, function (n, value) { keepDraft(n, editor && !editor.modified(n) ? null : value); });
+      // Leaving with unsaved text: the browser asks first (the draft is kept either way).
+      window.addEventListener('beforeunload', function (e) {
+        if (editor && [vertex, fragment].some(function (n) { return editor.modified(n); })) { e.preventDefault(); e.returnValue = ''; }
+      });
     },
     // The check's report (page_status_report): its compile messages' lines marked.
     report: function (json) {

@@ -165,10 +165,21 @@ std::string program_defines(std::uint64_t key) {
         define_bool(d, "FIXED_HAS_LIGHT_RANGES", key_field(key, kKeyRanges));
     }
     if (key_field(key, kKeyFixedEnds)) {
+        int ends[4];
         d += "#define FIXED_LIGHT_ENDS ";
         for (int k = 0; k < 4; ++k) {
-            d += std::to_string(key_field(key, KeyBit(kKeyEnds + 4 * k), 4));
+            ends[k] = int(key_field(key, KeyBit(kKeyEnds + 4 * k), 4));
+            d += std::to_string(ends[k]);
             d += k < 3 ? ", " : "\n";
+        }
+        // Each kind's slots written out, `F(1) F(2)`, for lighting.glsl to
+        // unroll its loops with (SwiftShader runs a loop to constant ends as
+        // a loop, its uniform block read at a variable index).
+        const char* slots[3] = {"FIXED_POINT_SLOTS", "FIXED_SPOT_SLOTS", "FIXED_DIRECTIONAL_SLOTS"};
+        for (int k = 0; k < 3; ++k) {
+            d += "#define " + std::string(slots[k]) + "(F)";
+            for (int i = ends[k]; i < ends[k + 1]; ++i) d += " F(" + std::to_string(i) + ")";
+            d += "\n";
         }
     }
     return d;

@@ -414,6 +414,26 @@ try {
     check('exercise-endless-loop-stopped', stopped.report && stopped.report.finished === false &&
           /a loop ran over 4096 times/.test(stopped.report.steps[0].message) && goesOn.frames >= framesThen + 3,
           stopped.report ? `"${stopped.report.steps[0].message}", frames go on (${framesThen} -> ${goesOn.frames})` : 'no report');
+    // Typed and not saved, then the page reloaded (the browser asks
+    // first; accepted): the unsaved text is in the editor again, marked
+    // unsaved, and the file on disk is as it was.
+    const vertEditor = '#editor .editor-pane[data-file="lights.vert"]';
+    const vertOnDisk = await readStudent(page, 'lights.vert');
+    await page.click(`${vertEditor} .cm-content`);
+    await chord('End', 'Control');
+    await page.keyboard.type('// not saved yet');
+    const unsaved = await page.evaluate(() => LightLabPage.editor().texts()['lights.vert']);
+    const asked = [];
+    page.on('dialog', async (d) => { asked.push(d.type()); await d.accept(); });
+    await page.reload();
+    await waitStatus(page, (s) => s.report || s.error, 60000);
+    const restored = await page.evaluate(() => LightLabPage.editor().texts()['lights.vert']);
+    const marked = await page.$eval(`${vertEditor} header`, (h) => h.classList.contains('modified'));
+    const diskAfter = await readStudent(page, 'lights.vert');
+    check('editor-unsaved-text-survives-a-reload', restored === unsaved && unsaved.endsWith('// not saved yet') && marked &&
+          diskAfter === vertOnDisk && asked.includes('beforeunload'),
+          `after the reload the editor ${restored === unsaved ? 'holds' : 'lost'} the unsaved text, marked unsaved: ${marked}, ` +
+          `the file ${diskAfter === vertOnDisk ? 'unchanged' : 'changed'}, the browser asked: ${JSON.stringify(asked)}`);
     if (!(fixed.report && fixed.report.passed) || savedFrag !== solutionFrag) {
       for (const f of ['lights.vert', 'lights.frag']) {  // what the editor saved, for the failure
         const saved = await readStudent(page, f);
@@ -544,6 +564,12 @@ try {
       compareToReference('course-scene', await canvasImage(scene.page, path.join(outDir, 'course-scene.png')),
                          path.join(refDir, 'course-scene.png'), 1.0, 4);
       await scene.page.close();
+      // A scene packed into index.data still opens by its path, not fetched.
+      const packed = await openPage(`scene=scenes/default.json&panel=0&size=${W}x${H}`, W, H, `${site}/index.html`);
+      check('course-packed-scene-still-opens', packed.status.ready && !packed.status.error, `status error "${packed.status.error}"`);
+      compareToReference('course-packed-scene', await canvasImage(packed.page, path.join(outDir, 'course-packed.png')),
+                         path.join(refDir, 'phong.png'), 1.0, 4);
+      await packed.page.close();
       // A missing file and a broken one: the message names the URL; the default scene is drawn.
       for (const [name, file, pattern] of [['missing', 'course/nope.json', /: cannot be downloaded \(HTTP 404/],
                                            ['broken', 'course/broken.json', /: objects\[0\]/]]) {

@@ -99,9 +99,11 @@ const theme = EditorView.theme({
   '.cm-panels': { backgroundColor: '#252525', color: '#ddd' },
 }, { dark: true });
 
-// One editor per file. files: [{name, text}]; save(texts) is called with
-// {name: text} of every file on Ctrl+S.
-export function open(parent, files, save) {
+// One editor per file. files: [{name, text, draft}]: text is the file as
+// saved, draft (if any) the unsaved text to show instead; save(texts) is
+// called with {name: text} of every file on Ctrl+S; edited(name, text)
+// after each change.
+export function open(parent, files, save, edited = () => {}) {
   parent.replaceChildren();
   const views = new Map();
   const saved = new Map();
@@ -121,7 +123,7 @@ export function open(parent, files, save) {
     const view = new EditorView({
       parent: host,
       state: EditorState.create({
-        doc: f.text,
+        doc: f.draft !== undefined ? f.draft : f.text,
         extensions: [
           lineNumbers(), highlightActiveLineGutter(), highlightSpecialChars(), history(), drawSelection(),
           indentOnInput(), bracketMatching(), highlightActiveLine(), highlightSelectionMatches(),
@@ -131,7 +133,11 @@ export function open(parent, files, save) {
             { key: 'Mod-s', preventDefault: true, run: () => { save(texts()); return true; } },
             ...searchKeymap, ...historyKeymap, indentWithTab, ...defaultKeymap,
           ]),
-          EditorView.updateListener.of((u) => { if (u.docChanged) onChange.forEach((fn) => fn()); }),
+          EditorView.updateListener.of((u) => {
+            if (!u.docChanged) return;
+            onChange.forEach((fn) => fn());
+            edited(f.name, u.state.doc.toString());
+          }),
           EditorView.contentAttributes.of({ 'aria-label': f.name, spellcheck: 'false', autocorrect: 'off', autocapitalize: 'off' }),
         ],
       }),
@@ -143,6 +149,7 @@ export function open(parent, files, save) {
     for (const [name, { view, head }] of views) head.classList.toggle('modified', view.state.doc.toString() !== saved.get(name));
   };
   onChange.push(marked);
+  marked();
   function texts() {
     const out = {};
     for (const [name, { view }] of views) out[name] = view.state.doc.toString();
