@@ -105,13 +105,11 @@ var LightLabPage = (function () {
   // --- The course's files: fetched into /course/HOST/PATH of the page's file
   // system, so that the paths inside them, relative to them, still hold ---
   var kMaxFiles = 256, kMaxBytes = 256 * 1024 * 1024;
+  // (Messages name them by their URL again: page_public_text in
+  // src/platform/page_services_web.cpp.)
   function localPath(url) {
     var u = new URL(url);
     return '/course/' + u.host + decodeURIComponent(u.pathname);
-  }
-  // A local path in a message becomes the URL it came from again.
-  function publicText(message) {
-    return String(message).replace(/\/course\/([^/\s:"]+(?::\d+)?)\//g, location.protocol + '//$1/');
   }
   function relative(ref, base) {
     if (!ref || /^data:/i.test(ref)) return null;
@@ -397,7 +395,7 @@ var LightLabPage = (function () {
 
   return {
     lang: lang, text: text, webgl2: webgl2,
-    setUp: setUp, fatal: fatal, startFailed: startFailed, notice: notice, progress: progress, publicText: publicText,
+    setUp: setUp, fatal: fatal, startFailed: startFailed, notice: notice, progress: progress,
     // Module.preRun: the course's files before main() (a run dependency).
     fetchParameters: function () {
       Module.addRunDependency('lightlab-course');
