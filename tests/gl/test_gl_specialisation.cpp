@@ -228,3 +228,24 @@ TEST_F(GlSpecialisation, AFiniteRangeGivenOrTakenAwayIsFixedAfterTheDelay) {
     Image unlimited = render_both(s, v, 64, 64).gpu;
     EXPECT_GT(diff_images(unlimited, fixed.gpu, {}).max, 10) << "the range shows";
 }
+
+// With the light counts fixed, each kind's slots are written out for
+// lighting.glsl to unroll its loops with (SwiftShader runs a loop to
+// constant ends as a loop); more lights than kMaxFixedLights keep the loops.
+TEST(ProgramDefines, FixedEndsWriteOutEachKindsSlots) {
+    LightLayout l;
+    l.count = 6;
+    l.ends = {1, 3, 4, 6};  // the shadow light, two points, a spot, two directionals
+    const std::string d = program_defines(layout_key(l));
+    EXPECT_NE(d.find("#define FIXED_LIGHT_ENDS 1, 3, 4, 6\n"), std::string::npos) << d;
+    EXPECT_NE(d.find("#define FIXED_POINT_SLOTS(F) F(1) F(2)\n"), std::string::npos) << d;
+    EXPECT_NE(d.find("#define FIXED_SPOT_SLOTS(F) F(3)\n"), std::string::npos) << d;
+    EXPECT_NE(d.find("#define FIXED_DIRECTIONAL_SLOTS(F) F(4) F(5)\n"), std::string::npos) << d;
+    l.ends = {0, 0, 0, 2};
+    l.count = 2;
+    const std::string none = program_defines(layout_key(l));
+    EXPECT_NE(none.find("#define FIXED_POINT_SLOTS(F)\n"), std::string::npos) << none;
+    l.count = kMaxFixedLights + 1;
+    l.ends = {0, kMaxFixedLights + 1, kMaxFixedLights + 1, kMaxFixedLights + 1};
+    EXPECT_EQ(program_defines(layout_key(l)).find("FIXED_POINT_SLOTS"), std::string::npos);
+}
