@@ -224,8 +224,7 @@ var LightLabPage = (function () {
       params.set(name, await fetchCourse(url, kind));
     } catch (e) {
       progress(null);
-      startError = (e.url || url) + ': ' + (e.message || String(e));
-      notice(startError);
+      startError = (e.url || url) + ': ' + (e.message || String(e));  // the program shows it (page_notice)
       params.delete(name);
       if (name === 'exercise') params.set('exercise', '1');
     }
@@ -300,30 +299,29 @@ var LightLabPage = (function () {
     for (var i = 0; i < b.length; i++) crc = crcTable[(crc ^ b[i]) & 0xFF] ^ (crc >>> 8);
     return (crc ^ 0xFFFFFFFF) >>> 0;
   }
+  // Little-endian fields one after another, each [value, 2 or 4 bytes].
+  function record(fields) {
+    var view = new DataView(new ArrayBuffer(fields.reduce(function (n, f) { return n + f[1]; }, 0))), at = 0;
+    fields.forEach(function (f) { if (f[1] === 4) view.setUint32(at, f[0], true); else view.setUint16(at, f[0], true); at += f[1]; });
+    return new Uint8Array(view.buffer);
+  }
   function zip(files) {
     var parts = [], central = [], offset = 0, now = new Date();
     var time = (now.getHours() << 11) | (now.getMinutes() << 5) | (now.getSeconds() >> 1);
     var date = ((now.getFullYear() - 1980) << 9) | ((now.getMonth() + 1) << 5) | now.getDate();
     files.forEach(function (f) {
-      var name = new TextEncoder().encode(f.name), crc = crc32(f.data);
-      var local = new DataView(new ArrayBuffer(30));
-      [[0, 0x04034B50, 4], [4, 20, 2], [6, 0x0800, 2], [8, 0, 2], [10, time, 2], [12, date, 2], [14, crc, 4],
-       [18, f.data.length, 4], [22, f.data.length, 4], [26, name.length, 2], [28, 0, 2]]
-        .forEach(function (v) { v[2] === 4 ? local.setUint32(v[0], v[1], true) : local.setUint16(v[0], v[1], true); });
-      var entry = new DataView(new ArrayBuffer(46));
-      [[0, 0x02014B50, 4], [4, 20, 2], [6, 20, 2], [8, 0x0800, 2], [10, 0, 2], [12, time, 2], [14, date, 2], [16, crc, 4],
-       [20, f.data.length, 4], [24, f.data.length, 4], [28, name.length, 2], [30, 0, 2], [32, 0, 2], [34, 0, 2],
-       [36, 0, 2], [38, 0, 4], [42, offset, 4]]
-        .forEach(function (v) { v[2] === 4 ? entry.setUint32(v[0], v[1], true) : entry.setUint16(v[0], v[1], true); });
-      parts.push(new Uint8Array(local.buffer), name, f.data);
-      central.push(new Uint8Array(entry.buffer), name);
-      offset += 30 + name.length + f.data.length;
+      var name = new TextEncoder().encode(f.name), crc = crc32(f.data), n = f.data.length;
+      // Version 2.0, UTF-8 names (bit 11), stored; then the sizes and the name's length.
+      var common = [[0x0800, 2], [0, 2], [time, 2], [date, 2], [crc, 4], [n, 4], [n, 4], [name.length, 2], [0, 2]];
+      var local = record([[0x04034B50, 4], [20, 2]].concat(common));
+      var entry = record([[0x02014B50, 4], [20, 2], [20, 2]].concat(common, [[0, 2], [0, 2], [0, 2], [0, 4], [offset, 4]]));
+      parts.push(local, name, f.data);
+      central.push(entry, name);
+      offset += local.length + name.length + n;
     });
     var size = central.reduce(function (s, p) { return s + p.length; }, 0);
-    var end = new DataView(new ArrayBuffer(22));
-    [[0, 0x06054B50, 4], [4, 0, 2], [6, 0, 2], [8, files.length, 2], [10, files.length, 2], [12, size, 4], [16, offset, 4], [20, 0, 2]]
-      .forEach(function (v) { v[2] === 4 ? end.setUint32(v[0], v[1], true) : end.setUint16(v[0], v[1], true); });
-    return new Blob(parts.concat(central, [new Uint8Array(end.buffer)]));
+    var end = record([[0x06054B50, 4], [0, 2], [0, 2], [files.length, 2], [files.length, 2], [size, 4], [offset, 4], [0, 2]]);
+    return new Blob(parts.concat(central, [end]));
   }
   function downloadShaders() {
     if (!exercise) return;
@@ -432,6 +430,7 @@ var LightLabPage = (function () {
     },
     editor: function () { return editor; },  // for scripts and tests
     exercise: function () { return exercise; },  // for scripts and tests
+    offer: offer,  // a file handed to the user as a download (page_offer_download)
     downloadFailed: function (what) { fatal(text.downloadFailed, text.downloadFix, what); },
   };
 })();

@@ -76,7 +76,7 @@ std::vector<std::string> options_from_query(const std::string& query) {
         }
         if (key == "exercise") {  // first, whatever the order: it decides which window
             // 1: the lab's own; a path: of the page's data, or page.js's copy of a URL.
-            if (value != "1" && value.empty()) throw SceneError("?exercise=: 1, or the exercise file's URL");
+            if (value.empty()) throw SceneError("?exercise=: 1, or the exercise file's URL");
             args.insert(args.begin(), {"--exercise", value == "1" || value[0] == '/' ? value : "/lightlab/" + value});
             continue;
         }
@@ -102,10 +102,12 @@ std::vector<std::string> options_from_query(const std::string& query) {
 //
 // The course's exercise (page.js's copy of ?exercise=URL) has a folder of
 // its own, named for where it came from: /persist/course/HOST/PATH.
+bool is_course_copy(const std::string& path) { return path.rfind(kPageCourseDir, 0) == 0; }
+
 std::string student_folder(const std::string& exercise_path) {
-    if (exercise_path.rfind("/course/", 0) != 0) return "/persist/exercise";
-    std::string folder = "/persist/course";
-    for (char c : exercise_path.substr(std::string("/course").size()))
+    if (!is_course_copy(exercise_path)) return "/persist/exercise";
+    std::string folder = "/persist/course/";
+    for (char c : exercise_path.substr(std::string(kPageCourseDir).size()))
         folder += std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '-' || c == '_' ? c : '_';
     return folder;
 }
@@ -130,8 +132,11 @@ int start_exercise(const std::string& exercise_path, const std::vector<std::stri
             throw SceneError("?" + option.substr(2) + ": not a parameter of the exercise (language, size, frames)");
         }
     }
-    const std::string start_error = emscripten_run_script_string("LightLabPage.startError()");
-    if (!start_error.empty()) page_status_error(start_error);  // page.js shows it; the lab's exercise instead
+    // A course file not downloaded (page.js): its message, and the lab's exercise.
+    if (const std::string e = emscripten_run_script_string("LightLabPage.startError()"); !e.empty()) {
+        page_notice(e);
+        page_status_error(e);
+    }
     std::optional<Exercise> exercise;
     try {
         exercise = load_exercise_file(cfg.exercise_path.empty() ? default_exercise_path() : cfg.exercise_path);
@@ -150,7 +155,7 @@ int start_exercise(const std::string& exercise_path, const std::vector<std::stri
         const StarterFiles files = write_starter_files(cfg, *exercise);
         if (!files.error.empty()) throw SceneError(files.error);
     }
-    return run_exercise_window(cfg);
+    return run_exercise_window(cfg, *exercise);
 }
 
 int start(const std::string& query) {
@@ -172,7 +177,7 @@ int start(const std::string& query) {
     }
     if (!window_size_text.empty()) std::tie(cfg.window.width, cfg.window.height) = parse_size(window_size_text);
     // A scene of the course's server that cannot be read: its message, and the default scene.
-    cfg.window.default_scene_if_unreadable = cfg.scene_path.rfind("/course/", 0) == 0;
+    cfg.window.default_scene_if_unreadable = is_course_copy(cfg.scene_path);
     if (const std::string e = emscripten_run_script_string("LightLabPage.startError()"); !e.empty())
         cfg.window.start_errors.push_back(e);  // a course file not downloaded (page.js)
     return run_window(cfg);

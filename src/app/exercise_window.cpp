@@ -262,11 +262,15 @@ int run_exercise_window(const ExerciseConfig& cfg) {
     // here, before a window opens), then the window, ImGui, the first check ---
     std::optional<Exercise> exercise = load_exercise(cfg);
     if (!exercise) return 2;
-    if (std::optional<std::string> missing = missing_student_file(cfg, *exercise)) {
+    return run_exercise_window(cfg, *exercise);
+}
+
+int run_exercise_window(const ExerciseConfig& cfg, const Exercise& exercise) {
+    if (std::optional<std::string> missing = missing_student_file(cfg, exercise)) {
         std::fprintf(stderr, "%s\n", missing->c_str());
         return 2;
     }
-    auto app = std::make_shared<ExerciseApp>(cfg, *exercise);  // the frame loop's (platform/frame_loop.hpp)
+    auto app = std::make_shared<ExerciseApp>(cfg, exercise);  // the frame loop's (platform/frame_loop.hpp)
     return run_frame_loop(
         [app] {
             if (app->quit()) return false;

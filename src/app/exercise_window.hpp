@@ -16,5 +16,8 @@ namespace lightlab {
 // Returns the exit code (0, or 2 for a folder without the two files or a
 // bad exercise file).
 int run_exercise_window(const ExerciseConfig& cfg);
+// The same with the exercise already read (the page's, which falls back to
+// the lab's when a course's file is refused: web/web_main.cpp).
+int run_exercise_window(const ExerciseConfig& cfg, const Exercise& exercise);
 
 }  // namespace lightlab

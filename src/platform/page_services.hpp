@@ -49,6 +49,7 @@ void page_notice(const std::string& text);
 // In a browser, the course's files are copies under /course/HOST/...
 // (web/page.js): `text` with each such path named by its URL again. On
 // the desktop, `text`.
+inline constexpr const char* kPageCourseDir = "/course/";
 std::string page_public_text(const std::string& text);
 
 // In a browser, the exercise page's editor and hand-in (web/page.js, the

@@ -93,13 +93,7 @@ void page_offer_download(const std::string& path) {
     EM_ASM(
         {
             var path = UTF8ToString($0);
-            var data = FS.readFile(path);
-            var a = document.createElement('a');
-            a.href = URL.createObjectURL(new Blob([data], {type: 'application/octet-stream'}));
-            a.download = path.split('/').pop();
-            document.body.appendChild(a);
-            a.click();
-            setTimeout(function() { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+            LightLabPage.offer(path.split('/').pop(), FS.readFile(path), 'application/octet-stream');
         },
         path.c_str());
 }
@@ -112,7 +106,7 @@ std::string page_public_text(const std::string& text) {
     // page.js's localPath(): /course/HOST/PATH is the copy of
     // PROTOCOL//HOST/PATH; a path begins the text or follows a space or a quote.
     static const std::string protocol = emscripten_run_script_string("location.protocol");
-    static const std::string prefix = "/course/";
+    static const std::string prefix = kPageCourseDir;
     std::string out;
     for (std::size_t i = 0; i < text.size();) {
         const bool starts = i == 0 || text[i - 1] == ' ' || text[i - 1] == '"' || text[i - 1] == '\'';
