@@ -48,15 +48,21 @@ const TexturePair* Renderer::textures_for(const std::string& path, const AssetCa
 
 std::vector<std::string> Renderer::sync(const Scene& scene, const AssetCache& assets) {
     std::vector<std::string> warnings;
-    shadow_.invalidate();  // geometry or materials (opacity) may have changed
     const std::vector<ObjectGeometry>& geometry = assets.geometry();
     if (geometry.size() != scene.objects.size())
         throw std::invalid_argument("Renderer::sync: the assets were not updated for this scene");
+    // The window syncs every frame (the panel edits materials live): the
+    // shadow map is redrawn only when what casts shadows changed, the
+    // geometry or which parts are opaque (translucent ones cast none). A
+    // map redrawn every frame cost the default scene a quarter of its frame
+    // on llvmpipe (docs/performance.md).
+    bool casters_changed = objects_.size() != geometry.size();
     objects_.resize(geometry.size());
     for (std::size_t i = 0; i < objects_.size(); ++i) {
         GpuObject& o = objects_[i];
         const std::vector<Part>& parts = geometry[i].parts;
         if (o.key != assets.keys()[i]) {  // new geometry: upload it
+            casters_changed = true;
             o.key = assets.keys()[i];
             o.parts.clear();
             o.parts.resize(parts.size());
@@ -70,6 +76,7 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const AssetCache& as
             }
         }
         for (std::size_t p = 0; p < parts.size(); ++p) {  // materials every time: they are edited live
+            casters_changed = casters_changed || casts_shadow(o.parts[p].material) != casts_shadow(parts[p].material);
             o.parts[p].material = parts[p].material;
             upload_part_textures(o.parts[p], parts[p], assets, warnings);
         }
@@ -85,6 +92,7 @@ std::vector<std::string> Renderer::sync(const Scene& scene, const AssetCache& as
             opacity_[i][p] = objects_[i].parts[p].material.opacity;
     }
     free_unused_textures();
+    if (casters_changed) shadow_.invalidate();
     return warnings;
 }
 

@@ -56,9 +56,10 @@ public:
     // has just brought up to date with `scene` (scene/asset_cache.hpp: the
     // files are read and decoded there; this only uploads). Meshes are
     // uploaded where an object's geometry key changed, materials and
-    // textures taken every time. Returns warnings, one line each (a
-    // texture larger than the GPU allows is scaled down). Textures no
-    // object uses any more are freed.
+    // textures taken every time; the shadow map is redrawn only where the
+    // geometry or which parts are opaque changed. Returns warnings, one
+    // line each (a texture larger than the GPU allows is scaled down).
+    // Textures no object uses any more are freed.
     std::vector<std::string> sync(const Scene& scene, const AssetCache& assets);
 
     // Clear the viewport to the background and draw the scene into the
@@ -66,8 +67,12 @@ public:
     void draw(const Scene& scene, const ViewSettings& view, const Viewport& viewport);
 
     // Recompile from disk. On error keep the last good programs and return
-    // false with the mapped log in `error`.
-    bool reload_shaders(std::string* error) { return programs_.reload(error); }
+    // false with the mapped log in `error`. The shadow map is redrawn (its
+    // depth pass may have changed).
+    bool reload_shaders(std::string* error) {
+        shadow_.invalidate();
+        return programs_.reload(error);
+    }
 
     // The files the programs are built from (for watching them).
     std::vector<std::string> shader_files() const { return programs_.files(); }
@@ -102,6 +107,8 @@ public:
     // the lab's view of what the light sees. Empty if none was drawn.
     // Throws ShaderError when shadow_map_view.frag does not build.
     Image shadow_map_image() { return shadow_.image(programs_.dir()); }
+    // How many times the shadow map has been drawn (tests).
+    int shadow_map_draws() const { return shadow_.draws(); }
     static constexpr int kShadowMapSize = ShadowPass::kMapSize;
     static constexpr GLenum kShadowDepthFormat = ShadowPass::kDepthFormat;
 

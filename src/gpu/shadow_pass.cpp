@@ -80,10 +80,11 @@ glm::mat4 ShadowPass::draw(const Scene& scene, const Light& light, const std::ve
         const glm::mat4 mvp = light_vp * scene.objects[i].transform.world();
         glUniformMatrix4fv(light_mvp, 1, GL_FALSE, &mvp[0][0]);
         for (const GpuPart& part : objects[i].parts)
-            if (part.material.opacity >= 1.0f) part.mesh.draw();  // translucent surfaces cast no shadow
+            if (casts_shadow(part.material)) part.mesh.draw();
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     drawn_ = true;
+    ++draws_;
     return shadow_texture_matrix(light_vp);
 }
 

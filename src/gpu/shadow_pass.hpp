@@ -49,12 +49,16 @@ public:
     // `shader_dir` (built on first use; throws ShaderError), the same
     // route on desktop GL and on ES, which has no depth read-back.
     Image image(const std::string& shader_dir);
+    // How many times draw() has drawn the map (tests: it is not redrawn
+    // while nothing that casts shadows changed).
+    int draws() const { return draws_; }
 
 private:
     GLuint fbo_ = 0, depth_ = 0;
     std::unique_ptr<ShaderProgram> view_program_;  // image()'s
     GLuint view_vao_ = 0;                          // its draw has no attributes
     bool drawn_ = false;
+    int draws_ = 0;
     bool allocated_ = false;  // the map has its full size
     // What the map was last drawn for.
     glm::mat4 light_vp_{0.0f};

@@ -56,6 +56,10 @@ struct Material {
     float opacity = 1.0f;      // 1 opaque; below 1 blended over what is behind
 };
 
+// Opaque surfaces cast shadows, translucent ones none: the GPU's shadow map
+// (gpu/shadow_pass.cpp) and the CPU's shadow rays (reference/shadow_rays.cpp).
+inline bool casts_shadow(const Material& m) { return m.opacity >= 1.0f; }
+
 // Deliberate mistakes the lab can switch on to show why the right way is right.
 // Each has its twin in the shaders (transform.glsl, lighting.glsl,
 // phong.frag, gouraud.vert) and in the CPU rasterizer.

@@ -11,7 +11,7 @@ ShadowRays::ShadowRays(const Scene& scene, const std::vector<ObjectGeometry>& ge
     for (std::size_t o = 0; o < geometry.size() && o < scene.objects.size(); ++o) {
         const glm::mat4 world = scene.objects[o].transform.world();
         for (const Part& part : geometry[o].parts) {
-            if (part.material.opacity < 1.0f) continue;  // translucent surfaces cast no shadow
+            if (!casts_shadow(part.material)) continue;
             for (std::uint32_t index : part.mesh.indices) {
                 glm::vec3 p = glm::vec3(world * glm::vec4(part.mesh.vertices[index].position, 1.0f));
                 corners_.push_back(p);

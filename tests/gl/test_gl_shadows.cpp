@@ -148,3 +148,46 @@ TEST_F(GlShadows, ShadowMapViewShowsTheOccluder) {
     }
     EXPECT_GT(hi - lo, 20);
 }
+
+// The window syncs the renderer every frame: the map is redrawn only when
+// what casts shadows changed (geometry, which parts are opaque, where the
+// objects are, the light), not for a material's colour, and the picture
+// drawn from the kept map is the one a fresh map gives.
+TEST_F(GlShadows, MapIsRedrawnOnlyWhenWhatCastsItChanged) {
+    Scene scene = occluder_scene(LightType::Directional);
+    const ViewSettings on = ViewSettings::from_scene(scene);
+    Renderer r(shader_dir(), Renderer::GenericPrograms::OnDemand);
+    auto frame = [&] {
+        sync_scene(r, scene);
+        return render_view(r, scene, on, 64, 48, 0);
+    };
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 1);
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 1) << "nothing changed";
+
+    scene.objects[0].has_material = true;
+    scene.objects[0].material.lighting.diffuse = {0.2f, 0.8f, 0.3f};  // the plane's colour
+    const Image kept = frame();
+    EXPECT_EQ(r.shadow_map_draws(), 1) << "a colour casts no other shadow";
+    Renderer fresh(shader_dir(), Renderer::GenericPrograms::OnDemand);
+    sync_scene(fresh, scene);
+    EXPECT_EQ(diff_images(kept, render_view(fresh, scene, on, 64, 48, 0), {}).max, 0);
+
+    scene.objects[1].material.lighting.opacity = 0.5f;  // the cube now casts none
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 2);
+    scene.objects[1].material.lighting.opacity = 1.0f;
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 3);
+    scene.objects[1].transform.translate.x += 0.5f;
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 4);
+    scene.lights[0].direction.z += 0.2f;
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 5);
+    std::string log;
+    ASSERT_TRUE(r.reload_shaders(&log)) << log;
+    frame();
+    EXPECT_EQ(r.shadow_map_draws(), 6) << "the depth pass may have changed";
+}
