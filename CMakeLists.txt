@@ -256,7 +256,7 @@ file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS tests/cpu/*.cpp)
 # The window's load queue, the view layouts and the pitfalls' demonstrations
 # are tested without a window or GL: they need scene and ui code only; the
 # shaders' header text (gpu/glsl_header) calls no GL either.
-add_executable(test_cpu ${CPU_TEST_SOURCES} src/app/load_queue.cpp src/app/view_layout.cpp
+add_executable(test_cpu ${CPU_TEST_SOURCES} tests/test_env_guard.cpp src/app/load_queue.cpp src/app/view_layout.cpp
   src/app/exercise_layout.cpp src/app/pitfall_demos.cpp src/app/data_dir.cpp src/gpu/glsl_header.cpp)
 target_link_libraries(test_cpu PRIVATE lightlab_ui lightlab_exercise lightlab_grade GTest::gtest_main)
 target_compile_definitions(test_cpu PRIVATE LIGHTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
@@ -306,7 +306,7 @@ set_target_properties(test_cpu PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_CURRE
 gtest_discover_tests(test_cpu DISCOVERY_MODE PRE_TEST TEST_PREFIX "cpu.")
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS tests/gl/*.cpp)
-add_executable(test_gl ${GL_TEST_SOURCES})
+add_executable(test_gl ${GL_TEST_SOURCES} tests/test_env_guard.cpp)  # the guard: see the file
 target_link_libraries(test_gl PRIVATE lightlab_app GTest::gtest_main)
 add_dependencies(test_gl lightlab)  # the model importer (LIGHTLAB_IMPORTER below)
 target_compile_definitions(test_gl PRIVATE
