@@ -83,7 +83,6 @@ glm::mat4 ShadowPass::draw(const Scene& scene, const Light& light, const std::ve
             if (casts_shadow(part.material)) part.mesh.draw();
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
-    drawn_ = true;
     ++draws_;
     return shadow_texture_matrix(light_vp);
 }
@@ -95,7 +94,7 @@ void ShadowPass::bind(GLint unit) const {
 }
 
 Image ShadowPass::image(const std::string& shader_dir) {
-    if (!drawn_) return {};
+    if (draws_ == 0) return {};
     if (!view_program_) {
         view_program_ = std::make_unique<ShaderProgram>(
             shader_dir, std::vector<ShaderSource>{{GL_VERTEX_SHADER, "fullscreen_triangle.vert"},

@@ -57,8 +57,7 @@ private:
     GLuint fbo_ = 0, depth_ = 0;
     std::unique_ptr<ShaderProgram> view_program_;  // image()'s
     GLuint view_vao_ = 0;                          // its draw has no attributes
-    bool drawn_ = false;
-    int draws_ = 0;
+    int draws_ = 0;  // draw() calls that drew the map
     bool allocated_ = false;  // the map has its full size
     // What the map was last drawn for.
     glm::mat4 light_vp_{0.0f};

@@ -46,10 +46,10 @@ void page_copy_text(const char* text);
 // In a browser: one line shown above the canvas until closed (web/page.js):
 // a file of the course's server that could not be read.
 void page_notice(const std::string& text);
-// In a browser, the course's files are copies under /course/HOST/...
-// (web/page.js): `text` with each such path named by its URL again. On
-// the desktop, `text`.
+// Where web/page.js puts its copies of the course's files: /course/HOST/PATH.
 inline constexpr const char* kPageCourseDir = "/course/";
+// In a browser, `text` with each such copy's path named by its URL again.
+// On the desktop, `text`.
 std::string page_public_text(const std::string& text);
 
 // In a browser, the exercise page's editor and hand-in (web/page.js, the
