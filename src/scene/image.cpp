@@ -74,6 +74,12 @@ Image decode_image(const std::string& name, std::span<const std::uint8_t> bytes)
         const char* why = stbi_failure_reason();
         throw ImageError(name + ": not a readable image (" + (why ? why : "unknown format") + ")");
     }
+    // Debian's stb_image (git 2022-09-08) crashed decoding a 16-bit PNM (maxval
+    // over 255): a read past a heap buffer inside libstb, found by
+    // fuzz_texture_decode. Such files are refused instead.
+    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6') &&
+        stbi_is_16_bit_from_memory(data, size))
+        throw ImageError(name + ": not a readable image (a 16-bit PNM; save it with 8 bits per channel)");
     if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
         throw ImageError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
                          ", larger than the limit of " + std::to_string(kMaxImageSide) + " per side and " +

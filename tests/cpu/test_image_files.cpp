@@ -64,6 +64,22 @@ TEST(ImageFiles, BrokenImagesAreRefusedWithTheFileName) {
     expect_refused("broken/chunk_claim.png", "a PNG chunk of 1224736781 bytes runs past the end of the file");
 }
 
+// stb_image's 16-bit PNM decoding crashed (fuzz_texture_decode): such a
+// file, whole and well formed, is refused with one line; 8 bits decode.
+TEST(ImageFiles, SixteenBitPnmIsRefusedAndEightBitDecodes) {
+    std::string wide = "P6 2 2 65535\n" + std::string(2 * 2 * 3 * 2, '\x40');
+    try {
+        decode_image("wide.ppm", std::span(reinterpret_cast<const std::uint8_t*>(wide.data()), wide.size()));
+        ADD_FAILURE() << "a 16-bit PNM was decoded";
+    } catch (const ImageError& e) {
+        EXPECT_EQ(std::string(e.what()), "wide.ppm: not a readable image (a 16-bit PNM; save it with 8 bits per channel)");
+    }
+    std::string narrow = "P6 2 2 255\n" + std::string(2 * 2 * 3, '\x40');
+    Image img = decode_image("narrow.ppm", std::span(reinterpret_cast<const std::uint8_t*>(narrow.data()), narrow.size()));
+    EXPECT_EQ(img.width, 2);
+    EXPECT_EQ(img.at(1, 1)[0], 0x40);
+}
+
 TEST(ImageFiles, ResizeToFitKeepsTheAspectAndTheColour) {
     Image img(300, 100, 4);
     for (std::size_t i = 0; i < img.pixels.size(); i += 4)
